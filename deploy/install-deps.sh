@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config clang libclang-rt-14-dev libomp-dev
   cyclonedds-dev cyclonedds-tools
   libsundials-dev
-  libyaml-dev libcmocka-dev
+  libyaml-dev libcmocka-dev sqlite3
   libgdal-dev libxml2-dev libsqlite3-dev gnuplot-nox
 )
 

@@ -486,6 +486,61 @@ static int read_collisions(const lcac_ymap *root, lcac_scenario *s)
     return 0;
 }
 
+/* instructor: [{at_s: T, command: freeze, hold_s: S}, {at_s: T, command: reset}]
+ * - the instructor's timeline, in ascending at_s. */
+static int read_instructor_event(const lcac_ymap *root, yaml_node_t *seq, size_t i,
+                                 lcac_scenario *s)
+{
+    static const char *const keys[] = {"at_s", "command", "hold_s", NULL};
+    lcac_instructor_event *e = &s->instructor[i];
+    char command[16];
+    lcac_ymap em;
+    if (lcac_ymap_item(root, "instructor", seq, i, keys, &em) != 0 ||
+        lcac_ymap_number(&em, "at_s", &e->at_s) != 0 ||
+        lcac_ymap_string(&em, "command", command, sizeof command) != 0)
+        return -1;
+    if (!(e->at_s >= 0.1 && e->at_s <= 86400.0))
+        return lcac_ymap_fail(&em, "at_s", "must be in [0.1, 86400] s, got %g", e->at_s);
+    if (i > 0 && !(e->at_s > s->instructor[i - 1].at_s))
+        return lcac_ymap_fail(&em, "at_s", "events must be in strictly ascending at_s: %g follows %g",
+                              e->at_s, s->instructor[i - 1].at_s);
+    if (strcmp(command, "freeze") == 0) {
+        e->command = LCAC_INSTRUCT_FREEZE;
+        if (lcac_ymap_number(&em, "hold_s", &e->hold_s) != 0)
+            return -1;
+        if (!(e->hold_s >= 0.0 && e->hold_s <= 3600.0))
+            return lcac_ymap_fail(&em, "hold_s", "must be in [0, 3600] s, got %g", e->hold_s);
+    } else if (strcmp(command, "reset") == 0) {
+        e->command = LCAC_INSTRUCT_RESET;
+        if (lcac_ymap_get(&em, "hold_s"))
+            return lcac_ymap_fail(&em, "hold_s", "is for a freeze, not a reset");
+    } else {
+        return lcac_ymap_fail(&em, "command", "unknown command '%s' (freeze or reset)", command);
+    }
+    return 0;
+}
+
+static int read_instructor(const lcac_ymap *root, lcac_scenario *s)
+{
+    yaml_node_t *seq;
+    size_t n;
+    if (lcac_ymap_seq_opt(root, "instructor", &seq, &n) != 0)
+        return -1;
+    if (n == 0)
+        return 0;
+    if (n > 1000)
+        return lcac_ymap_fail(root, "instructor", "%zu events, at most 1000", n);
+    s->instructor = calloc(n, sizeof *s->instructor);
+    if (!s->instructor)
+        return lcac_ymap_fail(root, "instructor", "out of memory");
+    for (size_t i = 0; i < n; i++) {
+        if (read_instructor_event(root, seq, i, s) != 0)
+            return -1;
+        s->n_instructor = i + 1;
+    }
+    return 0;
+}
+
 /* ---- weight and start --------------------------------------------------- */
 
 static int read_weight(const lcac_ymap *root, lcac_scenario *s)
@@ -623,7 +678,7 @@ static int read_scenario(lcac_ydoc *d, const lcac_terrain_types *types, lcac_sce
 {
     static const char *const keys[] = {"name",   "description", "duration_s", "terrain",
                                        "features", "weight",    "start",      "controls",
-                                       "pilot",  "collisions", "format", NULL};
+                                       "pilot",  "collisions", "format", "instructor", NULL};
     lcac_ymap root;
 
     if (!types || types->n_types < 1 || types->n_types > LCAC_MAX_TERRAIN_TYPES)
@@ -633,7 +688,8 @@ static int read_scenario(lcac_ydoc *d, const lcac_terrain_types *types, lcac_sce
         lcac_ymap_format(&root, LCAC_SCENARIO_FORMAT) != 0 || read_header(&root, s) != 0 ||
         read_terrain(&root, types, s) != 0 || read_features(&root, s) != 0 ||
         read_weight(&root, s) != 0 || read_start(&root, s) != 0 || read_controls(&root, s) != 0 ||
-        read_pilot(&root, s) != 0 || read_collisions(&root, s) != 0)
+        read_pilot(&root, s) != 0 || read_collisions(&root, s) != 0 ||
+        read_instructor(&root, s) != 0)
         return -1;
     return 0;
 }

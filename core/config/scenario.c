@@ -90,5 +90,6 @@ void lcac_scenario_free(lcac_scenario *s)
     free(s->features);
     free(s->keyframes);
     free(s->collisions);
+    free(s->instructor);
     memset(s, 0, sizeof *s);
 }

@@ -41,14 +41,21 @@ static void measure_row(lcac_visual_points *v, int m, long long t, const lcac_cr
     }
 }
 
+void lcac_visual_frame_all(lcac_visual_points *v, long long t, const lcac_craft_state *s,
+                           const double gc_offset_body_ft[3], lcac_terrain_alt_fn ground,
+                           const void *ctx)
+{
+    for (int m = 0; m < LCAC_VISUAL_ROWS; m++)
+        measure_row(v, m, t, s, gc_offset_body_ft, ground, ctx);
+}
+
 /* Visual frames are 3 ticks apart: frame t / 3 measures row (t / 3) mod 3. */
 void lcac_visual_frame(lcac_visual_points *v, long long t, const lcac_craft_state *s,
                        const double gc_offset_body_ft[3], lcac_terrain_alt_fn ground,
                        const void *ctx)
 {
     if (t == 0) {
-        for (int m = 0; m < LCAC_VISUAL_ROWS; m++)
-            measure_row(v, m, t, s, gc_offset_body_ft, ground, ctx);
+        lcac_visual_frame_all(v, t, s, gc_offset_body_ft, ground, ctx);
         return;
     }
     measure_row(v, (int)((t / 3) % LCAC_VISUAL_ROWS), t, s, gc_offset_body_ft, ground, ctx);

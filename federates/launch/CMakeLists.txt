@@ -13,3 +13,9 @@ target_link_libraries(lcac-host PRIVATE lcac_fed_scenario lcac_fed_weight lcac_f
   lcac_fed_media lcac_fed_propulsion lcac_fed_overland lcac_fed_motion lcac_fed_recorder
   Threads::Threads)
 install(TARGETS lcac-host)
+
+# lcac-instructor: the instructor's console (lcac_instructor.c).
+add_executable(lcac-instructor launch/lcac_instructor.c)
+target_compile_definitions(lcac-instructor PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(lcac-instructor PRIVATE lcac_fedrt)
+install(TARGETS lcac-instructor)

@@ -43,6 +43,7 @@
 #include <unistd.h>
 
 #include "fed.h"
+#include "fed_run.h"
 #include "fom.h"
 #include "lcac/config.h"
 #include "load.h"
@@ -51,7 +52,13 @@
 extern char **environ;
 
 #define NFED 8
-#define LOOPBACK_URI "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces></General>"
+/* Loopback only.  Without multicast Cyclone finds the other participants
+ * by unicast to the ports of participant indices 0..MaxAutoParticipantIndex
+ * (default 9): the federation's nine participants and a console or two
+ * need more. */
+#define LOOPBACK_URI                                                                               \
+    "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces></General>"                 \
+    "<Discovery><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex></Discovery>"
 #define KILL_GRACE_S 3.0
 
 static const char *const roles[NFED] = {"scenario",   "weight",   "visual", "media",
@@ -66,6 +73,7 @@ typedef struct options {
     double timeout_s;
     double stagger_s;   /* pause between two starts */
     int threads;        /* all federates as threads of one lcac-host process */
+    int external_pilot; /* --pilot external: the scenario federate publishes no PilotControls */
 } options;
 
 typedef struct child {
@@ -89,6 +97,7 @@ static void usage(FILE *f)
             "usage: lcac-federation [--scenario NAME] [--mode lockstep|realtime] [--out DIR]\n"
             "                       [--domain N] [--exercise NAME] [--reverse] [--timeout S]\n"
             "                       [--stagger S] [--hosting processes|threads]\n"
+            "                       [--pilot scenario|external]\n"
             "\n"
             "Runs the whole LCAC federation (scenario, weight, visual, media, propulsion,\n"
             "overland, motion, recorder) as processes on loopback and leaves in DIR the\n"
@@ -104,7 +113,12 @@ static void usage(FILE *f)
             "  --stagger S       wait S seconds between starting two federates (late joiners)\n"
             "  --hosting H       processes (default: one per federate) or threads (all in one\n"
             "                    lcac-host process, one thread each)\n"
+            "  --pilot WHO       scenario (default) flies the scenario's timeline; external:\n"
+            "                    another program publishes PilotControls(T) every frame\n"
             "  --help            this text\n"
+            "The scenario's instructor timeline (FREEZE with a hold, RESET) is applied by\n"
+            "every federate at the same tick; lcac-instructor sends the same commands to a\n"
+            "running federation.\n"
             "The federates are found beside this program (or in ../federates, or in\n"
             "$LCAC_FEDERATES_DIR).\n");
 }
@@ -117,10 +131,10 @@ static int parse_args(int argc, char **argv, options *o)
         {"exercise", required_argument, NULL, 'e'}, {"reverse", no_argument, NULL, 'r'},
         {"timeout", required_argument, NULL, 't'},  {"help", no_argument, NULL, 'h'},
         {"stagger", required_argument, NULL, 'g'},  {"hosting", required_argument, NULL, 'H'},
-        {NULL, 0, NULL, 0}};
+        {"pilot", required_argument, NULL, 'p'},    {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (options){"beach", "lcac-federation-out", "lockstep", (int)(120 + pid % 111), "", 0,
-                   600.0, 0.0, 0};
+                   600.0, 0.0, 0, 0};
     snprintf(o->exercise, sizeof o->exercise, "lcac-%ld", pid);
     int ch;
     while ((ch = getopt_long(argc, argv, "s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
@@ -141,6 +155,14 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             o->threads = strcmp(optarg, "threads") == 0;
+            break;
+        case 'p':
+            if (strcmp(optarg, "scenario") != 0 && strcmp(optarg, "external") != 0) {
+                fprintf(stderr, "lcac-federation: --pilot: scenario or external, got '%s'\n",
+                        optarg);
+                return -1;
+            }
+            o->external_pilot = strcmp(optarg, "external") == 0;
             break;
         case 's': o->scenario = optarg; break;
         case 'o': o->out = optarg; break;
@@ -240,6 +262,10 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
     if (host_roles) {
         argv[n++] = "--roles";
         argv[n++] = (char *)host_roles;
+    }
+    if (o->external_pilot && (host_roles || strcmp(c->role, "scenario") == 0)) {
+        argv[n++] = "--pilot";
+        argv[n++] = "external";
     }
     if (host_roles || strcmp(c->role, "recorder") == 0) {
         argv[n++] = "--db";
@@ -377,15 +403,38 @@ static void write_summary(const options *o, long long frames, child *kids, int n
                 pmax[0], pmax[1], pmax[2], pmax[3]);
     }
     fprintf(f, "federates:\n");
+    long long first_late = -1;
     for (int i = 0; i < n; i++) {
         char ex[64];
+        const lcac_fom_FederateStatus *st = &kids[i].last;
         fprintf(f, "  %-10s %-22s", kids[i].role, exit_text(&kids[i], ex, sizeof ex));
-        if (kids[i].have_status)
+        if (kids[i].have_status) {
             fprintf(f, " last tick %lld, late inputs %lld, missed deadlines %lld, rejected %lld",
-                    (long long)kids[i].last.tick, (long long)kids[i].last.late_inputs,
-                    (long long)kids[i].last.missed_deadlines,
-                    (long long)kids[i].last.rejected_samples);
+                    (long long)st->tick, (long long)st->late_inputs,
+                    (long long)st->missed_deadlines, (long long)st->rejected_samples);
+            fprintf(f, ", first late tick %lld, freezes %lld, resets %lld",
+                    (long long)st->first_late_tick, (long long)st->freezes,
+                    (long long)st->resets);
+            if (st->first_late_tick >= 0 && (first_late < 0 || st->first_late_tick < first_late))
+                first_late = st->first_late_tick;
+        }
         fputc('\n', f);
+    }
+    if (strcmp(o->mode, "realtime") == 0) {
+        /* every federate's releases: the rate it kept and its period error */
+        fprintf(f, "real time (period of each federate's releases; |release - schedule|):\n");
+        for (int i = 0; i < n; i++) {
+            const lcac_fom_FederateStatus *st = &kids[i].last;
+            if (!kids[i].have_status || !(st->mean_period_s > 0.0))
+                continue;
+            fprintf(f, "  %-10s mean period %.4f ms (%.3f Hz), error p50 %.3f p99 %.3f max %.3f ms\n",
+                    kids[i].role, 1e3 * st->mean_period_s, 1.0 / st->mean_period_s,
+                    1e3 * st->period_p50_error_s, 1e3 * st->period_p99_error_s,
+                    1e3 * st->period_max_error_s);
+        }
+        fprintf(f, "first late input: %s", first_late < 0 ? "none\n" : "");
+        if (first_late >= 0)
+            fprintf(f, "tick %lld\n", first_late);
     }
     fclose(f);
 }
@@ -464,7 +513,14 @@ static long long frames_of(const char *scenario)
         fprintf(stderr, "lcac-federation: %s\n", err);
         return -1;
     }
-    const long long frames = lcac_sim_frame_count(&sc);
+    long long frames = lcac_sim_frame_count(&sc);
+    /* a reset at tick R makes the run R / 5 frames longer (fed_run.h) */
+    for (size_t i = 0; i < sc.n_instructor; i++)
+        if (sc.instructor[i].command == LCAC_INSTRUCT_RESET)
+            frames = lcac_fed_command_tick((long long)llround(sc.instructor[i].at_s *
+                                                              LCAC_FED_TICKS_PER_S)) /
+                         LCAC_FRAME_TICKS +
+                     lcac_sim_frame_count(&sc);
     lcac_scenario_free(&sc);
     return frames;
 }
@@ -563,7 +619,15 @@ int main(int argc, char **argv)
             read_status(status_reader, kids, NFED);
             lcac_fed_poll_peers(fed, err, sizeof err);
             const child *rec = &kids[NFED - 1];
-            if (rec->have_status && rec->last.tick >= 0) {
+            int frozen = -1;
+            for (int i = 0; i < NFED; i++)
+                if (kids[i].have_status && kids[i].last.state == lcac_fom_FROZEN)
+                    frozen = i;
+            if (frozen >= 0 && last_pct != -2) {
+                fprintf(stderr, "\rlcac-federation: frozen at tick %lld",
+                        (long long)kids[frozen].last.tick);
+                last_pct = -2;
+            } else if (frozen < 0 && rec->have_status && rec->last.tick >= 0) {
                 const int pct = (int)(100 * (rec->last.tick / LCAC_FRAME_TICKS + 1) / frames);
                 if (pct != last_pct) {
                     fprintf(stderr, "\rlcac-federation: %3d%% (tick %lld)", pct,

@@ -43,7 +43,8 @@ typedef struct hosted {
     lcac_fed_options o;
     federate_fn run;
     lcac_recorder_files files; /* the recorder's */
-    int is_recorder;
+    lcac_scenario_fed_options scenario; /* the scenario's */
+    int is_recorder, is_scenario;
     int rc;
     char err[512];
 } hosted;
@@ -51,8 +52,12 @@ typedef struct hosted {
 static void *thread_main(void *arg)
 {
     hosted *h = arg;
-    h->rc = h->is_recorder ? lcac_recorder_run(&h->o, &h->files, h->err, sizeof h->err)
-                           : h->run(&h->o, h->err, sizeof h->err);
+    if (h->is_recorder)
+        h->rc = lcac_recorder_run(&h->o, &h->files, h->err, sizeof h->err);
+    else if (h->is_scenario)
+        h->rc = lcac_scenario_federate_with(&h->o, &h->scenario, h->err, sizeof h->err);
+    else
+        h->rc = h->run(&h->o, h->err, sizeof h->err);
     return NULL;
 }
 
@@ -61,11 +66,12 @@ static const char extra_usage[] =
     "  --roles LIST            the federates to run, comma separated, started in that order\n"
     "                          (scenario, weight, visual, media, propulsion, overland, motion,\n"
     "                          recorder)\n"
-    "  --db FILE, --csv FILE   the recorder's recording and CSV\n";
+    "  --db FILE, --csv FILE   the recorder's recording and CSV\n"
+    "  --pilot external        the scenario federate publishes no PilotControls\n";
 
 /* Fill h for role (the common options in base).  0, or -1 for an unknown role. */
 static int setup(hosted *h, const lcac_fed_options *base, const char *role, size_t len,
-                 const char *db, const char *csv)
+                 const char *db, const char *csv, int external_pilot)
 {
     memset(h, 0, sizeof *h);
     for (size_t i = 0; i < N_FEDERATES; i++) {
@@ -76,6 +82,8 @@ static int setup(hosted *h, const lcac_fed_options *base, const char *role, size
         snprintf(h->o.name, sizeof h->o.name, "%s", federates[i].role);
         h->run = federates[i].run;
         h->is_recorder = federates[i].run == NULL;
+        h->is_scenario = federates[i].run == lcac_scenario_federate;
+        h->scenario.external_pilot = external_pilot;
         h->files.db_path = db;
         h->files.csv_path = csv;
         return 0;
@@ -87,7 +95,9 @@ static int setup(hosted *h, const lcac_fed_options *base, const char *role, size
 int main(int argc, char **argv)
 {
     const char *roles = NULL, *db = "lcac-recording.sqlite", *csv = "lcac-recorder.csv";
+    const char *pilot = NULL;
     if (lcac_fed_take_option(&argc, argv, "--roles", &roles) < 0 ||
+        lcac_fed_take_option(&argc, argv, "--pilot", &pilot) < 0 ||
         lcac_fed_take_option(&argc, argv, "--db", &db) < 0 ||
         lcac_fed_take_option(&argc, argv, "--csv", &csv) < 0) {
         fprintf(stderr, "lcac-host: an option needs a value (try --help)\n");
@@ -97,6 +107,10 @@ int main(int argc, char **argv)
     const int args = lcac_fed_parse_args(argc, argv, "host", extra_usage, &base);
     if (args != 0)
         return args > 0 ? 0 : 2;
+    if (pilot && strcmp(pilot, "external") != 0 && strcmp(pilot, "scenario") != 0) {
+        fprintf(stderr, "lcac-host: --pilot: scenario or external, got '%s'\n", pilot);
+        return 2;
+    }
     if (!roles) {
         fprintf(stderr, "lcac-host: --roles is required (try --help)\n");
         return 2;
@@ -106,7 +120,8 @@ int main(int argc, char **argv)
     for (const char *p = roles; *p;) {
         const char *comma = strchr(p, ',');
         const size_t len = comma ? (size_t)(comma - p) : strlen(p);
-        if (n == MAX_THREADS || setup(&hosts[n], &base, p, len, db, csv) != 0)
+        if (n == MAX_THREADS || setup(&hosts[n], &base, p, len, db, csv,
+                                         pilot && strcmp(pilot, "external") == 0) != 0)
             return 2;
         n++;
         p += len + (comma ? 1 : 0);

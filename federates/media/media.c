@@ -27,6 +27,7 @@
 
 #include "fed_fom.h"
 #include "fed_input.h"
+#include "fed_run.h"
 #include "fom.h"
 #include "ground.h"
 #include "lcac/media.h"
@@ -109,18 +110,6 @@ static int wait_weight(media_fed *v, char *err, size_t err_size)
     return 0;
 }
 
-/* Lockstep: CraftState(T), waited for in slices so that a STOP (or a
- * signal) ends the wait; NULL after o->timeout_s or on a stop. */
-static const lcac_fom_CraftState *wait_state(media_fed *v, long long T)
-{
-    const double end = lcac_fed_monotonic_s() + v->opt.timeout_s;
-    for (;;) {
-        const lcac_fom_CraftState *m = lcac_fed_input_wait(&v->state_in, T, 0.05);
-        if (m || lcac_fed_should_stop(v->fed) || lcac_fed_monotonic_s() > end)
-            return m;
-        lcac_fed_drain_controls(v->fed);
-    }
-}
 
 /* ---- the loop -------------------------------------------------------------- */
 
@@ -219,12 +208,14 @@ static int collision_events(media_fed *v, long long T, char *err, size_t err_siz
 static int media_frame(media_fed *v, long long T, char *err, size_t err_size)
 {
     lcac_fed_release_tick(v->fed, T);
-    const lcac_fom_CraftState *m = wait_state(v, T);
+    char why[256];
+    const lcac_fom_CraftState *m =
+        lcac_fed_input_frame_now(&v->state_in, T, v->opt.mode, LCAC_FED_BUDGET_MEDIA,
+                                 LCAC_FRAME_TICKS, v->opt.timeout_s, why, sizeof why);
     if (!m) {
         if (lcac_fed_should_stop(v->fed))
             return 1;
-        snprintf(err, err_size, "media tick %lld: no %s of tick %lld for craft %d within %g s", T,
-                 LCAC_TOPIC_CRAFT_STATE, T, v->opt.craft_id, v->opt.timeout_s);
+        snprintf(err, err_size, "media tick %lld, craft %d: %s", T, v->opt.craft_id, why);
         return -1;
     }
     lcac_craft_state s;
@@ -253,9 +244,19 @@ static int run(media_fed *v, char *err, size_t err_size)
     if (lcac_fed_wait_all_joined(v->fed, v->opt.timeout_s, err, err_size) != 0 ||
         wait_weight(v, err, err_size) != 0)
         return -1;
+    lcac_fed_run run;
+    if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
+                           v->opt.timeout_s, err, err_size) != 0)
+        return lcac_fed_should_stop(v->fed) ? 0 : -1;
     lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
-    const long long frames = lcac_sim_frame_count(&v->scenario);
-    for (long long T = 0; T < LCAC_FRAME_TICKS * frames; T += LCAC_FRAME_TICKS) {
+    /* the frames to the run's end (fed_run.h); a reset forgets the
+     * collision volumes reached, as at frame 0 */
+    for (long long T = 0;; T += LCAC_FRAME_TICKS) {
+        const enum lcac_fed_gate g = lcac_fed_run_gate(&run, T, NULL, NULL);
+        if (g == LCAC_FED_END)
+            break;
+        if (g == LCAC_FED_RESET)
+            v->n_reached = 0;
         const int rc = media_frame(v, T, err, err_size);
         if (rc < 0)
             return -1;
@@ -263,14 +264,12 @@ static int run(media_fed *v, char *err, size_t err_size)
             break; /* asked to stop */
         report_counters(v);
         lcac_fed_set_state(v->fed, lcac_fom_RUNNING, T);
-        lcac_fed_drain_controls(v->fed);
         if (lcac_fed_poll_peers(v->fed, err, err_size) != 0) {
             lcac_fed_set_state(v->fed, lcac_fom_REFUSED, T);
             return -1;
         }
     }
     wait_for_acks(v); /* the last media and events reach their readers first */
-    report_counters(v);
     return 0;
 }
 

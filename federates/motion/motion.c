@@ -31,6 +31,7 @@
 
 #include "fed_fom.h"
 #include "fed_input.h"
+#include "fed_run.h"
 #include "fom.h"
 #include "lcac/vec3.h"
 #include "load.h"
@@ -43,8 +44,6 @@ const char lcac_motion_usage[] =
 
 /* A force or moment beyond this is no physical input (lbf, ft lbf). */
 #define MOTION_MAX_WRENCH 1e12
-/* Real time: the part of a frame a step waits for its inputs. */
-#define MOTION_BUDGET_FRACTION 0.6
 
 typedef struct motion_fed {
     const lcac_fed_options *o;
@@ -59,6 +58,8 @@ typedef struct motion_fed {
     int inputs_made;
     dds_entity_t state_writer;
     long long frames;
+    lcac_fed_run run;
+    lcac_craft_state initial; /* the initial conditions' state: state(0), and state(R) of a reset */
     double release_s;  /* when the current frame was released (monotonic s) */
 } motion_fed;
 
@@ -130,7 +131,7 @@ static const void *frame_input(motion_fed *m, lcac_fed_input *in, long long tick
                                size_t err_size)
 {
     const double budget_end_s =
-        m->release_s + MOTION_BUDGET_FRACTION * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
+        m->release_s + LCAC_FED_BUDGET_MOTION * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
     return lcac_fed_input_frame(in, tick, m->o->mode, budget_end_s, m->o->timeout_s, err,
                                 err_size);
 }
@@ -231,8 +232,6 @@ static int publish_state(motion_fed *m, const lcac_craft_state *s, long long tic
 
 /* ---- the frames ------------------------------------------------------------ */
 
-/* Control commands: STOP is honoured (lcac_fed_should_stop); the others
- * are not implemented by this federate yet and are logged. */
 /* One step T -> T + 5 from state(T) (*s), published and left in *s. */
 static int step(motion_fed *m, long long T, lcac_craft_state *s, char *err, size_t err_size)
 {
@@ -268,7 +267,6 @@ static int frame_end(motion_fed *m, long long T, int *rc, char *err, size_t err_
 {
     lcac_fed_set_state(m->fed, lcac_fom_RUNNING, T);
     report_counters(m, 0);
-    lcac_fed_drain_controls(m->fed);
     if (lcac_fed_poll_peers(m->fed, err, err_size) != 0) {
         lcac_fed_set_state(m->fed, lcac_fom_REFUSED, T);
         *rc = -1;
@@ -277,20 +275,32 @@ static int frame_end(motion_fed *m, long long T, int *rc, char *err, size_t err_
     return lcac_fed_should_stop(m->fed);
 }
 
+/*
+ * The frames T = 0, 5, ... to the run's end (fed_run.h).  Motion's output
+ * of frame T is state(T + 5): when a RESET is scheduled at T + 5 that
+ * output is the initial state instead of a step, so every federate's frame
+ * R starts from the initial conditions as frame 0 did.
+ */
 static int run_frames(motion_fed *m, lcac_craft_state *s, char *err, size_t err_size)
 {
-    for (long long k = 0; k < m->frames; k++) {
-        const long long T = k * LCAC_FRAME_TICKS;
+    for (long long T = 0;; T += LCAC_FRAME_TICKS) {
+        if (lcac_fed_run_gate(&m->run, T, NULL, NULL) == LCAC_FED_END)
+            return 0;
         release(m, T);
-        if (k == 0 && publish_state(m, s, 0, err, err_size) != 0)
+        if (T == 0 && publish_state(m, s, 0, err, err_size) != 0)
             return -1;
-        if (k + 1 < m->frames && step(m, T, s, err, err_size) != 0)
+        const long long next = T + LCAC_FRAME_TICKS;
+        if (lcac_fed_run_reset_at(&m->run, next)) {
+            *s = m->initial;
+            if (publish_state(m, s, next, err, err_size) != 0)
+                return -1;
+        } else if (next < m->run.end && step(m, T, s, err, err_size) != 0) {
             return lcac_fed_should_stop(m->fed) ? 0 : -1;
+        }
         int rc = 0;
         if (frame_end(m, T, &rc, err, err_size))
             return rc;
     }
-    return 0;
 }
 
 static int run(motion_fed *m, char *err, size_t err_size)
@@ -306,21 +316,24 @@ static int run(motion_fed *m, char *err, size_t err_size)
         lcac_fed_input_static(&m->ic, m->o->timeout_s, err, err_size);
     if (!ic)
         return lcac_fed_should_stop(m->fed) ? 0 : -1;
-    lcac_craft_state s;
-    lcac_fed_state_from_fom(&ic->state, &s);
+    lcac_fed_state_from_fom(&ic->state, &m->initial);
+    lcac_craft_state s = m->initial;
     const lcac_fom_WeightBalance *w =
         lcac_fed_input_static(&m->weight, m->o->timeout_s, err, err_size);
     if (!w)
         return lcac_fed_should_stop(m->fed) ? 0 : -1;
     lcac_fed_mass_from_fom(w, &m->mass);
+    if (lcac_fed_run_start(&m->run, m->fed, m->frames * LCAC_FRAME_TICKS, m->o->timeout_s, err,
+                           err_size) != 0)
+        return lcac_fed_should_stop(m->fed) ? 0 : -1;
     lcac_fed_set_state(m->fed, lcac_fom_RUNNING, 0);
     const int rc = run_frames(m, &s, err, err_size);
+    report_counters(m, 1); /* before the ack wait: deadlines run on once the frames end */
     /* the last states reach their readers before the writer goes */
     const dds_return_t ack = dds_wait_for_acks(m->state_writer, DDS_SECS(5));
     if (ack != DDS_RETCODE_OK)
         lcac_fed_log(m->fed, "%s: not all readers acknowledged within 5 s (%s)",
                      LCAC_TOPIC_CRAFT_STATE, dds_strretcode(ack));
-    report_counters(m, 1);
     return rc;
 }
 

@@ -33,6 +33,7 @@
 
 #include "fed_fom.h"
 #include "fed_input.h"
+#include "fed_run.h"
 #include "fom.h"
 #include "load.h"
 #include "sim.h"
@@ -49,8 +50,6 @@ const char lcac_overland_usage[] =
 #define OVERLAND_MAX_FRICTION 5.0
 /* The status of OverlandForces when the craft reaches water. */
 #define OVERLAND_STATUS_WATER (-10)
-/* Real time: the part of a frame a step waits for its inputs. */
-#define OVERLAND_BUDGET_FRACTION 0.6
 
 typedef struct overland_fed {
     const lcac_fed_options *o;
@@ -65,6 +64,8 @@ typedef struct overland_fed {
     int inputs_made;
     dds_entity_t forces_writer, bag_writer;
     long long frames;
+    lcac_fed_run run;
+    double ic_cushion_psf[LCAC_COMPARTMENTS], ic_bag_psf; /* the trim: memory at 0 and at a reset */
     double release_s;                          /* when the frame was released (monotonic s) */
     lcac_feature features[LCAC_MAX_FEATURES_PER_STEP]; /* media(T - 5)'s, for the step */
     lcac_cushion_output out;
@@ -226,7 +227,7 @@ static const void *frame_input(overland_fed *ov, lcac_fed_input *in, long long t
                                size_t err_size)
 {
     const double budget_end_s =
-        ov->release_s + OVERLAND_BUDGET_FRACTION * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
+        ov->release_s + LCAC_FED_BUDGET_OVERLAND * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
     return lcac_fed_input_frame(in, tick, ov->o->mode, budget_end_s, ov->o->timeout_s, err,
                                 err_size);
 }
@@ -348,11 +349,12 @@ static void publish_refusal(overland_fed *ov, long long T, int status, int water
 /* Overland(T): inputs by the schedule, the core step, the outputs. */
 static int step(overland_fed *ov, long long T, char *err, size_t err_size)
 {
+    const int first = T == ov->run.origin; /* frame 0, or the frame of a reset */
     const lcac_fom_CraftState *st = frame_input(ov, &ov->state, T, err, err_size);
     if (!st)
         return -1;
     const lcac_fom_TerrainMedia *md =
-        frame_input(ov, &ov->media, T == 0 ? 0 : T - LCAC_FRAME_TICKS, err, err_size);
+        frame_input(ov, &ov->media, first ? T : T - LCAC_FRAME_TICKS, err, err_size);
     if (!md)
         return -1;
     lcac_cushion_input in;
@@ -367,7 +369,7 @@ static int step(overland_fed *ov, long long T, char *err, size_t err_size)
                  T, (int)md->water_segments, in.state.pos_ned_ft[0], in.state.pos_ned_ft[1]);
         return -1;
     }
-    const long long points_tick = T == 0 ? 0 : ((T - 1) / LCAC_VISUAL_TICKS) * LCAC_VISUAL_TICKS;
+    const long long points_tick = first ? T : ((T - 1) / LCAC_VISUAL_TICKS) * LCAC_VISUAL_TICKS;
     const lcac_fom_TerrainPoints *pt = frame_input(ov, &ov->points, points_tick, err, err_size);
     if (!pt)
         return -1;
@@ -398,18 +400,21 @@ static int step(overland_fed *ov, long long T, char *err, size_t err_size)
     return publish(ov, &f, 1, err, err_size);
 }
 
-/* Control commands: STOP is honoured (lcac_fed_should_stop); the others
- * are not implemented by this federate yet and are logged. */
+/* The frames to the run's end (fed_run.h); a reset starts the cushion's
+ * memory (previous pressures, terrain pumping) from the trim again. */
 static int run_frames(overland_fed *ov, char *err, size_t err_size)
 {
-    for (long long k = 0; k < ov->frames; k++) {
-        const long long T = k * LCAC_FRAME_TICKS;
+    for (long long T = 0;; T += LCAC_FRAME_TICKS) {
+        const enum lcac_fed_gate g = lcac_fed_run_gate(&ov->run, T, NULL, NULL);
+        if (g == LCAC_FED_END)
+            return 0;
+        if (g == LCAC_FED_RESET)
+            lcac_cushion_memory_init(&ov->mem, ov->ic_cushion_psf, ov->ic_bag_psf);
         release(ov, T);
         if (step(ov, T, err, err_size) != 0)
             return lcac_fed_should_stop(ov->fed) ? 0 : -1;
         lcac_fed_set_state(ov->fed, lcac_fom_RUNNING, T);
         report_counters(ov, 0);
-        lcac_fed_drain_controls(ov->fed);
         if (lcac_fed_poll_peers(ov->fed, err, err_size) != 0) {
             lcac_fed_set_state(ov->fed, lcac_fom_REFUSED, T);
             return -1;
@@ -417,7 +422,6 @@ static int run_frames(overland_fed *ov, char *err, size_t err_size)
         if (lcac_fed_should_stop(ov->fed))
             return 0;
     }
-    return 0;
 }
 
 static void wait_acks(overland_fed *ov)
@@ -464,11 +468,16 @@ static int run(overland_fed *ov, char *err, size_t err_size)
         lcac_fed_input_static(&ov->ic, ov->o->timeout_s, err, err_size);
     if (!ic)
         return lcac_fed_should_stop(ov->fed) ? 0 : -1;
-    lcac_cushion_memory_init(&ov->mem, ic->p_cushion_psf, ic->p_bag_psf);
+    memcpy(ov->ic_cushion_psf, ic->p_cushion_psf, sizeof ov->ic_cushion_psf);
+    ov->ic_bag_psf = ic->p_bag_psf;
+    lcac_cushion_memory_init(&ov->mem, ov->ic_cushion_psf, ov->ic_bag_psf);
+    if (lcac_fed_run_start(&ov->run, ov->fed, ov->frames * LCAC_FRAME_TICKS, ov->o->timeout_s, err,
+                           err_size) != 0)
+        return lcac_fed_should_stop(ov->fed) ? 0 : -1;
     lcac_fed_set_state(ov->fed, lcac_fom_RUNNING, 0);
     const int rc = run_frames(ov, err, err_size);
+    report_counters(ov, 1); /* before the ack waits: deadlines run on once the frames end */
     wait_acks(ov);
-    report_counters(ov, 1);
     return rc;
 }
 

@@ -21,6 +21,7 @@
 
 #include "fed_fom.h"
 #include "fed_input.h"
+#include "fed_run.h"
 #include "fom.h"
 #include "load.h"
 #include "sim.h"
@@ -101,6 +102,9 @@ typedef struct prop_fed {
     lcac_mass_props mass;
     lcac_propulsion_memory mem;
     double p_bag_prev_psf;
+    double ic_fan_speed_rpm, ic_bag_psf; /* the initial conditions: frame 0 and a reset */
+    lcac_fed_run run;
+    double release_s;                    /* when the frame was released (monotonic s) */
 } prop_fed;
 
 typedef struct input_spec {
@@ -165,27 +169,33 @@ static void report_counters(const prop_fed *p)
     lcac_fed_set_counters(p->f, late, missed, rejected);
 }
 
-/* The sample of input i at tick, or NULL with err naming topic and tick. */
-static const void *need(prop_fed *p, int i, long long tick, long long frame, char *err,
-                        size_t err_size)
+/* A static input's sample (tick 0), or NULL with err naming the topic. */
+static const void *need(prop_fed *p, int i, char *err, size_t err_size)
 {
-    const void *s = lcac_fed_input_wait(&p->in[i], tick, p->o->timeout_s);
-    if (!s)
-        snprintf(err, err_size, "frame %lld: no %s tick %lld within %.1f s%s", frame,
-                 inputs[i].topic, tick, p->o->timeout_s,
-                 lcac_fed_should_stop(p->f) ? " (stopped)" : "");
-    return s;
+    return lcac_fed_input_static(&p->in[i], p->o->timeout_s, err, err_size);
+}
+
+/* A frame input of this tick, within the step's real-time budget
+ * (lcac_fed_input_frame), or NULL with err naming topic and tick. */
+static const void *frame_input(prop_fed *p, int i, long long tick, char *err, size_t err_size)
+{
+    const double budget_end_s =
+        p->release_s + LCAC_FED_BUDGET_PROPULSION * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
+    return lcac_fed_input_frame(&p->in[i], tick, p->o->mode, budget_end_s, p->o->timeout_s, err,
+                                err_size);
 }
 
 /* Before frame 0: the mass, the fan speed and the bag pressure at 0. */
 static int start_values(prop_fed *p, char *err, size_t err_size)
 {
-    const lcac_fom_InitialConditions *ic = need(p, IN_IC, 0, 0, err, err_size);
+    const lcac_fom_InitialConditions *ic = need(p, IN_IC, err, err_size);
     if (!ic)
         return -1;
-    p->mem.fan_speed_rpm = ic->fan_speed_rpm;
-    p->p_bag_prev_psf = ic->p_bag_psf;
-    const lcac_fom_WeightBalance *w = need(p, IN_WEIGHT, 0, 0, err, err_size);
+    p->ic_fan_speed_rpm = ic->fan_speed_rpm;
+    p->ic_bag_psf = ic->p_bag_psf;
+    p->mem.fan_speed_rpm = p->ic_fan_speed_rpm;
+    p->p_bag_prev_psf = p->ic_bag_psf;
+    const lcac_fom_WeightBalance *w = need(p, IN_WEIGHT, err, err_size);
     if (!w)
         return -1;
     lcac_fed_mass_from_fom(w, &p->mass);
@@ -227,14 +237,14 @@ static int frame(prop_fed *p, long long T, char *err, size_t err_size)
 {
     const long long dt_ticks = LCAC_FRAME_TICKS;
     const double dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
-    const lcac_fom_PilotControls *cm = need(p, IN_CONTROLS, T, T, err, err_size);
+    const lcac_fom_PilotControls *cm = frame_input(p, IN_CONTROLS, T, err, err_size);
     if (!cm)
         return -1;
-    const lcac_fom_CraftState *sm = need(p, IN_STATE, T, T, err, err_size);
+    const lcac_fom_CraftState *sm = frame_input(p, IN_STATE, T, err, err_size);
     if (!sm)
         return -1;
-    if (T > 0) {
-        const lcac_fom_BagPressure *bm = need(p, IN_BAG, T - dt_ticks, T, err, err_size);
+    if (T > p->run.origin) { /* at frame 0 and a reset: the initial conditions' bag pressure */
+        const lcac_fom_BagPressure *bm = frame_input(p, IN_BAG, T - dt_ticks, err, err_size);
         if (!bm)
             return -1;
         p->p_bag_prev_psf = bm->p_bag_psf;
@@ -254,12 +264,20 @@ static int frame(prop_fed *p, long long T, char *err, size_t err_size)
     return publish(p, T, fan_speed_rpm, &fan, &thrust, err, err_size);
 }
 
+/* The frames to the run's end (fed_run.h); a reset starts the fan speed
+ * and the bag pressure from the initial conditions again. */
 static int run_frames(prop_fed *p, int *refused, char *err, size_t err_size)
 {
-    const long long frames = lcac_sim_frame_count(&p->sc);
-    for (long long k = 0; k < frames; k++) {
-        const long long T = k * LCAC_FRAME_TICKS;
+    for (long long T = 0;; T += LCAC_FRAME_TICKS) {
+        const enum lcac_fed_gate g = lcac_fed_run_gate(&p->run, T, NULL, NULL);
+        if (g == LCAC_FED_END)
+            return 0;
+        if (g == LCAC_FED_RESET) {
+            p->mem.fan_speed_rpm = p->ic_fan_speed_rpm;
+            p->p_bag_prev_psf = p->ic_bag_psf;
+        }
         lcac_fed_release_tick(p->f, T);
+        p->release_s = lcac_fed_monotonic_s();
         if (frame(p, T, err, err_size) != 0)
             return -1;
         report_counters(p);
@@ -269,7 +287,6 @@ static int run_frames(prop_fed *p, int *refused, char *err, size_t err_size)
             return -1;
         }
     }
-    return 0;
 }
 
 static void finish(prop_fed *p)
@@ -319,7 +336,9 @@ int lcac_propulsion_federate(const lcac_fed_options *o, char *err, size_t err_si
                               err_size) != 0 ||
         lcac_fed_wait_matched(p.f, p.thrust_writer, LCAC_TOPIC_PROPULSION_FORCES, 1,
                               o->timeout_s, err, err_size) != 0 ||
-        start_values(&p, err, err_size) != 0) {
+        start_values(&p, err, err_size) != 0 ||
+        lcac_fed_run_start(&p.run, p.f, lcac_sim_frame_count(&p.sc) * LCAC_FRAME_TICKS,
+                           o->timeout_s, err, err_size) != 0) {
         cleanup(&p);
         return -1;
     }

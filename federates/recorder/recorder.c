@@ -103,10 +103,14 @@ static const rec_col cols_status[] = {
     COL(FS, C_STR, federate),         COL(FS, C_STR, role),
     COL(FS, C_I32, state),            COL(FS, C_U64, fom_hash),
     COL(FS, C_U64, terrain_hash),     COL(FS, C_I64, late_inputs),
-    COL(FS, C_I64, missed_deadlines), COL(FS, C_I64, rejected_samples)};
+    COL(FS, C_I64, missed_deadlines), COL(FS, C_I64, rejected_samples),
+    COL(FS, C_I64, first_late_tick),  COL(FS, C_F64, mean_period_s),
+    COL(FS, C_F64, period_p50_error_s), COL(FS, C_F64, period_p99_error_s),
+    COL(FS, C_F64, period_max_error_s), COL(FS, C_I64, freezes),
+    COL(FS, C_I64, resets)};
 typedef lcac_fom_FederationControl FC;
 static const rec_col cols_control[] = {COL(FC, C_I32, serial), COL(FC, C_I32, command),
-                                       COL(FC, C_STR, argument)};
+                                       COL(FC, C_I64, wall_time_ns), COL(FC, C_STR, argument)};
 
 typedef struct rec_topic {
     const char *name;                     /* DDS topic and table */
@@ -495,7 +499,8 @@ typedef struct recorder {
     dds_entity_t readers[T_COUNT];
     sqlite3_stmt *insert[T_COUNT];
     long long counts[T_COUNT];
-    long long frames;
+    long long frames;             /* the run's frames: the scenario's, after the last reset */
+    long long scenario_frames;    /* the scenario's own */
     unsigned char *have;          /* frames x ROW_TOPICS: the craft's sample is held */
     long long complete;           /* frames with all five, counted from 0 */
     int in_txn;
@@ -571,6 +576,30 @@ static void note_frame(recorder *r, int topic, const void *s, int craft_id)
     }
 }
 
+/* A RESET at tick R (fed_run.h) makes the run R / 5 frames longer than
+ * the scenario: the recording goes on to R + the scenario's length. */
+static int note_control(recorder *r, const lcac_fom_FederationControl *c, char *err,
+                        size_t err_size)
+{
+    if (c->serial <= 0 || c->command != lcac_fom_RESET || c->tick < 0 ||
+        c->tick % LCAC_FRAME_TICKS != 0 || c->tick / LCAC_FRAME_TICKS > r->frames)
+        return 0;
+    const long long frames = c->tick / LCAC_FRAME_TICKS + r->scenario_frames;
+    if (frames <= r->frames)
+        return 0;
+    unsigned char *have = realloc(r->have, (size_t)frames * ROW_TOPICS);
+    if (!have) {
+        fail(err, err_size, "out of memory%s%s", "", "");
+        return -1;
+    }
+    memset(have + (size_t)r->frames * ROW_TOPICS, 0, (size_t)(frames - r->frames) * ROW_TOPICS);
+    r->have = have;
+    lcac_fed_log(r->fed, "RESET at tick %lld: recording %lld frames instead of %lld",
+                 (long long)c->tick, frames, r->frames);
+    r->frames = frames;
+    return 0;
+}
+
 /* Take every reader's samples into the database; samples taken, or -1. */
 static int recorder_poll(recorder *r, int craft_id, char *err, size_t err_size)
 {
@@ -595,6 +624,8 @@ static int recorder_poll(recorder *r, int craft_id, char *err, size_t err_size)
                                 err, err_size);
                 r->counts[i]++;
                 taken++;
+                if (i == T_CONTROL && rc == 0)
+                    rc = note_control(r, ptrs[k], err, err_size);
                 note_frame(r, i, ptrs[k], craft_id);
             }
             dds_return_loan(r->readers[i], ptrs, n);
@@ -648,7 +679,7 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
 {
     recorder r;
     memset(&r, 0, sizeof r);
-    r.frames = scenario_frames(o->scenario, err, err_size);
+    r.frames = r.scenario_frames = scenario_frames(o->scenario, err, err_size);
     if (r.frames <= 0) {
         if (r.frames == 0)
             fail(err, err_size, "the scenario '%s' has no frames%s", o->scenario, "");

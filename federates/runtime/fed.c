@@ -109,6 +109,7 @@ struct lcac_fed {
     dds_entity_t participant, publisher, subscriber;
     dds_entity_t status_topic, status_writer, status_reader;
     dds_entity_t control_topic, control_reader;
+    dds_entity_t control_writer;     /* made by the first lcac_fed_publish_control */
 
     lcac_fom_FederateStatus status;  /* what this federate publishes */
     int64_t last_status_ns;          /* CLOCK_MONOTONIC of the last status write */
@@ -124,6 +125,11 @@ struct lcac_fed {
     int have_serial;
     int32_t last_serial;             /* the last serial returned */
     int stop;                        /* a STOP command was seen */
+    lcac_fom_FederationControl request[FED_CONTROL_QUEUE]; /* requests (serial < 0), in arrival order */
+    size_t nrequest;
+    int32_t seen_request[FED_CONTROL_QUEUE]; /* serials of requests already queued (a ring) */
+    size_t nseen_request;
+    int64_t stats_ns;                /* CLOCK_MONOTONIC of the last period statistics */
 
     /* dds_take buffers, here so that a poll neither allocates nor uses much stack */
     lcac_fom_FederateStatus status_buf[FED_TAKE_BATCH];
@@ -136,6 +142,7 @@ struct lcac_fed {
     int64_t epoch_ns;
     long long frames;
     int64_t first_release_ns, last_release_ns;
+    int64_t epoch_shift_ns;          /* the epoch's moves after the first release (freezes) */
     int64_t error_ns[FED_STATS_FRAMES];
 };
 
@@ -504,8 +511,13 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
 /* ---- join and resign ------------------------------------------------------ */
 
 /* Write this federate's status; logs a failure (the next heartbeat retries). */
+static void fill_period_stats(lcac_fed *f);
+
 static void write_status(lcac_fed *f)
 {
+    if (f->frames > 0 && (mono_ns() - f->stats_ns >= FED_HEARTBEAT_NS ||
+                          f->status.state != lcac_fom_RUNNING))
+        fill_period_stats(f);
     dds_return_t rc = dds_write(f->status_writer, &f->status);
     f->last_status_ns = mono_ns();
     if (rc != DDS_RETCODE_OK)
@@ -681,6 +693,7 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
     f->status.tick = -1;
     f->status.fom_hash = f->fom_hash;
     f->status.terrain_hash = o->terrain_hash;
+    f->status.first_late_tick = -1;
     dds_return_t rc = dds_write(f->status_writer, &f->status);
     if (rc != DDS_RETCODE_OK) {
         fail_msg(err, err_size, "publishing status JOINING: dds_write: %s", dds_strretcode(rc));
@@ -1010,6 +1023,14 @@ int lcac_fed_peer_state(const lcac_fed *f, const char *name, int *alive)
     return -1;
 }
 
+long long lcac_fed_peer_tick(const lcac_fed *f, const char *name)
+{
+    for (size_t i = 0; f && name && i < f->npeers; i++)
+        if (strcmp(f->peers[i].name, name) == 0)
+            return f->peers[i].tick;
+    return -1;
+}
+
 static int role_ready(const lcac_fed *f, const char *role)
 {
     if (strcmp(role, f->opts.role) == 0 &&
@@ -1076,8 +1097,28 @@ int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, dou
 
 /* Insert c into the pending queue, sorted by serial, unless it was returned
  * already or is pending (a repeat, e.g. from durability). */
+static void request_queue(lcac_fed *f, const lcac_fom_FederationControl *c)
+{
+    for (size_t i = 0; i < f->nseen_request && i < FED_CONTROL_QUEUE; i++)
+        if (f->seen_request[i] == c->serial)
+            return; /* a repeat (durability, a second take) */
+    f->seen_request[f->nseen_request++ % FED_CONTROL_QUEUE] = c->serial;
+    if (f->nrequest == FED_CONTROL_QUEUE) {
+        lcac_fed_log(f, "request queue full (%d): request serial %d dropped", FED_CONTROL_QUEUE,
+                     (int)c->serial);
+        return;
+    }
+    f->request[f->nrequest] = *c;
+    f->request[f->nrequest].argument[sizeof c->argument - 1] = '\0';
+    f->nrequest++;
+}
+
 static void control_queue(lcac_fed *f, const lcac_fom_FederationControl *c)
 {
+    if (c->serial < 0 || c->tick < 0) {
+        request_queue(f, c);
+        return;
+    }
     if (f->have_serial && c->serial <= f->last_serial)
         return;
     size_t at = 0;
@@ -1134,12 +1175,85 @@ int lcac_fed_next_control(lcac_fed *f, lcac_fom_FederationControl *cmd)
     return 1;
 }
 
+int lcac_fed_next_request(lcac_fed *f, lcac_fom_FederationControl *req)
+{
+    if (!f)
+        return 0;
+    take_control(f);
+    if (f->nrequest == 0)
+        return 0;
+    if (req)
+        *req = f->request[0];
+    f->nrequest--;
+    memmove(&f->request[0], &f->request[1], f->nrequest * sizeof f->request[0]);
+    return 1;
+}
+
+int lcac_fed_publish_control(lcac_fed *f, const lcac_fom_FederationControl *c, double ack_timeout_s,
+                             char *err, size_t err_size)
+{
+    if (!f || !c) {
+        fail_msg(err, err_size, "lcac_fed_publish_control: no federate or command");
+        return -1;
+    }
+    if (lcac_fed_open_control_writer(f, err, err_size) < 0)
+        return -1;
+    dds_return_t rc = dds_write(f->control_writer, c);
+    if (rc != DDS_RETCODE_OK) {
+        fail_msg(err, err_size, "writing %s (command %d, serial %d): %s",
+                 LCAC_TOPIC_FEDERATION_CONTROL, (int)c->command, (int)c->serial, dds_strretcode(rc));
+        return -1;
+    }
+    if (ack_timeout_s > 0.0) {
+        rc = dds_wait_for_acks(f->control_writer, (dds_duration_t)(ack_timeout_s * 1e9));
+        if (rc != DDS_RETCODE_OK) {
+            fail_msg(err, err_size, "%s (command %d, serial %d): not every reader acknowledged "
+                     "within %.1f s: %s", LCAC_TOPIC_FEDERATION_CONTROL, (int)c->command,
+                     (int)c->serial, ack_timeout_s, dds_strretcode(rc));
+            return -1;
+        }
+    }
+    return 0;
+}
+
+dds_entity_t lcac_fed_open_control_writer(lcac_fed *f, char *err, size_t err_size)
+{
+    if (f->control_writer <= 0) {
+        f->control_writer = create_endpoint(f, f->control_topic, "lcac::control", LCAC_QOS_WRITER,
+                                            err, err_size);
+        if (f->control_writer < 0)
+            f->control_writer = 0;
+    }
+    return f->control_writer > 0 ? f->control_writer : -1;
+}
+
+dds_entity_t lcac_fed_control_writer(const lcac_fed *f)
+{
+    return f ? f->control_writer : 0;
+}
+
+void lcac_fed_note_late(lcac_fed *f, long long tick)
+{
+    if (f && f->status.first_late_tick < 0)
+        f->status.first_late_tick = tick;
+}
+
+void lcac_fed_note_commands(lcac_fed *f, long long freezes, long long resets)
+{
+    if (!f)
+        return;
+    f->status.freezes = freezes;
+    f->status.resets = resets;
+}
+
 /* ---- time ----------------------------------------------------------------- */
 
 void lcac_fed_set_epoch_ns(lcac_fed *f, int64_t epoch_ns)
 {
     if (!f)
         return;
+    if (f->epoch_set && f->frames > 0)
+        f->epoch_shift_ns += epoch_ns - f->epoch_ns;
     f->epoch_ns = epoch_ns;
     f->epoch_set = 1;
 }
@@ -1185,6 +1299,18 @@ static double rank_s(const int64_t *sorted, size_t n, double p)
     return (double)sorted[k] / 1e9;
 }
 
+/* The status's period fields, from the statistics (at most once a second). */
+static void fill_period_stats(lcac_fed *f)
+{
+    lcac_fed_period_stats ps;
+    lcac_fed_period_stats_get(f, &ps);
+    f->status.mean_period_s = ps.mean_period_s;
+    f->status.period_p50_error_s = ps.p50_error_s;
+    f->status.period_p99_error_s = ps.p99_error_s;
+    f->status.period_max_error_s = ps.max_error_s;
+    f->stats_ns = mono_ns();
+}
+
 void lcac_fed_period_stats_get(const lcac_fed *f, lcac_fed_period_stats *out)
 {
     if (!out)
@@ -1194,7 +1320,8 @@ void lcac_fed_period_stats_get(const lcac_fed *f, lcac_fed_period_stats *out)
         return;
     out->frames = f->frames;
     if (f->frames > 1)
-        out->mean_period_s = (double)(f->last_release_ns - f->first_release_ns) / 1e9 / (double)(f->frames - 1);
+        out->mean_period_s = (double)(f->last_release_ns - f->first_release_ns - f->epoch_shift_ns) /
+                             1e9 / (double)(f->frames - 1);
     size_t n = f->frames < FED_STATS_FRAMES ? (size_t)f->frames : FED_STATS_FRAMES;
     int64_t *v = malloc(n * sizeof *v);
     if (!v) { /* no percentiles without memory; the maximum needs none */

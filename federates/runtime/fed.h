@@ -112,6 +112,9 @@ int lcac_fed_poll_peers(lcac_fed *f, char *err, size_t err_size);
  * liveliness (or disposed its status without resigning). */
 int lcac_fed_peer_state(const lcac_fed *f, const char *name, int *alive);
 
+/* The tick in the peer's last status (-1 when never seen). */
+long long lcac_fed_peer_tick(const lcac_fed *f, const char *name);
+
 /* Synchronisation point: wait until every role in roles[0..n) has a
  * federate READY or RUNNING (polling peers), at most timeout_s.  0, or -1
  * with a message listing the roles still missing (or, when a peer is
@@ -136,8 +139,34 @@ int lcac_fed_wait_all_joined(lcac_fed *f, double timeout_s, char *err, size_t er
 int lcac_fed_next_control(lcac_fed *f, lcac_fom_FederationControl *cmd);
 
 /* Take every pending control command: STOP ends the run (as
- * lcac_fed_next_control does); the others, not acted on yet, are logged. */
+ * lcac_fed_next_control does); the others are logged and dropped (for a
+ * federate that has no run to apply them to; the others use fed_run.h). */
 void lcac_fed_drain_controls(lcac_fed *f);
+
+/* The next request to the instructor (a FederationControl with serial < 0
+ * and tick -1, from lcac-instructor), in arrival order: 1 with *req
+ * filled, or 0.  Only the instructor (the scenario federate) acts on them. */
+int lcac_fed_next_request(lcac_fed *f, lcac_fom_FederationControl *req);
+
+/* Publish a control command or request (the control writer is made on
+ * first use), then, when ack_timeout_s > 0, wait until every matched
+ * reader has acknowledged it: a federate's inputs that follow it
+ * causally then cannot reach that federate before the command.  0, or -1
+ * with a message. */
+int lcac_fed_publish_control(lcac_fed *f, const lcac_fom_FederationControl *c, double ack_timeout_s,
+                             char *err, size_t err_size);
+
+/* The control writer, made now if it is not yet: the writer, or -1 with
+ * a message. */
+dds_entity_t lcac_fed_open_control_writer(lcac_fed *f, char *err, size_t err_size);
+
+/* The control writer (0 before the first lcac_fed_publish_control). */
+dds_entity_t lcac_fed_control_writer(const lcac_fed *f);
+
+/* For the status: the tick of an input that came late (the first one is
+ * kept), and the FREEZE and RESET commands applied so far. */
+void lcac_fed_note_late(lcac_fed *f, long long tick);
+void lcac_fed_note_commands(lcac_fed *f, long long freezes, long long resets);
 
 /* Stop requested (SIGINT, SIGTERM, or a STOP command seen). */
 int lcac_fed_should_stop(const lcac_fed *f);
@@ -163,6 +192,8 @@ void lcac_fed_release_tick(lcac_fed *f, long long tick);
 /* The epoch: the CLOCK_MONOTONIC time of tick 0, agreed at START. */
 void lcac_fed_set_epoch_ns(lcac_fed *f, int64_t epoch_ns);
 
+/* The statistics of the releases (the status carries them too, refreshed
+ * at least once a second).  The mean period leaves out the time frozen. */
 typedef struct lcac_fed_period_stats {
     long long frames;
     double mean_period_s;

@@ -56,7 +56,30 @@ int lcac_fed_input_init(lcac_fed_input *in, lcac_fed *f, const dds_topic_descrip
         lcac_fed_input_fini(in);
         return -1;
     }
+    /* a waitset on "the reader holds a sample": waits wake on data, not
+     * on a polling period (the lockstep's speed, real time's CPU) */
+    in->waitset = dds_create_waitset(dds_get_participant(in->reader));
+    const dds_entity_t cond =
+        in->waitset < 0 ? in->waitset : dds_create_readcondition(in->reader, DDS_ANY_STATE);
+    const dds_return_t rc = cond < 0 ? cond : dds_waitset_attach(in->waitset, cond, 0);
+    if (rc < 0) {
+        snprintf(err, err_size, "input '%s': waitset: %s", topic, dds_strretcode(rc));
+        lcac_fed_input_fini(in);
+        return -1;
+    }
     return 0;
+}
+
+/* Sleep until the reader holds a sample or until_s (CLOCK_MONOTONIC s),
+ * in slices of at most 10 ms so that a stop request is seen. */
+static void wait_for_data(lcac_fed_input *in, double until_s)
+{
+    double left = until_s - lcac_fed_monotonic_s();
+    if (left <= 0.0)
+        return;
+    if (left > 0.01)
+        left = 0.01;
+    (void)dds_waitset_wait(in->waitset, NULL, 0, (dds_duration_t)(left * 1e9));
 }
 
 void lcac_fed_input_fini(lcac_fed_input *in)
@@ -69,7 +92,8 @@ void lcac_fed_input_fini(lcac_fed_input *in)
         dds_sample_free(in->scratch, in->desc, DDS_FREE_CONTENTS);
     free(in->slots);
     free(in->scratch);
-    /* the reader belongs to the participant, deleted when the federate resigns */
+    /* the reader and the waitset belong to the participant, deleted when
+     * the federate resigns */
     memset(in, 0, sizeof *in);
     in->reader = 0;
 }
@@ -169,13 +193,12 @@ double lcac_fed_monotonic_s(void)
 const void *lcac_fed_input_wait(lcac_fed_input *in, long long tick, double timeout_s)
 {
     const double end = lcac_fed_monotonic_s() + timeout_s;
-    const struct timespec pause = {0, 200000}; /* 0.2 ms between polls */
     for (;;) {
         lcac_fed_input_poll(in);
         const void *s = lcac_fed_input_get(in, tick);
         if (s || lcac_fed_should_stop(in->fed) || lcac_fed_monotonic_s() > end)
             return s;
-        nanosleep(&pause, NULL);
+        wait_for_data(in, end);
     }
 }
 
@@ -185,18 +208,19 @@ const void *lcac_fed_input_frame(lcac_fed_input *in, long long tick, enum lcac_f
 {
     const void *s = NULL;
     if (mode == LCAC_FED_REALTIME) {
-        const struct timespec pause = {0, 200000};
         for (;;) {
             lcac_fed_input_poll(in);
             s = lcac_fed_input_get(in, tick);
             if (s || lcac_fed_should_stop(in->fed) || lcac_fed_monotonic_s() > budget_end_s)
                 break;
-            nanosleep(&pause, NULL);
+            wait_for_data(in, budget_end_s);
         }
         if (!s && !lcac_fed_should_stop(in->fed)) {
             s = lcac_fed_input_latest(in, tick, NULL);
-            if (s)
+            if (s) {
                 in->late++;
+                lcac_fed_note_late(in->fed, tick);
+            }
         }
     }
     if (!s)
@@ -204,6 +228,15 @@ const void *lcac_fed_input_frame(lcac_fed_input *in, long long tick, enum lcac_f
     if (!s)
         snprintf(err, err_size, "no %s for tick %lld within %.1f s", in->topic, tick, timeout_s);
     return s;
+}
+
+const void *lcac_fed_input_frame_now(lcac_fed_input *in, long long tick, enum lcac_fed_mode mode,
+                                     double budget_fraction, long long period_ticks,
+                                     double timeout_s, char *err, size_t err_size)
+{
+    const double budget_end_s =
+        lcac_fed_monotonic_s() + budget_fraction * (double)period_ticks / LCAC_FED_TICKS_PER_S;
+    return lcac_fed_input_frame(in, tick, mode, budget_end_s, timeout_s, err, err_size);
 }
 
 const void *lcac_fed_input_static(lcac_fed_input *in, double timeout_s, char *err,

@@ -32,6 +32,7 @@ typedef struct lcac_fed_input {
     const dds_topic_descriptor_t *desc;
     char topic[64];
     dds_entity_t reader;
+    dds_entity_t waitset;           /* wakes a wait when the reader holds samples */
     size_t sample_size;
     size_t tick_offset;             /* offset of the long long tick; LCAC_FED_NO_OFFSET: none */
     size_t craft_offset;            /* offset of the int32 craft_id; LCAC_FED_NO_OFFSET: none */
@@ -80,6 +81,12 @@ double lcac_fed_monotonic_s(void);
 const void *lcac_fed_input_frame(lcac_fed_input *in, long long tick, enum lcac_fed_mode mode,
                                  double budget_end_s, double timeout_s, char *err,
                                  size_t err_size);
+
+/* lcac_fed_input_frame with the budget given as a fraction of a period of
+ * period_ticks, counted from now (call it just after the release). */
+const void *lcac_fed_input_frame_now(lcac_fed_input *in, long long tick, enum lcac_fed_mode mode,
+                                     double budget_fraction, long long period_ticks,
+                                     double timeout_s, char *err, size_t err_size);
 
 /* A static input (weight, initial conditions): the newest sample with
  * tick <= 0, waited for up to timeout_s; NULL with a message. */

@@ -18,6 +18,8 @@
 
 #include "fed_fom.h"
 #include "fed_input.h"
+#include "fed_run.h"
+#include "instructor.h"
 #include "fom.h"
 #include "lcac/pilot.h"
 #include "lcac/weight.h"
@@ -38,7 +40,10 @@ typedef struct scenario_fed {
     lcac_initial ic;
     lcac_fed_input state_in;
     int have_state_in;
-    dds_entity_t ic_writer, controls_writer;
+    dds_entity_t ic_writer, controls_writer; /* controls_writer 0: an external pilot */
+    lcac_fed_run run;
+    lcac_instructor instructor;
+    lcac_scenario_fed_options so;
 } scenario_fed;
 
 /* Load the scenario and compute its initial conditions (as lcac_sim_init). */
@@ -71,7 +76,8 @@ static int make_entities(scenario_fed *s, char *err, size_t err_size)
                                         err_size);
     if (s->ic_writer < 0)
         return -1;
-    s->controls_writer = lcac_fed_open_writer(s->f, &lcac_fom_PilotControls_desc,
+    if (!s->so.external_pilot)
+        s->controls_writer = lcac_fed_open_writer(s->f, &lcac_fom_PilotControls_desc,
                                               LCAC_TOPIC_PILOT_CONTROLS, "lcac::state_30hz", err,
                                               err_size);
     if (s->controls_writer < 0)
@@ -103,12 +109,14 @@ static int publish_initial(scenario_fed *s, char *err, size_t err_size)
     return 0;
 }
 
-/* controls(T) from state(T - 5), exactly as lcac_sim_frame. */
+/* controls(T) from state(T - 5), exactly as lcac_sim_frame; the timeline's
+ * time is the scenario's (it restarts at a reset). */
 static void controls_at(const scenario_fed *s, long long T, const lcac_craft_state *prev,
                         lcac_controls *c)
 {
     const lcac_scenario *sc = &s->sc;
-    lcac_scenario_controls_at(sc, (double)T / LCAC_TICKS_PER_S, c);
+    lcac_scenario_controls_at(sc, (double)lcac_fed_run_scenario_tick(&s->run, T) / LCAC_TICKS_PER_S,
+                              c);
     if (sc->heading_hold)
         lcac_pilot_hold_heading(prev, sc->heading_hold_rad, c);
     if (sc->heading_hold && sc->track_hold)
@@ -145,29 +153,36 @@ static void report_counters(const scenario_fed *s)
     lcac_fed_set_counters(s->f, s->state_in.late, missed, s->state_in.rejected);
 }
 
-/* The frames.  0, or -1 with err (an input timed out, a write failed,
- * a peer refused: *refused set). */
+/* The frames to the run's end (fed_run.h).  At each: the instructor's
+ * commands now due, then PilotControls(T) from state(T - 5) (the initial
+ * state at frame 0 and at a reset).  0, or -1 with err (an input timed
+ * out, a write failed, a peer refused: *refused set). */
 static int run_frames(scenario_fed *s, int *refused, char *err, size_t err_size)
 {
-    const long long frames = lcac_sim_frame_count(&s->sc);
     lcac_craft_state prev = s->ic.state; /* state(T - 5); state(0) at T = 0 */
-    for (long long k = 0; k < frames; k++) {
-        const long long T = k * LCAC_FRAME_TICKS;
+    for (long long T = 0;; T += LCAC_FRAME_TICKS) {
+        const enum lcac_fed_gate g =
+            lcac_fed_run_gate(&s->run, T, lcac_instructor_frozen, &s->instructor);
+        if (g == LCAC_FED_END)
+            return 0;
         lcac_fed_release_tick(s->f, T);
-        if (T > 0) {
-            const long long want = T - LCAC_FRAME_TICKS;
-            const lcac_fom_CraftState *st = lcac_fed_input_wait(&s->state_in, want, s->o->timeout_s);
-            if (!st) {
-                snprintf(err, err_size, "frame %lld: no %s tick %lld within %.1f s%s", T,
-                         LCAC_TOPIC_CRAFT_STATE, want, s->o->timeout_s,
-                         lcac_fed_should_stop(s->f) ? " (stopped)" : "");
-                return -1;
-            }
+        const double release_s = lcac_fed_monotonic_s();
+        if (T > s->run.origin) {
+            const lcac_fom_CraftState *st = lcac_fed_input_frame(
+                &s->state_in, T - LCAC_FRAME_TICKS, s->o->mode,
+                release_s + LCAC_FED_BUDGET_SCENARIO * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S,
+                s->o->timeout_s, err, err_size);
+            if (!st)
+                return lcac_fed_should_stop(s->f) ? 0 : -1;
             lcac_fed_state_from_fom(st, &prev);
+        } else {
+            prev = s->ic.state;
         }
+        if (lcac_instructor_frame(&s->instructor, T, err, err_size) != 0)
+            return -1;
         lcac_controls c;
         controls_at(s, T, &prev, &c);
-        if (publish_controls(s, T, &c, err, err_size) != 0)
+        if (s->controls_writer > 0 && publish_controls(s, T, &c, err, err_size) != 0)
             return -1;
         report_counters(s);
         lcac_fed_set_state(s->f, lcac_fom_RUNNING, T);
@@ -176,7 +191,6 @@ static int run_frames(scenario_fed *s, int *refused, char *err, size_t err_size)
             return -1;
         }
     }
-    return 0;
 }
 
 static void finish(scenario_fed *s)
@@ -204,9 +218,17 @@ static void cleanup(scenario_fed *s)
 
 int lcac_scenario_federate(const lcac_fed_options *o, char *err, size_t err_size)
 {
+    const lcac_scenario_fed_options so = {0};
+    return lcac_scenario_federate_with(o, &so, err, err_size);
+}
+
+int lcac_scenario_federate_with(const lcac_fed_options *o, const lcac_scenario_fed_options *so,
+                                char *err, size_t err_size)
+{
     scenario_fed s;
     memset(&s, 0, sizeof s);
     s.o = o;
+    s.so = *so;
     s.f = lcac_fed_join(o, err, err_size);
     if (!s.f)
         return -1;
@@ -217,9 +239,19 @@ int lcac_scenario_federate(const lcac_fed_options *o, char *err, size_t err_size
         return -1;
     }
     lcac_fed_set_state(s.f, lcac_fom_READY, 0);
+    lcac_instructor_init(&s.instructor, s.f, &s.sc, o->timeout_s);
+    /* START goes out once every role has joined and every federate's
+     * control reader is matched, so that every one applies the same
+     * commands (the control topic is kept for late joiners as well) */
     if (lcac_fed_wait_all_joined(s.f, o->timeout_s, err, err_size) != 0 ||
-        lcac_fed_wait_matched(s.f, s.controls_writer, LCAC_TOPIC_PILOT_CONTROLS, 1,
-                              o->timeout_s, err, err_size) != 0) {
+        (s.controls_writer > 0 &&
+         lcac_fed_wait_matched(s.f, s.controls_writer, LCAC_TOPIC_PILOT_CONTROLS, 1,
+                               o->timeout_s, err, err_size) != 0) ||
+        lcac_instructor_start(&s.instructor, err, err_size) != 0 ||
+        lcac_fed_wait_matched(s.f, lcac_fed_control_writer(s.f), LCAC_TOPIC_FEDERATION_CONTROL,
+                              LCAC_FED_N_ROLES, o->timeout_s, err, err_size) != 0 ||
+        lcac_fed_run_start(&s.run, s.f, lcac_sim_frame_count(&s.sc) * LCAC_FRAME_TICKS,
+                           o->timeout_s, err, err_size) != 0) {
         cleanup(&s);
         return -1;
     }
@@ -231,7 +263,7 @@ int lcac_scenario_federate(const lcac_fed_options *o, char *err, size_t err_size
         return -1;
     }
     finish(&s);
-    lcac_fed_set_state(s.f, lcac_fom_RUNNING, 5 * (lcac_sim_frame_count(&s.sc) - 1));
+    lcac_fed_set_state(s.f, lcac_fom_RUNNING, s.run.end - LCAC_FRAME_TICKS);
     cleanup(&s);
     return 0;
 }

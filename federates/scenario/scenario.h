@@ -8,8 +8,10 @@
  * PilotControls(T): the scenario's timeline at T and, when the scenario has
  * a pilot, the heading and track holds from state(T - 5) (the initial state
  * at T = 0), exactly as lcac-sim's frame (core/sim/sim.c).  It reads
- * CraftState(T - 5) from motion for T > 0.  It will also be the
- * instructor (FederationControl); it publishes no command yet.
+ * CraftState(T - 5) from motion for T > 0.  It is also the instructor
+ * (instructor.h): START, and the timeline's and lcac-instructor's FREEZE,
+ * RUN, RESET and STOP.  With an external pilot it publishes no
+ * PilotControls: another program does (issue 5, another vendor's DDS).
  */
 #ifndef LCAC_FED_SCENARIO_H
 #define LCAC_FED_SCENARIO_H
@@ -22,5 +24,12 @@
  * 0 on a clean finish; -1 with a message in err (bad scenario, no trim,
  * an input that did not come within o->timeout_s, DDS failure, refused). */
 int lcac_scenario_federate(const lcac_fed_options *o, char *err, size_t err_size);
+
+typedef struct lcac_scenario_fed_options {
+    int external_pilot; /* --pilot external: PilotControls come from another program */
+} lcac_scenario_fed_options;
+
+int lcac_scenario_federate_with(const lcac_fed_options *o, const lcac_scenario_fed_options *so,
+                                char *err, size_t err_size);
 
 #endif

@@ -24,6 +24,7 @@
 
 #include "fed_fom.h"
 #include "fed_input.h"
+#include "fed_run.h"
 #include "fom.h"
 #include "ground.h"
 #include "lcac/visual.h"
@@ -99,18 +100,6 @@ static int wait_weight(visual_fed *v, char *err, size_t err_size)
     return 0;
 }
 
-/* Lockstep: CraftState(T), waited for in slices so that a STOP (or a
- * signal) ends the wait; NULL after o->timeout_s or on a stop. */
-static const lcac_fom_CraftState *wait_state(visual_fed *v, long long T)
-{
-    const double end = lcac_fed_monotonic_s() + v->opt.timeout_s;
-    for (;;) {
-        const lcac_fom_CraftState *m = lcac_fed_input_wait(&v->state_in, T, 0.05);
-        if (m || lcac_fed_should_stop(v->fed) || lcac_fed_monotonic_s() > end)
-            return m;
-        lcac_fed_drain_controls(v->fed);
-    }
-}
 
 /* ---- the loop -------------------------------------------------------------- */
 
@@ -141,22 +130,30 @@ static int publish_points(visual_fed *v, long long t, char *err, size_t err_size
     return 0;
 }
 
-/* One visual frame t: state(floor(t/5)*5), the row due, TerrainPoints(t). */
-static int visual_frame(visual_fed *v, long long t, char *err, size_t err_size)
+/* One visual frame t: state(floor(t/5)*5), the row due (every row at the
+ * run's first frame, first), TerrainPoints(t). */
+static int visual_frame(visual_fed *v, long long t, int first, char *err, size_t err_size)
 {
     const long long T = (t / LCAC_FRAME_TICKS) * LCAC_FRAME_TICKS;
     lcac_fed_release_tick(v->fed, t);
-    const lcac_fom_CraftState *m = wait_state(v, T);
+    char why[256];
+    const lcac_fom_CraftState *m =
+        lcac_fed_input_frame_now(&v->state_in, T, v->opt.mode, LCAC_FED_BUDGET_VISUAL,
+                                 LCAC_VISUAL_TICKS, v->opt.timeout_s, why, sizeof why);
     if (!m) {
         if (lcac_fed_should_stop(v->fed))
             return 1;
-        snprintf(err, err_size, "visual tick %lld: no %s of tick %lld for craft %d within %g s", t,
-                 LCAC_TOPIC_CRAFT_STATE, T, v->opt.craft_id, v->opt.timeout_s);
+        snprintf(err, err_size, "visual tick %lld, craft %d: %s", t, v->opt.craft_id, why);
         return -1;
     }
     lcac_craft_state s;
     lcac_fed_state_from_fom(m, &s);
-    lcac_visual_frame(&v->points, t, &s, v->gc_offset_body_ft, lcac_ground_alt_ft, &v->ground);
+    if (first)
+        lcac_visual_frame_all(&v->points, t, &s, v->gc_offset_body_ft, lcac_ground_alt_ft,
+                              &v->ground);
+    else
+        lcac_visual_frame(&v->points, t, &s, v->gc_offset_body_ft, lcac_ground_alt_ft,
+                          &v->ground);
     return publish_points(v, t, err, err_size);
 }
 
@@ -166,18 +163,27 @@ static int run(visual_fed *v, char *err, size_t err_size)
     if (lcac_fed_wait_all_joined(v->fed, v->opt.timeout_s, err, err_size) != 0 ||
         wait_weight(v, err, err_size) != 0)
         return -1;
+    lcac_fed_run run;
+    if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
+                           v->opt.timeout_s, err, err_size) != 0)
+        return lcac_fed_should_stop(v->fed) ? 0 : -1;
     lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
-    const long long end = LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario);
     lcac_visual_points_init(&v->points);
-    for (long long t = 0; t < end; t += LCAC_VISUAL_TICKS) {
-        const int rc = visual_frame(v, t, err, err_size);
+    /* visual ticks t = 0, 3, 6, ... below the run's end (fed_run.h): a
+     * reset's tick is one of them, and starts the points afresh */
+    for (long long t = 0;; t += LCAC_VISUAL_TICKS) {
+        const enum lcac_fed_gate g = lcac_fed_run_gate(&run, t, NULL, NULL);
+        if (g == LCAC_FED_END)
+            break;
+        if (g == LCAC_FED_RESET)
+            lcac_visual_points_init(&v->points);
+        const int rc = visual_frame(v, t, t == run.origin, err, err_size);
         if (rc < 0)
             return -1;
         if (rc > 0)
             break; /* asked to stop */
         report_counters(v);
         lcac_fed_set_state(v->fed, lcac_fom_RUNNING, t);
-        lcac_fed_drain_controls(v->fed);
         if (lcac_fed_poll_peers(v->fed, err, err_size) != 0) {
             lcac_fed_set_state(v->fed, lcac_fom_REFUSED, t);
             return -1;
@@ -185,7 +191,6 @@ static int run(visual_fed *v, char *err, size_t err_size)
     }
     /* the last points must reach their readers before the writer goes */
     dds_wait_for_acks(v->points_wr, DDS_SECS(5));
-    report_counters(v);
     return 0;
 }
 

@@ -723,6 +723,41 @@ static void test_scenario_fields(void **state)
     lcac_scenario_free(NULL);
 }
 
+/* The instructor's timeline (lines 29 to 31 after the edit of line 28). */
+#define LAST_KEYFRAME "  - {t_s: 10, lift_throttle: 0.5, prop_pitch: [-1, 1]}\ninstructor:\n"
+
+static void test_scenario_instructor(void **state)
+{
+    (void)state;
+    char err[LCAC_ERR_LEN] = "";
+    lcac_terrain_types t;
+    lcac_scenario s;
+    load_shipped_types(&t);
+    const edit ok = {28, LAST_KEYFRAME "  - {at_s: 1.5, command: freeze, hold_s: 2}\n"
+                                       "  - {at_s: 3, command: reset}"};
+    assert_int_equal(scenario_with(&ok, 1, &t, &s, err), 0);
+    assert_int_equal(s.n_instructor, 2);
+    assert_int_equal(s.instructor[0].command, LCAC_INSTRUCT_FREEZE);
+    assert_near(s.instructor[0].at_s, 1.5, 0.0);
+    assert_near(s.instructor[0].hold_s, 2.0, 0.0);
+    assert_int_equal(s.instructor[1].command, LCAC_INSTRUCT_RESET);
+    assert_near(s.instructor[1].at_s, 3.0, 0.0);
+    lcac_scenario_free(&s);
+
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: pause}", 30,
+                    "instructor[0].command", "unknown command 'pause' (freeze or reset)");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: freeze}", 30,
+                    "instructor[0].hold_s", "missing required key");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: reset, hold_s: 1}", 30,
+                    "instructor[0].hold_s", "is for a freeze");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 0.05, command: reset}", 30,
+                    "instructor[0].at_s", "[0.1, 86400]");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 2, command: reset}\n  - {at_s: 2, command: reset}",
+                    31, "instructor[1].at_s", "strictly ascending");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 2, command: freeze, hold_s: -1}", 30,
+                    "instructor[0].hold_s", "[0, 3600]");
+}
+
 /* Only the required keys: every optional one takes its default. */
 static void test_scenario_minimal(void **state)
 {
@@ -1136,6 +1171,7 @@ int main(void)
         cmocka_unit_test(test_scenario_weight_start_errors),
         cmocka_unit_test(test_scenario_control_errors),
         cmocka_unit_test(test_scenario_needs_types),
+        cmocka_unit_test(test_scenario_instructor),
         cmocka_unit_test(test_scenario_shipped_files),
         cmocka_unit_test(test_controls_from_file),
         cmocka_unit_test(test_controls_interpolation),

@@ -48,3 +48,19 @@ add_test(NAME federation_bad_samples
           $<TARGET_FILE:lcac-federation> $<TARGET_FILE:lcac-sim> $<TARGET_FILE:inject_bad>)
 set_tests_properties(federation_bad_samples PROPERTIES LABELS federation TIMEOUT 600
   RUN_SERIAL ON)
+
+# Issue 4, integration test 4: freeze holds the state exactly, reset
+# returns to the initial conditions (the instructor's timeline of
+# tests/federation/data/freeze_reset.yaml).  Domain 118, its own.
+add_test(NAME federation_freeze_reset
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_freeze_reset.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim> ${CMAKE_CURRENT_SOURCE_DIR}/data/freeze_reset.yaml
+          $<TARGET_FILE:lcac-instructor>)
+set_tests_properties(federation_freeze_reset PROPERTIES LABELS federation TIMEOUT 600
+  RUN_SERIAL ON)
+
+# Issue 4, integration test 2: 20 s in real time (domain 119, its own).
+add_test(NAME federation_realtime
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim>)
+set_tests_properties(federation_realtime PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)

@@ -268,6 +268,13 @@ static void fill_FederateStatus(void *p, gen *g)
     s->late_inputs = gen_i64(g);
     s->missed_deadlines = gen_i64(g);
     s->rejected_samples = gen_i64(g);
+    s->first_late_tick = gen_i64(g);
+    s->mean_period_s = gen_double(g);
+    s->period_p50_error_s = gen_double(g);
+    s->period_p99_error_s = gen_double(g);
+    s->period_max_error_s = gen_double(g);
+    s->freezes = gen_i64(g);
+    s->resets = gen_i64(g);
 }
 
 static void fill_FederationControl(void *p, gen *g)
@@ -276,6 +283,7 @@ static void fill_FederationControl(void *p, gen *g)
     s->serial = gen_i32(g);
     s->command = lcac_fom_STOP; /* the largest enumerator */
     s->tick = gen_i64(g);
+    s->wall_time_ns = gen_i64(g);
     gen_name(g, s->argument);
 }
 
@@ -327,6 +335,13 @@ static void check_FederateStatus(const void *pw, const void *pg)
     assert_true(g->late_inputs == w->late_inputs);
     assert_true(g->missed_deadlines == w->missed_deadlines);
     assert_true(g->rejected_samples == w->rejected_samples);
+    assert_true(g->first_late_tick == w->first_late_tick);
+    assert_memory_equal(&g->mean_period_s, &w->mean_period_s, sizeof w->mean_period_s);
+    assert_memory_equal(&g->period_p50_error_s, &w->period_p50_error_s, sizeof(double));
+    assert_memory_equal(&g->period_p99_error_s, &w->period_p99_error_s, sizeof(double));
+    assert_memory_equal(&g->period_max_error_s, &w->period_max_error_s, sizeof(double));
+    assert_true(g->freezes == w->freezes);
+    assert_true(g->resets == w->resets);
 }
 
 static void check_FederationControl(const void *pw, const void *pg)
@@ -336,6 +351,7 @@ static void check_FederationControl(const void *pw, const void *pg)
     assert_int_equal(g->command, w->command);
     assert_int_equal((int)g->command, 6); /* @value(6) STOP */
     assert_true(g->tick == w->tick);
+    assert_true(g->wall_time_ns == w->wall_time_ns);
     assert_name_equal(w->argument, g->argument, "FederationControl.argument");
 }
 

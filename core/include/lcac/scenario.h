@@ -41,6 +41,20 @@ typedef struct lcac_control_keyframe {
     lcac_controls controls;
 } lcac_control_keyframe;
 
+/* The instructor's timeline (the federation applies it; lcac-sim, which
+ * has no instructor, ignores it).  at_s is the run's logical time, which a
+ * reset does not restart. */
+enum lcac_instructor_command {
+    LCAC_INSTRUCT_FREEZE = 0, /* hold the state; RUN again after hold_s of wall-clock time */
+    LCAC_INSTRUCT_RESET = 1,  /* back to the initial conditions */
+};
+
+typedef struct lcac_instructor_event {
+    double at_s;                          /* run time, s */
+    enum lcac_instructor_command command;
+    double hold_s;                        /* FREEZE: wall-clock seconds frozen */
+} lcac_instructor_event;
+
 #define LCAC_DESCRIPTION_LEN 160
 #define LCAC_PATH_LEN 256
 
@@ -72,6 +86,8 @@ typedef struct lcac_scenario {
     int track_hold;                  /* and the line through the start along it */
     lcac_collision_volume *collisions; /* trees, buildings: events, never forces; owned */
     size_t n_collisions;
+    lcac_instructor_event *instructor; /* ascending at_s; owned */
+    size_t n_instructor;
 } lcac_scenario;
 
 /* Controls at time t_s: held before the first and after the last keyframe. */

@@ -49,6 +49,12 @@ void lcac_visual_frame(lcac_visual_points *v, long long t, const lcac_craft_stat
                        const double gc_offset_body_ft[3], lcac_terrain_alt_fn ground,
                        const void *ctx);
 
+/* The first frame of a run (t = 0, or a reset's tick): every row measured
+ * at t from s, so no point holds an older value. */
+void lcac_visual_frame_all(lcac_visual_points *v, long long t, const lcac_craft_state *s,
+                           const double gc_offset_body_ft[3], lcac_terrain_alt_fn ground,
+                           const void *ctx);
+
 /* The 25 grid heights from the 15 points (the weighting above). */
 void lcac_terrain_feedback(const lcac_visual_points *v, double alt_ft[LCAC_GRID_POINTS]);
 

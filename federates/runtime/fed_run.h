@@ -1,0 +1,108 @@
+/*
+ * fed_run.h - a run's course in logical time, the same for every federate:
+ * START, then frame after frame to the scenario's end, with the
+ * instructor's FREEZE, RUN and RESET applied at frame boundaries.
+ *
+ * Every command (FederationControl, serial > 0) names the tick it applies
+ * at.  The instructor (the scenario federate) schedules it at a multiple
+ * of LCAC_FED_COMMAND_GRID ticks at least LCAC_FED_COMMAND_LEAD
+ * ticks after its own frame, and waits until every federate's control
+ * reader has acknowledged it before it publishes that frame's pilot
+ * controls.  Every input of a later tick follows those controls causally,
+ * so each federate holds the command before it can reach the command's
+ * tick, and applies it at the same logical time whatever the speed of
+ * each process: a lockstep run with commands is as reproducible as one
+ * without.
+ *
+ *   START  tick 0   the run begins.  In real time wall_time_ns (UTC) is
+ *                   when tick 0 is released: every federate's epoch.
+ *   FREEZE tick F   every federate stops before it releases F and reports
+ *                   FROZEN until RUN (tick F): the state at F is held.  In
+ *                   real time RUN's wall_time_ns is when F is released.
+ *   RESET  tick R   the state at R is the initial conditions and every
+ *                   federate computes its frame R as it computed frame 0
+ *                   (the origin is R): the run from R repeats the run from
+ *                   0, R ticks later, and ends run_ticks after R.
+ *   STOP            ends the run at once (lcac_fed_should_stop).
+ * SAVE and RESTORE are not applied by this runtime (they are logged).
+ */
+#ifndef LCAC_FED_RUN_H
+#define LCAC_FED_RUN_H
+
+#include "fed.h"
+
+/* Commands apply at multiples of 45 ticks (0.3 s): a 30 Hz frame (5
+ * ticks) and a whole cycle of the visual's three rows (3 x 3 ticks), so
+ * that after a reset every federate's frames fall as they did from 0. */
+#define LCAC_FED_COMMAND_GRID 45
+#define LCAC_FED_COMMAND_LEAD 30 /* ticks: at least this far after the instructor's frame */
+#define LCAC_FED_RUN_PENDING 32  /* commands held for later ticks */
+
+/*
+ * Real time: how far into its period each step waits for its inputs,
+ * staged along a frame's critical path (scenario -> propulsion -> overland
+ * -> motion, federates/README.md) so that a step's budget ends after the
+ * budgets of the steps it waits for.  Fractions of the step's period.
+ */
+#define LCAC_FED_BUDGET_SCENARIO 0.20
+#define LCAC_FED_BUDGET_MEDIA 0.30
+#define LCAC_FED_BUDGET_VISUAL 0.30
+#define LCAC_FED_BUDGET_PROPULSION 0.40
+#define LCAC_FED_BUDGET_OVERLAND 0.60
+#define LCAC_FED_BUDGET_MOTION 0.80
+
+enum lcac_fed_gate {
+    LCAC_FED_GO = 0,    /* run this tick's step */
+    LCAC_FED_RESET = 1, /* re-initialise to the initial conditions, then run it as frame 0 */
+    LCAC_FED_END = 2,   /* the run is over (its end, or a stop) */
+};
+
+typedef struct lcac_fed_run {
+    lcac_fed *fed;
+    long long run_ticks;  /* the scenario's length: its frames times 5 */
+    long long origin;     /* tick of the last RESET; 0 before any */
+    long long end;        /* origin + run_ticks: the first tick not run */
+    long long freezes, resets;
+    lcac_fom_FederationControl pending[LCAC_FED_RUN_PENDING]; /* by serial */
+    int npending;
+} lcac_fed_run;
+
+/* Called while frozen, about every millisecond (the instructor issues RUN
+ * from here); may be NULL. */
+typedef void (*lcac_fed_frozen_fn)(void *ctx, long long tick);
+
+/* The first multiple of LCAC_FED_COMMAND_GRID at or after tick. */
+long long lcac_fed_command_tick(long long tick);
+
+/*
+ * Wait for START (at most timeout_s) and take the run's length.  In real
+ * time the epoch is set from START's wall time.  0, or -1 with a message
+ * (no START, or a stop).
+ */
+int lcac_fed_run_start(lcac_fed_run *r, lcac_fed *f, long long run_ticks, double timeout_s,
+                       char *err, size_t err_size);
+
+/*
+ * The frame boundary before tick: applies, in serial order, every command
+ * scheduled at or before tick (one found late is logged: the run is then
+ * no longer reproducible), and says what the caller does next.  A FREEZE
+ * waits here (status FROZEN, peers polled, frozen called) for its RUN.
+ */
+enum lcac_fed_gate lcac_fed_run_gate(lcac_fed_run *r, long long tick, lcac_fed_frozen_fn frozen,
+                                     void *ctx);
+
+/* 1 when a RESET is scheduled at exactly tick (motion publishes the
+ * initial state as its output for that tick), else 0. */
+int lcac_fed_run_reset_at(lcac_fed_run *r, long long tick);
+
+/* The tick in the scenario's own time: tick - origin. */
+long long lcac_fed_run_scenario_tick(const lcac_fed_run *r, long long tick);
+
+/* The command's name ("FREEZE"), for messages. */
+const char *lcac_fed_command_name(int command);
+
+/* CLOCK_REALTIME now, ns since 1970 (UTC): the clock of START's and RUN's
+ * wall_time_ns, shared by hosts that keep their clocks in step (NTP, PTP). */
+long long lcac_fed_wall_ns(void);
+
+#endif

@@ -1,0 +1,144 @@
+/*
+ * instructor.c - the instructor's commands (instructor.h).
+ */
+#include "instructor.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "fed_input.h"
+#include "fed_run.h"
+
+#define START_LEAD_S 0.5 /* real time: tick 0 this long after START is published */
+#define RUN_LEAD_S 0.1   /* real time: the frozen tick this long after RUN */
+
+void lcac_instructor_init(lcac_instructor *in, lcac_fed *f, const lcac_scenario *sc,
+                          double ack_timeout_s)
+{
+    memset(in, 0, sizeof *in);
+    in->fed = f;
+    in->sc = sc;
+    in->ack_timeout_s = ack_timeout_s;
+    in->hold_tick = -1;
+    in->run_at_s = -1.0;
+}
+
+static int realtime(const lcac_instructor *in)
+{
+    return lcac_fed_options_of(in->fed)->mode == LCAC_FED_REALTIME;
+}
+
+static int issue(lcac_instructor *in, lcac_fom_ControlCommand command, long long tick,
+                 double lead_s, char *err, size_t err_size)
+{
+    lcac_fom_FederationControl c;
+    memset(&c, 0, sizeof c);
+    c.serial = ++in->serial;
+    c.command = command;
+    c.tick = tick;
+    c.wall_time_ns = realtime(in) && lead_s > 0.0 ? lcac_fed_wall_ns() + (long long)(lead_s * 1e9)
+                                                  : 0;
+    lcac_fed_log(in->fed, "instructor: %s at tick %lld (serial %d)", lcac_fed_command_name(command),
+                 tick, (int)c.serial);
+    return lcac_fed_publish_control(in->fed, &c, in->ack_timeout_s, err, err_size);
+}
+
+int lcac_instructor_start(lcac_instructor *in, char *err, size_t err_size)
+{
+    /* every federate's control reader (the roles; the launcher's may add one) */
+    if (issue(in, lcac_fom_START, 0, START_LEAD_S, err, err_size) != 0)
+        return -1;
+    return 0;
+}
+
+/* The tick of the timeline's event: on the command grid. */
+static long long event_tick(const lcac_instructor_event *e)
+{
+    return lcac_fed_command_tick((long long)llround(e->at_s * LCAC_FED_TICKS_PER_S));
+}
+
+/* A request at the instructor's frame T (not frozen). */
+static int request(lcac_instructor *in, const lcac_fom_FederationControl *r, long long T,
+                   char *err, size_t err_size)
+{
+    const long long at = lcac_fed_command_tick(T + LCAC_FED_COMMAND_LEAD);
+    switch (r->command) {
+    case lcac_fom_FREEZE:
+    case lcac_fom_RESET:
+        return issue(in, r->command, at, 0.0, err, err_size);
+    case lcac_fom_STOP:
+        return issue(in, lcac_fom_STOP, T, 0.0, err, err_size);
+    default:
+        lcac_fed_log(in->fed, "instructor: request %s ignored while running",
+                     lcac_fed_command_name(r->command));
+        return 0;
+    }
+}
+
+int lcac_instructor_frame(lcac_instructor *in, long long T, char *err, size_t err_size)
+{
+    const long long earliest = lcac_fed_command_tick(T + LCAC_FED_COMMAND_LEAD);
+    while (in->next_event < in->sc->n_instructor) {
+        const lcac_instructor_event *e = &in->sc->instructor[in->next_event];
+        const long long want = event_tick(e);
+        if (want >= earliest + LCAC_FED_COMMAND_GRID)
+            break; /* not due yet: issued LCAC_FED_COMMAND_LEAD ahead, not more */
+        const long long at = want > earliest ? want : earliest;
+        if (at != want)
+            lcac_fed_log(in->fed, "instructor: event at %.3f s applies at tick %lld, the earliest "
+                         "tick a command can reach every federate in time", e->at_s, at);
+        const lcac_fom_ControlCommand c =
+            e->command == LCAC_INSTRUCT_FREEZE ? lcac_fom_FREEZE : lcac_fom_RESET;
+        if (issue(in, c, at, 0.0, err, err_size) != 0)
+            return -1;
+        if (c == lcac_fom_FREEZE) {
+            in->hold_tick = at;
+            in->hold_s = e->hold_s;
+            in->run_at_s = -1.0;
+        }
+        in->next_event++;
+    }
+    lcac_fom_FederationControl r;
+    while (lcac_fed_next_request(in->fed, &r))
+        if (request(in, &r, T, err, err_size) != 0)
+            return -1;
+    return 0;
+}
+
+void lcac_instructor_frozen(void *ctx, long long tick)
+{
+    lcac_instructor *in = ctx;
+    char err[256];
+    int run = 0;
+    if (in->hold_tick == tick) {
+        const double now = lcac_fed_monotonic_s();
+        if (in->run_at_s < 0.0)
+            in->run_at_s = now + in->hold_s;
+        run = now >= in->run_at_s;
+    }
+    lcac_fom_FederationControl r;
+    while (lcac_fed_next_request(in->fed, &r)) {
+        if (r.command == lcac_fom_RUN) {
+            run = 1;
+        } else if (r.command == lcac_fom_STOP) {
+            if (issue(in, lcac_fom_STOP, tick, 0.0, err, sizeof err) != 0)
+                lcac_fed_log(in->fed, "instructor: %s", err);
+        } else if (r.command == lcac_fom_RESET) {
+            /* after the RUN: the frozen tick itself has been reached by some */
+            if (issue(in, lcac_fom_RESET, lcac_fed_command_tick(tick + LCAC_FED_COMMAND_LEAD), 0.0,
+                      err, sizeof err) != 0)
+                lcac_fed_log(in->fed, "instructor: %s", err);
+        } else {
+            lcac_fed_log(in->fed, "instructor: request %s ignored while frozen",
+                         lcac_fed_command_name(r.command));
+        }
+    }
+    if (!run)
+        return;
+    in->hold_tick = -1;
+    if (issue(in, lcac_fom_RUN, tick, RUN_LEAD_S, err, sizeof err) != 0) {
+        lcac_fed_log(in->fed, "instructor: %s", err);
+        in->failed = 1;
+    }
+}
