@@ -11,6 +11,8 @@ add_library(lcac_core STATIC
   src/volume.c
   src/flows.c
   src/pressure.c
+  src/pressure_reference.c
+  src/solver.c
   src/forces.c
   src/cushion.c
   src/motion.c

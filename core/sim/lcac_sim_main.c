@@ -22,6 +22,8 @@ typedef struct options {
     double duration_s;    /* < 0: the scenario's */
     enum lcac_visual_mode visual;
     int quiet;
+    enum lcac_solver_kind solver;
+    int substeps;         /* < 0: not given */
 } options;
 
 static void usage(FILE *f, const lcac_terrain_types *types)
@@ -40,10 +42,16 @@ static void usage(FILE *f, const lcac_terrain_types *types)
             "  --visual feedback|all25\n"
             "                        terrain under the craft: the visual's 15 points weighted\n"
             "                        into 25 (default, as the federation) or all 25 measured\n"
+            "  --solver realtime|reference\n"
+            "                        overland's pressure solution: the paper's real-time\n"
+            "                        backward step per frame (default, as the federation) or\n"
+            "                        the CVODE reference integrated over the frame\n"
+            "  --substeps N          real-time scheme: backward steps per 30 Hz frame, 1 to %d\n"
+            "                        (default 1; 5 is the scheme at 150 Hz)\n"
             "  --quiet               no progress or summary on stderr\n"
             "  --help                this text\n"
             "\nBuilt-in scenarios:\n",
-            DEFAULT_SCENARIO);
+            DEFAULT_SCENARIO, LCAC_SOLVER_MAX_SUBSTEPS);
     if (types)
         lcac_list_scenarios(f, types);
 }
@@ -54,9 +62,11 @@ static int parse_args(int argc, char **argv, options *o)
         {"scenario", required_argument, NULL, 's'}, {"out", required_argument, NULL, 'o'},
         {"craft", required_argument, NULL, 'c'},    {"types", required_argument, NULL, 't'},
         {"duration", required_argument, NULL, 'd'}, {"quiet", no_argument, NULL, 'q'},
-        {"visual", required_argument, NULL, 'v'},
+        {"visual", required_argument, NULL, 'v'},   {"solver", required_argument, NULL, 'S'},
+        {"substeps", required_argument, NULL, 'n'},
         {"help", no_argument, NULL, 'h'},           {NULL, 0, NULL, 0}};
-    *o = (options){DEFAULT_SCENARIO, "lcac-sim.csv", NULL, NULL, -1.0, LCAC_VISUAL_FEEDBACK, 0};
+    *o = (options){DEFAULT_SCENARIO, "lcac-sim.csv", NULL, NULL, -1.0, LCAC_VISUAL_FEEDBACK, 0,
+                   LCAC_SOLVER_REALTIME, -1};
     int ch;
     while ((ch = getopt_long(argc, argv, "s:o:c:t:d:v:qh", longopts, NULL)) != -1) {
         char *end;
@@ -83,6 +93,23 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             break;
+        case 'S':
+            if (lcac_solver_parse(optarg, &o->solver) != 0) {
+                fprintf(stderr, "lcac-sim: --solver: expected realtime or reference, got '%s'\n",
+                        optarg);
+                return -1;
+            }
+            break;
+        case 'n': {
+            const long n = strtol(optarg, &end, 10);
+            if (*end != '\0' || end == optarg || n < 1 || n > LCAC_SOLVER_MAX_SUBSTEPS) {
+                fprintf(stderr, "lcac-sim: --substeps: expected an integer 1 to %d, got '%s'\n",
+                        LCAC_SOLVER_MAX_SUBSTEPS, optarg);
+                return -1;
+            }
+            o->substeps = (int)n;
+            break;
+        }
         case 'h': return 1;
         case 'd':
             o->duration_s = strtod(optarg, &end);
@@ -98,6 +125,10 @@ static int parse_args(int argc, char **argv, options *o)
     }
     if (optind < argc) {
         fprintf(stderr, "lcac-sim: unexpected argument '%s'\n", argv[optind]);
+        return -1;
+    }
+    if (o->substeps > 0 && o->solver == LCAC_SOLVER_REFERENCE) {
+        fprintf(stderr, "lcac-sim: --substeps is for the real-time scheme, not --solver reference\n");
         return -1;
     }
     return 0;
@@ -145,6 +176,12 @@ static int run(const options *o, const lcac_craft_params *craft, lcac_scenario *
     lcac_sim sim;
     if (lcac_sim_init(&sim, craft, sc, o->visual, err, sizeof err) != 0) {
         fprintf(stderr, "lcac-sim: %s\n", err);
+        return 1;
+    }
+    if (lcac_sim_set_solver(&sim, o->solver, o->substeps > 0 ? o->substeps : 1, err,
+                            sizeof err) != 0) {
+        fprintf(stderr, "lcac-sim: %s\n", err);
+        lcac_sim_destroy(&sim);
         return 1;
     }
     FILE *out = strcmp(o->out, "-") == 0 ? stdout : fopen(o->out, "w");

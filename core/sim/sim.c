@@ -119,6 +119,7 @@ int lcac_sim_init(lcac_sim *sim, const lcac_craft_params *craft, const lcac_scen
     sim->craft = craft;
     sim->scenario = scenario;
     sim->visual_mode = visual_mode;
+    lcac_solver_init(&sim->solver, LCAC_SOLVER_REALTIME, 1);
     lcac_visual_points_init(&sim->visual);
     if (lcac_mass_props_from_weight(craft, scenario->gross_weight_lbf, scenario->cg_shift_body_ft,
                                     &sim->mass) != 0) {
@@ -143,8 +144,23 @@ int lcac_sim_init(lcac_sim *sim, const lcac_craft_params *craft, const lcac_scen
     return 0;
 }
 
+int lcac_sim_set_solver(lcac_sim *sim, enum lcac_solver_kind kind, int substeps, char *err,
+                        size_t err_size)
+{
+    lcac_solver_destroy(&sim->solver);
+    if (lcac_solver_init(&sim->solver, kind, substeps) == 0)
+        return 0;
+    if (kind == LCAC_SOLVER_REFERENCE)
+        snprintf(err, err_size, "cannot create the CVODE memory of the reference solver");
+    else
+        snprintf(err, err_size, "substeps %d: expected 1 to %d", substeps,
+                 LCAC_SOLVER_MAX_SUBSTEPS);
+    return -1;
+}
+
 void lcac_sim_destroy(lcac_sim *sim)
 {
+    lcac_solver_destroy(&sim->solver);
     lcac_motion_free(sim->motion);
     sim->motion = NULL;
     lcac_ground_free(&sim->ground);
@@ -164,6 +180,13 @@ static void overland_input(const lcac_sim *sim, const lcac_fan_flow *fan, lcac_c
     in->fan = *fan;
     in->mass = sim->mass;
     in->dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
+}
+
+long long lcac_sim_overland_input(const lcac_sim *sim, const lcac_fan_flow *fan,
+                                  lcac_cushion_input *in)
+{
+    overland_input(sim, fan, in);
+    return overland_heights(sim, in->terrain_alt_ft);
 }
 
 static int water_stop(const lcac_sim *sim, long long T, char *err, size_t err_size)
@@ -211,9 +234,13 @@ int lcac_sim_frame(lcac_sim *sim, lcac_frame_record *rec, char *err, size_t err_
 
     /* overland(T): the visual points with tick < T (tick 0 at T = 0), media(T - 5) */
     lcac_cushion_input in;
-    overland_input(sim, &rec->fan, &in);
-    rec->visual_tick = overland_heights(sim, in.terrain_alt_ft);
-    const int rc = lcac_cushion_step(sim->craft, &sim->overland_mem, &in, &rec->overland);
+    rec->visual_tick = lcac_sim_overland_input(sim, &rec->fan, &in);
+    const int rc =
+        lcac_cushion_step_solver(sim->craft, &sim->solver, &sim->overland_mem, &in, &rec->overland);
+    if (rc == LCAC_ERR_SOLVER) {
+        snprintf(err, err_size, "tick %lld: the reference pressure solver (CVODE) failed", T);
+        return -1;
+    }
     if (rc != LCAC_OK) {
         snprintf(err, err_size, "tick %lld: overland refused its input (status %d)", T, rc);
         return -1;

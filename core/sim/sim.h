@@ -31,6 +31,7 @@
 #include "lcac/motion.h"
 #include "lcac/propulsion.h"
 #include "lcac/scenario.h"
+#include "lcac/solver.h"
 #include "lcac/state.h"
 #include "lcac/visual.h"
 
@@ -76,6 +77,7 @@ typedef struct lcac_sim {
     lcac_visual_points visual;     /* the 15 points as measured so far */
     double visual_all25_ft[LCAC_GRID_POINTS]; /* all-25 mode: the latest measurement */
     long long visual_all25_tick;
+    lcac_solver solver;            /* overland's pressure solution (default: realtime) */
 } lcac_sim;
 
 /* The initial conditions (what a federation takes from before tick 0). */
@@ -98,6 +100,21 @@ int lcac_initial_conditions(const lcac_craft_params *craft, const lcac_scenario 
 int lcac_sim_init(lcac_sim *sim, const lcac_craft_params *craft, const lcac_scenario *scenario,
                   enum lcac_visual_mode visual_mode, char *err, size_t err_size);
 void lcac_sim_destroy(lcac_sim *sim);
+
+/* Choose overland's pressure solution (solver.h) before the first frame:
+ * LCAC_SOLVER_REALTIME with substeps 1 is the default and the federation's;
+ * substeps 5 is the scheme at 150 Hz; LCAC_SOLVER_REFERENCE the CVODE
+ * reference.  Returns 0, or -1 with a message in err (the solver is left
+ * the default). */
+int lcac_sim_set_solver(lcac_sim *sim, enum lcac_solver_kind kind, int substeps, char *err,
+                        size_t err_size);
+
+/* The overland input frame sim->tick will use, fan flow given (propulsion
+ * makes it within the frame): for replaying or timing the overland step
+ * outside lcac_sim_frame.  in->features points into sim.  Returns the
+ * newest visual tick it reads. */
+long long lcac_sim_overland_input(const lcac_sim *sim, const lcac_fan_flow *fan,
+                                  lcac_cushion_input *in);
 
 /* Run frame T = sim->tick and advance to T + 5.  Returns 0, or -1 with a
  * message in err when a model refuses its input or the cushion reaches

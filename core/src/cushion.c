@@ -83,6 +83,22 @@ void lcac_cushion_geometry_compute(const lcac_craft_params *p, const lcac_cushio
     geometry_with_features(p, in, bf, g);
 }
 
+void lcac_cushion_step_finish(const lcac_craft_params *p, lcac_cushion_memory *mem,
+                              const lcac_cushion_input *in, const double p_psf[LCAC_COMPARTMENTS],
+                              double p_bag_psf, lcac_cushion_output *out)
+{
+    lcac_flow_terms_evaluate(p, in, &out->geom, mem, p_psf, p_bag_psf, &out->flows);
+    lcac_cushion_forces(p, in, &out->geom, p_psf, mem->deflection_ft, mem->has_history, out);
+    memcpy(out->p_psf, p_psf, LCAC_COMPARTMENTS * sizeof *p_psf);
+    out->p_bag_psf = p_bag_psf;
+
+    memcpy(mem->p_psf, p_psf, LCAC_COMPARTMENTS * sizeof *p_psf);
+    mem->p_bag_psf = p_bag_psf;
+    memcpy(mem->terrain_mean_ft, out->geom.terrain_mean_ft, sizeof mem->terrain_mean_ft);
+    memcpy(mem->deflection_ft, out->geom.deflection_ft, sizeof mem->deflection_ft);
+    mem->has_history = 1;
+}
+
 int lcac_cushion_step(const lcac_craft_params *p, lcac_cushion_memory *mem,
                       const lcac_cushion_input *in, lcac_cushion_output *out)
 {
@@ -96,16 +112,6 @@ int lcac_cushion_step(const lcac_craft_params *p, lcac_cushion_memory *mem,
     memcpy(p_psf, mem->p_psf, sizeof p_psf);
     out->pressure_iterations =
         lcac_pressures_solve(p, in, &out->geom, mem, p->pressure_sweeps, p_psf, &p_bag);
-
-    lcac_flow_terms_evaluate(p, in, &out->geom, mem, p_psf, p_bag, &out->flows);
-    lcac_cushion_forces(p, in, &out->geom, p_psf, mem->deflection_ft, mem->has_history, out);
-    memcpy(out->p_psf, p_psf, sizeof p_psf);
-    out->p_bag_psf = p_bag;
-
-    memcpy(mem->p_psf, p_psf, sizeof p_psf);
-    mem->p_bag_psf = p_bag;
-    memcpy(mem->terrain_mean_ft, out->geom.terrain_mean_ft, sizeof mem->terrain_mean_ft);
-    memcpy(mem->deflection_ft, out->geom.deflection_ft, sizeof mem->deflection_ft);
-    mem->has_history = 1;
+    lcac_cushion_step_finish(p, mem, in, p_psf, p_bag, out);
     return LCAC_OK;
 }

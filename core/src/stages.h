@@ -65,4 +65,16 @@ int lcac_pressures_solve(const lcac_craft_params *p, const lcac_cushion_input *i
                          const lcac_cushion_geometry *g, const lcac_cushion_memory *mem,
                          int sweeps, double p_psf[LCAC_COMPARTMENTS], double *p_bag_psf);
 
+/* pressure_reference.c: compartment c's volume before_end_s before the
+ * frame's end when it moves with the pumping q_pump_cfs (= dV/dt) from the
+ * frame geometry's, never below volume.c's floor. */
+double lcac_frame_volume_ft3(const lcac_craft_params *p, const lcac_cushion_geometry *g, int c,
+                             double q_pump_cfs, double before_end_s);
+
+/* cushion.c: the step after its pressures: flows, forces, the outputs and
+ * the memory for the next frame, from the solved pressures. */
+void lcac_cushion_step_finish(const lcac_craft_params *p, lcac_cushion_memory *mem,
+                              const lcac_cushion_input *in, const double p_psf[LCAC_COMPARTMENTS],
+                              double p_bag_psf, lcac_cushion_output *out);
+
 #endif

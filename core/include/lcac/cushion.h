@@ -93,6 +93,7 @@ enum lcac_status {
     LCAC_ERR_NONFINITE = -1,   /* an input is NaN or infinite */
     LCAC_ERR_RANGE = -2,       /* an input is out of its physical range */
     LCAC_ERR_TOO_MANY = -3,    /* more features than LCAC_MAX_FEATURES_PER_STEP */
+    LCAC_ERR_SOLVER = -4,      /* the reference solver (solver.h) failed */
 };
 
 /* Start a memory from pressures (for example the trim's) with no history. */

@@ -1,0 +1,190 @@
+/*
+ * fidelity.c - the fidelity study's runs (fidelity.h).
+ *
+ * A run is lcac_sim_frame frame after frame, exactly as lcac-sim runs it,
+ * with the solver set before the first frame.  Timing: the overland step
+ * is replayed outside the frame from a copy of its memory and its input
+ * (lcac_sim_overland_input before the frame, the fan flow from the
+ * frame's record), so the time is the step's alone, not the motion's or
+ * the media's; the replay must give the frame's pressures bit for bit,
+ * which also checks that a step depends only on its inputs (CVODE is
+ * re-initialised each frame).
+ */
+#include "fidelity.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "load.h"
+#include "sim.h"
+
+static double now_us(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
+}
+
+const char *fidelity_quantity_name(enum fidelity_quantity q)
+{
+    static const char *names[FID_N] = {"p_fwd (psf)", "p_aft_port (psf)", "p_aft_stbd (psf)",
+                                       "p_bag (psf)", "heave (ft)",       "pitch (mrad)"};
+    return q < FID_N ? names[q] : "?";
+}
+
+void fidelity_run_free(fidelity_run *r)
+{
+    for (int q = 0; q < FID_N; q++)
+        free(r->value[q]);
+    free(r->step_us);
+    memset(r, 0, sizeof *r);
+}
+
+static int run_alloc(fidelity_run *r, long frames, int timed)
+{
+    memset(r, 0, sizeof *r);
+    for (int q = 0; q < FID_N; q++)
+        if ((r->value[q] = calloc((size_t)frames, sizeof(double))) == NULL)
+            return -1;
+    if (timed && (r->step_us = calloc((size_t)frames, sizeof(double))) == NULL)
+        return -1;
+    return 0;
+}
+
+static void keep(fidelity_run *r, long i, const lcac_frame_record *rec)
+{
+    double roll, pitch, yaw;
+    lcac_state_euler(&rec->state, &roll, &pitch, &yaw);
+    for (int c = 0; c < LCAC_COMPARTMENTS; c++)
+        r->value[FID_P_FWD + c][i] = rec->overland.p_psf[c];
+    r->value[FID_P_BAG][i] = rec->overland.p_bag_psf;
+    r->value[FID_ALT][i] = -rec->state.pos_ned_ft[2];
+    r->value[FID_PITCH][i] = pitch * 1e3;
+    r->iterations += rec->overland.pressure_iterations;
+}
+
+/* The overland step of the frame just run, replayed: fastest of three, us.
+ * -1 when a replay does not reproduce the frame's pressures. */
+static double replay_us(const lcac_sim *sim, const lcac_cushion_memory *mem,
+                        const lcac_cushion_input *in, const lcac_frame_record *rec)
+{
+    double best = 1e30;
+    for (int k = 0; k < 3; k++) {
+        lcac_cushion_memory m = *mem;
+        lcac_cushion_output out;
+        const double t0 = now_us();
+        const int rc = lcac_cushion_step_solver(sim->craft, &sim->solver, &m, in, &out);
+        const double t = now_us() - t0;
+        if (rc != LCAC_OK || memcmp(out.p_psf, rec->overland.p_psf, sizeof out.p_psf) != 0 ||
+            out.p_bag_psf != rec->overland.p_bag_psf)
+            return -1.0;
+        best = t < best ? t : best;
+    }
+    return best;
+}
+
+static int run_frames(lcac_sim *sim, int timed, fidelity_run *out, char *err, size_t err_size)
+{
+    lcac_frame_record rec;
+    lcac_media_sample media;
+    lcac_cushion_memory mem;
+    lcac_cushion_input in;
+    for (long i = 0; i < out->frames; i++) {
+        if (timed) {
+            const lcac_fan_flow no_fan = {0.0, 0.0, 0.0};
+            media = sim->media_prev;
+            mem = sim->overland_mem;
+            lcac_sim_overland_input(sim, &no_fan, &in);
+            in.features = media.features; /* sim's own copy is replaced by the frame */
+        }
+        if (lcac_sim_frame(sim, &rec, err, err_size) != 0) {
+            out->frames = i;
+            return -1;
+        }
+        keep(out, i, &rec);
+        if (timed) {
+            in.fan = rec.fan;
+            out->step_us[i] = replay_us(sim, &mem, &in, &rec);
+            if (out->step_us[i] < 0.0) {
+                snprintf(err, err_size, "tick %lld: the replayed overland step differs", rec.tick);
+                out->frames = i;
+                return -1;
+            }
+        }
+    }
+    return 0;
+}
+
+int fidelity_run_scenario(const char *name, enum lcac_solver_kind kind, int substeps, int timed,
+                          fidelity_run *out, char *err, size_t err_size)
+{
+    lcac_terrain_types types;
+    lcac_craft_params craft;
+    lcac_scenario sc;
+    memset(out, 0, sizeof *out);
+    if (lcac_load_types(NULL, &types, err, err_size) != 0 ||
+        lcac_load_craft(NULL, &craft, err, err_size) != 0 ||
+        lcac_load_scenario(name, &types, &sc, err, err_size) != 0)
+        return -1;
+    lcac_sim *sim = malloc(sizeof *sim);
+    const long frames = (long)lcac_sim_frame_count(&sc);
+    int rc = -1;
+    if (sim == NULL || run_alloc(out, frames, timed) != 0) {
+        snprintf(err, err_size, "out of memory");
+        free(sim);
+        fidelity_run_free(out);
+        lcac_scenario_free(&sc);
+        return -1;
+    }
+    out->frames = frames;
+    if (lcac_sim_init(sim, &craft, &sc, LCAC_VISUAL_FEEDBACK, err, err_size) == 0) {
+        if (lcac_sim_set_solver(sim, kind, substeps, err, err_size) == 0)
+            rc = run_frames(sim, timed, out, err, err_size);
+        lcac_sim_destroy(sim);
+    }
+    free(sim);
+    lcac_scenario_free(&sc);
+    return rc;
+}
+
+void fidelity_compare(const fidelity_run *a, const fidelity_run *b, fidelity_diff *d)
+{
+    memset(d, 0, sizeof *d);
+    d->frames = a->frames < b->frames ? a->frames : b->frames;
+    for (int q = 0; q < FID_N; q++) {
+        double sum2 = 0.0;
+        for (long i = 0; i < d->frames; i++) {
+            const double e = b->value[q][i] - a->value[q][i];
+            sum2 += e * e;
+            if (fabs(e) > d->max[q]) {
+                d->max[q] = fabs(e);
+                d->max_frame[q] = i;
+            }
+        }
+        d->rms[q] = d->frames > 0 ? sqrt(sum2 / d->frames) : 0.0;
+    }
+}
+
+static int cmp_double(const void *x, const void *y)
+{
+    const double a = *(const double *)x, b = *(const double *)y;
+    return (a > b) - (a < b);
+}
+
+double fidelity_median_step_us(const fidelity_run *r)
+{
+    if (r->step_us == NULL || r->frames == 0)
+        return 0.0;
+    double *v = malloc((size_t)r->frames * sizeof *v);
+    if (v == NULL)
+        return 0.0;
+    memcpy(v, r->step_us, (size_t)r->frames * sizeof *v);
+    qsort(v, (size_t)r->frames, sizeof *v, cmp_double);
+    const long n = r->frames;
+    const double m = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    free(v);
+    return m;
+}
