@@ -26,6 +26,10 @@ lcac_add_test(test_config core core/test_config.c)
 lcac_add_test(test_sim core core/test_sim.c)
 
 add_subdirectory(bench)
+# The reference pressure solver's oracles and the fidelity bounds (the
+# study's runs are shared with bench_fidelity).
+lcac_add_test(test_reference core core/test_reference.c)
+target_link_libraries(test_reference PRIVATE lcac_fidelity)
 
 # Reference runs (tests/reference/): each built-in scenario run by lcac-sim
 # and compared with the rows kept in tests/reference/NAME.csv by

@@ -116,6 +116,14 @@ for d in abc -1 nan inf 0 5s 1e999 ""; do
     -- --duration "$d" "${out[@]}"
 done
 expect_error "option without its argument" "requires an argument" -- "${out[@]}" --scenario
+expect_error "unknown --solver" "--solver: expected realtime or reference, got 'cvode'" \
+  -- --solver cvode "${out[@]}"
+for n in 0 -3 1001 2.5 x ""; do
+  expect_error "--substeps '$n'" "--substeps: expected an integer 1 to 1000, got '$n'" \
+    -- --substeps "$n" "${out[@]}"
+done
+expect_error "--substeps with the reference" "--substeps is for the real-time scheme" \
+  -- --solver reference --substeps 5 "${out[@]}"
 expect_error "unknown built-in scenario" "no built-in scenario 'nosuch'" \
   -- --scenario nosuch "${out[@]}"
 
