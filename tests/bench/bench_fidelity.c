@@ -7,10 +7,13 @@
  *      pressure, heave, pitch): largest and RMS difference, reference minus
  *      real-time, frame by frame along the whole run (both runs from the
  *      same initial conditions, each feeding its own forces to motion);
- *   2. the overland step's cost per frame, median of the fastest of three
+ *   2. one frame at a time: each frame of the real-time runs stepped again
+ *      by the reference from the same memory and input, the difference of
+ *      that one frame with no diverged trajectory behind it;
+ *   3. the overland step's cost per frame, median of the fastest of three
  *      replays of each frame: real-time 30 Hz, real-time 150 Hz (the scheme
  *      stepped 5 times a frame), reference, and CVODE's steps per frame;
- *   3. the frame-rate study: the 30 Hz scheme against itself at 150 Hz and
+ *   4. the frame-rate study: the 30 Hz scheme against itself at 150 Hz and
  *      against the reference, and 150 Hz against the reference, with the
  *      time of the largest cushion-pressure difference.
  * Runs bounded by the scenarios' durations (at most 1800 frames each).
@@ -39,7 +42,9 @@ static int run_all(const char *name, scenario_runs *s)
     static const int substeps[N_SOLVERS] = {1, 5, 1};
     char err[512];
     for (int k = 0; k < N_SOLVERS; k++) {
-        if (fidelity_run_scenario(name, kind[k], substeps[k], 1, &s->run[k], err, sizeof err) != 0) {
+        const int flags = FID_TIMED | (k == REF ? 0 : FID_LOCAL);
+        if (fidelity_run_scenario(name, kind[k], substeps[k], flags, &s->run[k], err, sizeof err) !=
+            0) {
             fprintf(stderr, "bench_fidelity: %s, solver %d: %s\n", name, k, err);
             return -1;
         }
@@ -63,6 +68,24 @@ static void table_fidelity(const scenario_runs *s)
         for (int q = 0; q < FID_N; q++)
             printf(" %.3g / %.3g |", d.max[q], d.rms[q]);
         printf("\n");
+    }
+}
+
+static void table_local(const scenario_runs *s)
+{
+    printf("\n### One frame from the same memory and input: reference minus real-time, "
+           "largest / RMS (psf)\n\n| scenario | scheme | p_fwd | p_aft_port | p_aft_stbd | "
+           "p_bag |\n|---|---|---|---|---|---|\n");
+    for (int i = 0; i < N_SCENARIOS; i++) {
+        for (int k = RT30; k <= RT150; k++) {
+            printf("| %s | %s |", k == RT30 ? SCENARIOS[i] : "", k == RT30 ? "30 Hz" : "150 Hz");
+            for (int q = FID_P_FWD; q <= FID_P_BAG; q++) {
+                double max, rms;
+                fidelity_local_stats(&s[i].run[k], q, &max, &rms);
+                printf(" %.3g / %.3g |", max, rms);
+            }
+            printf("\n");
+        }
     }
 }
 
@@ -117,6 +140,7 @@ int main(int argc, char **argv)
     if (rc == 0) {
         printf("## Fidelity: real-time pressure scheme against the CVODE reference\n");
         table_fidelity(s);
+        table_local(s);
         table_cost(s);
         table_frame_rate(s);
     }

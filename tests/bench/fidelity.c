@@ -40,17 +40,22 @@ void fidelity_run_free(fidelity_run *r)
     for (int q = 0; q < FID_N; q++)
         free(r->value[q]);
     free(r->step_us);
+    for (int q = 0; q <= FID_P_BAG; q++)
+        free(r->local_diff[q]);
     memset(r, 0, sizeof *r);
 }
 
-static int run_alloc(fidelity_run *r, long frames, int timed)
+static int run_alloc(fidelity_run *r, long frames, int flags)
 {
     memset(r, 0, sizeof *r);
     for (int q = 0; q < FID_N; q++)
         if ((r->value[q] = calloc((size_t)frames, sizeof(double))) == NULL)
             return -1;
-    if (timed && (r->step_us = calloc((size_t)frames, sizeof(double))) == NULL)
+    if ((flags & FID_TIMED) && (r->step_us = calloc((size_t)frames, sizeof(double))) == NULL)
         return -1;
+    for (int q = 0; q <= FID_P_BAG && (flags & FID_LOCAL); q++)
+        if ((r->local_diff[q] = calloc((size_t)frames, sizeof(double))) == NULL)
+            return -1;
     return 0;
 }
 
@@ -86,14 +91,32 @@ static double replay_us(const lcac_sim *sim, const lcac_cushion_memory *mem,
     return best;
 }
 
-static int run_frames(lcac_sim *sim, int timed, fidelity_run *out, char *err, size_t err_size)
+/* The reference from the frame's own memory and input: its pressures
+ * minus the frame's, into local_diff.  -1 when the reference fails. */
+static int local_step(const lcac_sim *sim, const lcac_solver *reference,
+                      const lcac_cushion_memory *mem, const lcac_cushion_input *in,
+                      const lcac_frame_record *rec, fidelity_run *out, long i)
+{
+    lcac_cushion_memory m = *mem;
+    lcac_cushion_output o;
+    if (lcac_cushion_step_solver(sim->craft, reference, &m, in, &o) != LCAC_OK)
+        return -1;
+    for (int c = 0; c < LCAC_COMPARTMENTS; c++)
+        out->local_diff[FID_P_FWD + c][i] = o.p_psf[c] - rec->overland.p_psf[c];
+    out->local_diff[FID_P_BAG][i] = o.p_bag_psf - rec->overland.p_bag_psf;
+    return 0;
+}
+
+static int run_frames(lcac_sim *sim, int flags, const lcac_solver *reference, fidelity_run *out,
+                      char *err, size_t err_size)
 {
     lcac_frame_record rec;
     lcac_media_sample media;
     lcac_cushion_memory mem;
     lcac_cushion_input in;
+    const int replay = flags & (FID_TIMED | FID_LOCAL);
     for (long i = 0; i < out->frames; i++) {
-        if (timed) {
+        if (replay) {
             const lcac_fan_flow no_fan = {0.0, 0.0, 0.0};
             media = sim->media_prev;
             mem = sim->overland_mem;
@@ -105,20 +128,24 @@ static int run_frames(lcac_sim *sim, int timed, fidelity_run *out, char *err, si
             return -1;
         }
         keep(out, i, &rec);
-        if (timed) {
+        if (replay)
             in.fan = rec.fan;
-            out->step_us[i] = replay_us(sim, &mem, &in, &rec);
-            if (out->step_us[i] < 0.0) {
-                snprintf(err, err_size, "tick %lld: the replayed overland step differs", rec.tick);
-                out->frames = i;
-                return -1;
-            }
+        if ((flags & FID_TIMED) && (out->step_us[i] = replay_us(sim, &mem, &in, &rec)) < 0.0) {
+            snprintf(err, err_size, "tick %lld: the replayed overland step differs", rec.tick);
+            out->frames = i;
+            return -1;
+        }
+        if ((flags & FID_LOCAL) && local_step(sim, reference, &mem, &in, &rec, out, i) != 0) {
+            snprintf(err, err_size, "tick %lld: the reference failed on the frame's input",
+                     rec.tick);
+            out->frames = i;
+            return -1;
         }
     }
     return 0;
 }
 
-int fidelity_run_scenario(const char *name, enum lcac_solver_kind kind, int substeps, int timed,
+int fidelity_run_scenario(const char *name, enum lcac_solver_kind kind, int substeps, int flags,
                           fidelity_run *out, char *err, size_t err_size)
 {
     lcac_terrain_types types;
@@ -132,7 +159,7 @@ int fidelity_run_scenario(const char *name, enum lcac_solver_kind kind, int subs
     lcac_sim *sim = malloc(sizeof *sim);
     const long frames = (long)lcac_sim_frame_count(&sc);
     int rc = -1;
-    if (sim == NULL || run_alloc(out, frames, timed) != 0) {
+    if (sim == NULL || run_alloc(out, frames, flags) != 0) {
         snprintf(err, err_size, "out of memory");
         free(sim);
         fidelity_run_free(out);
@@ -140,11 +167,15 @@ int fidelity_run_scenario(const char *name, enum lcac_solver_kind kind, int subs
         return -1;
     }
     out->frames = frames;
-    if (lcac_sim_init(sim, &craft, &sc, LCAC_VISUAL_FEEDBACK, err, err_size) == 0) {
+    lcac_solver reference;
+    if (lcac_solver_init(&reference, LCAC_SOLVER_REFERENCE, 1) != 0) {
+        snprintf(err, err_size, "cannot create the reference solver");
+    } else if (lcac_sim_init(sim, &craft, &sc, LCAC_VISUAL_FEEDBACK, err, err_size) == 0) {
         if (lcac_sim_set_solver(sim, kind, substeps, err, err_size) == 0)
-            rc = run_frames(sim, timed, out, err, err_size);
+            rc = run_frames(sim, flags, &reference, out, err, err_size);
         lcac_sim_destroy(sim);
     }
+    lcac_solver_destroy(&reference);
     free(sim);
     lcac_scenario_free(&sc);
     return rc;
@@ -166,6 +197,17 @@ void fidelity_compare(const fidelity_run *a, const fidelity_run *b, fidelity_dif
         }
         d->rms[q] = d->frames > 0 ? sqrt(sum2 / d->frames) : 0.0;
     }
+}
+
+void fidelity_local_stats(const fidelity_run *r, int q, double *max, double *rms)
+{
+    double m = 0.0, sum2 = 0.0;
+    for (long i = 0; i < r->frames && q >= 0 && q <= FID_P_BAG && r->local_diff[q]; i++) {
+        m = fmax(m, fabs(r->local_diff[q][i]));
+        sum2 += r->local_diff[q][i] * r->local_diff[q][i];
+    }
+    *max = m;
+    *rms = r->frames > 0 ? sqrt(sum2 / r->frames) : 0.0;
 }
 
 static int cmp_double(const void *x, const void *y)

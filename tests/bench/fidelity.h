@@ -23,9 +23,16 @@ enum fidelity_quantity {
 typedef struct fidelity_run {
     long frames;
     double *value[FID_N];  /* per frame, the CSV's row values at tick 5 i */
-    double *step_us;       /* per frame: the overland step's cost (timed runs), else NULL */
+    double *step_us;       /* per frame: the overland step's cost (FID_TIMED), else NULL */
+    /* per frame (FID_LOCAL), else NULL: the reference's pressures minus this
+     * run's from the very same memory and input, one frame's difference with
+     * no trajectory behind it; indices FID_P_FWD .. FID_P_BAG */
+    double *local_diff[FID_P_BAG + 1];
     long iterations;       /* pressure iterations or CVODE steps, all frames */
 } fidelity_run;
+
+/* What fidelity_run_scenario measures besides the values. */
+enum { FID_TIMED = 1, FID_LOCAL = 2 };
 
 typedef struct fidelity_diff {
     long frames;
@@ -35,12 +42,17 @@ typedef struct fidelity_diff {
 
 /*
  * Run the built-in scenario NAME (its whole duration) with the solver kind
- * and substeps.  timed: replay each frame's overland step (same input, same
- * memory) three times, keep the fastest in step_us, and check the replay
- * gives the run's pressures bit for bit.  Returns 0, or -1 with a message.
+ * and substeps.  flags FID_TIMED: replay each frame's overland step (same
+ * input, same memory) three times, keep the fastest in step_us, and check
+ * the replay gives the run's pressures bit for bit.  FID_LOCAL: also step
+ * the reference from that memory and input, into local_diff.  Returns 0,
+ * or -1 with a message.
  */
-int fidelity_run_scenario(const char *name, enum lcac_solver_kind kind, int substeps, int timed,
+int fidelity_run_scenario(const char *name, enum lcac_solver_kind kind, int substeps, int flags,
                           fidelity_run *out, char *err, size_t err_size);
+
+/* Largest and RMS of local_diff[q] (0 without FID_LOCAL). */
+void fidelity_local_stats(const fidelity_run *r, int q, double *max, double *rms);
 void fidelity_run_free(fidelity_run *r);
 
 /* Differences b - a over the frames both have. */
