@@ -74,6 +74,7 @@ typedef struct options {
     double stagger_s;   /* pause between two starts */
     int threads;        /* all federates as threads of one lcac-host process */
     int external_pilot; /* --pilot external: the scenario federate publishes no PilotControls */
+    const char *solver; /* --solver: the overland federate's pressure solution; NULL default */
 } options;
 
 typedef struct child {
@@ -97,7 +98,7 @@ static void usage(FILE *f)
             "usage: lcac-federation [--scenario NAME] [--mode lockstep|realtime] [--out DIR]\n"
             "                       [--domain N] [--exercise NAME] [--reverse] [--timeout S]\n"
             "                       [--stagger S] [--hosting processes|threads]\n"
-            "                       [--pilot scenario|external]\n"
+            "                       [--pilot scenario|external] [--solver realtime|reference]\n"
             "\n"
             "Runs the whole LCAC federation (scenario, weight, visual, media, propulsion,\n"
             "overland, motion, recorder) as processes on loopback and leaves in DIR the\n"
@@ -115,6 +116,8 @@ static void usage(FILE *f)
             "                    lcac-host process, one thread each)\n"
             "  --pilot WHO       scenario (default) flies the scenario's timeline; external:\n"
             "                    another program publishes PilotControls(T) every frame\n"
+            "  --solver S        the overland federate's pressure solution: realtime (default)\n"
+            "                    or reference (CVODE over each frame; processes hosting only)\n"
             "  --help            this text\n"
             "The scenario's instructor timeline (FREEZE with a hold, RESET) is applied by\n"
             "every federate at the same tick; lcac-instructor sends the same commands to a\n"
@@ -131,10 +134,11 @@ static int parse_args(int argc, char **argv, options *o)
         {"exercise", required_argument, NULL, 'e'}, {"reverse", no_argument, NULL, 'r'},
         {"timeout", required_argument, NULL, 't'},  {"help", no_argument, NULL, 'h'},
         {"stagger", required_argument, NULL, 'g'},  {"hosting", required_argument, NULL, 'H'},
-        {"pilot", required_argument, NULL, 'p'},    {NULL, 0, NULL, 0}};
+        {"pilot", required_argument, NULL, 'p'},    {"solver", required_argument, NULL, 'S'},
+        {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (options){"beach", "lcac-federation-out", "lockstep", (int)(120 + pid % 111), "", 0,
-                   600.0, 0.0, 0, 0};
+                   600.0, 0.0, 0, 0, NULL};
     snprintf(o->exercise, sizeof o->exercise, "lcac-%ld", pid);
     int ch;
     while ((ch = getopt_long(argc, argv, "s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
@@ -163,6 +167,14 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             o->external_pilot = strcmp(optarg, "external") == 0;
+            break;
+        case 'S':
+            if (strcmp(optarg, "realtime") != 0 && strcmp(optarg, "reference") != 0) {
+                fprintf(stderr, "lcac-federation: --solver: realtime or reference, got '%s'\n",
+                        optarg);
+                return -1;
+            }
+            o->solver = optarg;
             break;
         case 's': o->scenario = optarg; break;
         case 'o': o->out = optarg; break;
@@ -204,6 +216,10 @@ static int parse_args(int argc, char **argv, options *o)
     }
     if (optind < argc) {
         fprintf(stderr, "lcac-federation: unexpected argument '%s'\n", argv[optind]);
+        return -1;
+    }
+    if (o->solver && o->threads) {
+        fprintf(stderr, "lcac-federation: --solver needs --hosting processes\n");
         return -1;
     }
     return 0;
@@ -266,6 +282,10 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
     if (o->external_pilot && (host_roles || strcmp(c->role, "scenario") == 0)) {
         argv[n++] = "--pilot";
         argv[n++] = "external";
+    }
+    if (o->solver && !host_roles && strcmp(c->role, "overland") == 0) {
+        argv[n++] = "--solver";
+        argv[n++] = (char *)o->solver;
     }
     if (host_roles || strcmp(c->role, "recorder") == 0) {
         argv[n++] = "--db";

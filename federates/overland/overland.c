@@ -34,15 +34,18 @@
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
+#include "lcac/solver.h"
 #include "fom.h"
 #include "load.h"
 #include "sim.h"
 
 const char lcac_overland_usage[] =
-    "The overland federate takes no options of its own: it reads each frame's\n"
-    "craft state, terrain points, media and fan flow, the weight and balance\n"
-    "and the initial conditions, and publishes the overland forces and the\n"
-    "bag pressure of each frame.\n";
+    "The overland federate reads each frame's craft state, terrain points, media\n"
+    "and fan flow, the weight and balance and the initial conditions, and\n"
+    "publishes the overland forces and the bag pressure of each frame.\n"
+    "  --solver S      realtime (default: the paper's backward step per frame) or\n"
+    "                  reference (CVODE BDF over the frame, core/include/lcac/solver.h)\n"
+    "  --substeps N    realtime: backward steps per frame (default 1; 5 = 150 Hz)\n";
 
 /* Terrain altitudes beyond this are no terrain (ft). */
 #define OVERLAND_MAX_ALT_FT 1e5
@@ -64,6 +67,8 @@ typedef struct overland_fed {
     int inputs_made;
     dds_entity_t forces_writer, bag_writer;
     long long frames;
+    lcac_solver solver;            /* the pressure solution (solver.h) */
+    int solver_made;
     lcac_fed_run run;
     double ic_cushion_psf[LCAC_COMPARTMENTS], ic_bag_psf; /* the trim: memory at 0 and at a reset */
     double release_s;                          /* when the frame was released (monotonic s) */
@@ -384,7 +389,7 @@ static int step(overland_fed *ov, long long T, char *err, size_t err_size)
     in.fan.p_ref_psf = fan->p_ref_psf;
     in.mass = ov->mass;
     in.dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
-    const int rc = lcac_cushion_step(&ov->craft, &ov->mem, &in, &ov->out);
+    const int rc = lcac_cushion_step_solver(&ov->craft, &ov->solver, &ov->mem, &in, &ov->out);
     if (rc != LCAC_OK) {
         publish_refusal(ov, T, rc, (int)md->water_segments);
         snprintf(err, err_size, "tick %lld: overland refused its input (status %d)", T, rc);
@@ -488,16 +493,32 @@ static void overland_fed_free(overland_fed *ov)
         lcac_fed_input_fini(ins[i]);
     if (ov->scenario_loaded)
         lcac_scenario_free(&ov->scenario);
+    if (ov->solver_made)
+        lcac_solver_destroy(&ov->solver);
     free(ov);
 }
 
 int lcac_overland_federate(const lcac_fed_options *o, char *err, size_t err_size)
+{
+    const lcac_overland_fed_options oo = {LCAC_SOLVER_REALTIME, 1};
+    return lcac_overland_federate_with(o, &oo, err, err_size);
+}
+
+int lcac_overland_federate_with(const lcac_fed_options *o, const lcac_overland_fed_options *oo,
+                                char *err, size_t err_size)
 {
     overland_fed *ov = calloc(1, sizeof *ov);
     if (!ov) {
         snprintf(err, err_size, "out of memory");
         return -1;
     }
+    if (lcac_solver_init(&ov->solver, oo->solver, oo->substeps) != 0) {
+        snprintf(err, err_size, "cannot set up the %s solver with %d substeps",
+                 lcac_solver_kind_name(oo->solver), oo->substeps);
+        free(ov);
+        return -1;
+    }
+    ov->solver_made = 1;
     ov->o = o;
     ov->fed = lcac_fed_join(o, err, err_size);
     if (!ov->fed) {

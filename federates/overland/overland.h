@@ -15,6 +15,7 @@
 #include <stddef.h>
 
 #include "fed.h"
+#include "lcac/solver.h"
 
 /* The options lcac-overland adds to the common ones (for --help). */
 extern const char lcac_overland_usage[];
@@ -28,5 +29,15 @@ extern const char lcac_overland_usage[];
  * model this project does not have would take over; a refused peer).
  */
 int lcac_overland_federate(const lcac_fed_options *o, char *err, size_t err_size);
+
+/* Its own options: the pressure solution (lcac/solver.h; the federation's
+ * runs use the default, the paper's real-time scheme). */
+typedef struct lcac_overland_fed_options {
+    enum lcac_solver_kind solver;
+    int substeps;
+} lcac_overland_fed_options;
+
+int lcac_overland_federate_with(const lcac_fed_options *o, const lcac_overland_fed_options *oo,
+                                char *err, size_t err_size);
 
 #endif

@@ -64,3 +64,10 @@ add_test(NAME federation_realtime
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.sh $<TARGET_FILE:lcac-federation>
           $<TARGET_FILE:lcac-sim>)
 set_tests_properties(federation_realtime PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
+
+# Issue 6: the overland federate's --solver reference equals lcac-sim's (domain 116).
+add_test(NAME federation_reference_solver
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_solver.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim>)
+set_tests_properties(federation_reference_solver PROPERTIES LABELS federation TIMEOUT 300
+  RUN_SERIAL ON)
