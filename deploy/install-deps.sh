@@ -9,6 +9,7 @@ packages=(
   libsundials-dev
   libyaml-dev libcmocka-dev
   libgdal-dev libxml2-dev libsqlite3-dev gnuplot-nox
+  iproute2 bc   # tests/deploy: network namespaces and veth links (ip), timings (bc)
 )
 
 missing=()

@@ -13,3 +13,13 @@ target_link_libraries(lcac-host PRIVATE lcac_fed_scenario lcac_fed_weight lcac_f
   lcac_fed_media lcac_fed_propulsion lcac_fed_overland lcac_fed_motion lcac_fed_recorder
   Threads::Threads)
 install(TARGETS lcac-host)
+
+# lcac-deploy: one host's share of a federation manifest (issue 5, deploy/;
+# lcac_deploy.c, deploy_manifest.c).  The manifest is read with core/config's
+# strict YAML layer (yaml_doc.h, private to core/config, hence the include
+# path) so its errors read like the other configuration files'.
+add_executable(lcac-deploy launch/lcac_deploy.c launch/deploy_manifest.c)
+target_include_directories(lcac-deploy PRIVATE ${PROJECT_SOURCE_DIR}/core/config)
+target_compile_definitions(lcac-deploy PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+target_link_libraries(lcac-deploy PRIVATE lcac_config)
+install(TARGETS lcac-deploy)

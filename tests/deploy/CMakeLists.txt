@@ -1,0 +1,23 @@
+# ---- issue 5, deploy/ and "Several hosts" (tests/deploy/test_*.sh of the
+# deploy engineer): label deploy.  Domains 40..44, each test its own, and
+# exercises named after the test and its pid.
+# The manifest reader's every error, with file and line; --help; --check.
+add_test(NAME deploy_manifest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_manifest.sh $<TARGET_FILE:lcac-deploy>
+          ${PROJECT_SOURCE_DIR}/deploy)
+set_tests_properties(deploy_manifest PROPERTIES LABELS deploy TIMEOUT 120)
+# One host through lcac-deploy (loopback.xml): lcac-sim's CSV; SIGTERM passed
+# on to the federates, each exit reported.  Domains 43 and 44.
+add_test(NAME deploy_local
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_deploy_local.sh $<TARGET_FILE:lcac-deploy>
+          $<TARGET_FILE:lcac-sim> ${PROJECT_SOURCE_DIR}/deploy)
+set_tests_properties(deploy_local PROPERTIES LABELS deploy TIMEOUT 300 RUN_SERIAL ON)
+# Three hosts in network namespaces (needs root; skipped, exit 77, without):
+# clean, 5% transmit loss and unicast discovery, each lcac-sim's CSV byte
+# for byte.  Domains 40..42.
+add_test(NAME deploy_netns
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_netns.sh $<TARGET_FILE:lcac-deploy>
+          $<TARGET_FILE:lcac-sim> ${PROJECT_SOURCE_DIR}/deploy)
+set_tests_properties(deploy_netns PROPERTIES LABELS deploy TIMEOUT 1200 RUN_SERIAL ON
+  SKIP_RETURN_CODE 77)
+# ---- end of the deploy engineer's block
