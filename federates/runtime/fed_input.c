@@ -3,6 +3,8 @@
  */
 #include "fed_input.h"
 
+#include "fom.h"
+
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -142,8 +144,47 @@ static int acceptable(lcac_fed_input *in)
     return 0;
 }
 
+/* The publisher of the input's topic and what this federate knows of it. */
+static void describe_publisher(const lcac_fed_input *in, char *buf, size_t size)
+{
+    static const char *const states[] = {"JOINING", "READY", "RUNNING", "FROZEN", "RESIGNED",
+                                         "REFUSED"};
+    const char *role = lcac_fom_topic_publisher(in->topic);
+    int alive = 0;
+    const int st = role ? lcac_fed_peer_state(in->fed, role, &alive) : -1;
+    if (!role)
+        snprintf(buf, size, "its publisher");
+    else if (st < 0)
+        snprintf(buf, size, "%s (never seen)", role);
+    else
+        snprintf(buf, size, "%s (%s at tick %lld, %s)", role,
+                 st < 6 ? states[st] : "?", lcac_fed_peer_tick(in->fed, role),
+                 alive ? "alive" : "not alive");
+}
+
+/* A deadline missed on the reader is logged when DDS counts it. */
+static void report_deadlines(lcac_fed_input *in)
+{
+    dds_requested_deadline_missed_status_t st;
+    if (dds_get_requested_deadline_missed_status(in->reader, &st) != DDS_RETCODE_OK ||
+        (long long)st.total_count <= in->deadlines_reported)
+        return;
+    /* the first at once, then at most one line per LCAC_FED_WAIT_REPORT_S
+     * (a frozen federation misses a deadline every 3 periods) */
+    const double now = lcac_fed_monotonic_s();
+    if (in->deadlines_reported > 0 && now - in->deadline_logged_s < LCAC_FED_WAIT_REPORT_S)
+        return;
+    in->deadline_logged_s = now;
+    char who[160];
+    describe_publisher(in, who, sizeof who);
+    lcac_fed_log(in->fed, "%s: deadline missed (%u in all): nothing from %s for the deadline",
+                 in->topic, (unsigned)st.total_count, who);
+    in->deadlines_reported = st.total_count;
+}
+
 int lcac_fed_input_poll(lcac_fed_input *in)
 {
+    report_deadlines(in);
     int filed = 0;
     for (int guard = 0; guard < 100000; guard++) {
         void *samples[1] = {in->scratch};
@@ -192,12 +233,23 @@ double lcac_fed_monotonic_s(void)
 
 const void *lcac_fed_input_wait(lcac_fed_input *in, long long tick, double timeout_s)
 {
-    const double end = lcac_fed_monotonic_s() + timeout_s;
+    const double start = lcac_fed_monotonic_s(), end = start + timeout_s;
+    double report_at = start + LCAC_FED_WAIT_REPORT_S;
     for (;;) {
         lcac_fed_input_poll(in);
         const void *s = lcac_fed_input_get(in, tick);
-        if (s || lcac_fed_should_stop(in->fed) || lcac_fed_monotonic_s() > end)
+        const double now = lcac_fed_monotonic_s();
+        if (s || lcac_fed_should_stop(in->fed) || now > end)
             return s;
+        if (now >= report_at) { /* a stall: say who the federation waits for */
+            char who[160];
+            describe_publisher(in, who, sizeof who);
+            lcac_fed_log(in->fed, "waiting %.0f s for %s tick %lld from %s; giving up after %.0f s",
+                         now - start, in->topic, tick, who, timeout_s);
+            report_at += LCAC_FED_WAIT_REPORT_S;
+            char ignored[256];
+            (void)lcac_fed_poll_peers(in->fed, ignored, sizeof ignored); /* their latest state */
+        }
         wait_for_data(in, end);
     }
 }
@@ -225,8 +277,12 @@ const void *lcac_fed_input_frame(lcac_fed_input *in, long long tick, enum lcac_f
     }
     if (!s)
         s = lcac_fed_input_wait(in, tick, timeout_s);
-    if (!s)
-        snprintf(err, err_size, "no %s for tick %lld within %.1f s", in->topic, tick, timeout_s);
+    if (!s) {
+        char who[160];
+        describe_publisher(in, who, sizeof who);
+        snprintf(err, err_size, "no %s for tick %lld within %.1f s: %s stalled or gone", in->topic,
+                 tick, timeout_s, who);
+    }
     return s;
 }
 

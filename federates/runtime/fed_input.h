@@ -22,6 +22,7 @@
 #include "fed.h"
 
 #define LCAC_FED_INPUT_SLOTS 64
+#define LCAC_FED_WAIT_REPORT_S 2.0
 #define LCAC_FED_NO_OFFSET ((size_t)-1)
 
 /* 0 when the sample may be used; else -1 and a reason in why. */
@@ -43,6 +44,8 @@ typedef struct lcac_fed_input {
     void *scratch;                  /* one sample to take into */
     long long rejected;             /* samples refused: range, other craft */
     long long late;                 /* real-time reads that fell back to an older tick */
+    long long deadlines_reported;   /* missed deadlines already logged */
+    double deadline_logged_s;       /* when the last was logged (monotonic s) */
 } lcac_fed_input;
 
 /* Create the topic and reader (QoS profile by name) and the ring.
@@ -64,7 +67,11 @@ const void *lcac_fed_input_latest(const lcac_fed_input *in, long long before_tic
 
 /* Lockstep: poll until the sample of this tick is held, the federate is
  * asked to stop or timeout_s passes (then NULL, and the caller says what it
- * waited for).  Real time callers use lcac_fed_input_get after their budget. */
+ * waited for).  Real time callers use lcac_fed_input_get after their budget.
+ * A stall is reported: every LCAC_FED_WAIT_REPORT_S of waiting the log says
+ * which tick it waits for, from which federate, and that federate's last
+ * state and tick; and every poll logs a missed deadline on the reader as
+ * soon as DDS counts it (a publisher silent for the deadline, 3 periods). */
 const void *lcac_fed_input_wait(lcac_fed_input *in, long long tick, double timeout_s);
 
 /* CLOCK_MONOTONIC now, in seconds. */

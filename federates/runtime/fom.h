@@ -27,4 +27,9 @@ uint64_t lcac_fom_hash(void);
 #define LCAC_TOPIC_FEDERATE_STATUS "lcac_FederateStatus"
 #define LCAC_TOPIC_FEDERATION_CONTROL "lcac_FederationControl"
 
+/* The role that publishes a topic (federates/README.md's schedule), for
+ * messages such as "waiting for lcac_CraftState from motion"; NULL for a
+ * topic every federate writes (status) or one of ours it does not know. */
+const char *lcac_fom_topic_publisher(const char *topic);
+
 #endif

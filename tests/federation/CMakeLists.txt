@@ -71,3 +71,10 @@ add_test(NAME federation_reference_solver
           $<TARGET_FILE:lcac-sim>)
 set_tests_properties(federation_reference_solver PROPERTIES LABELS federation TIMEOUT 300
   RUN_SERIAL ON)
+
+# Issue 5, faults: a stalled federate (SIGSTOP) is reported and waited for,
+# and a stall past the timeout ends the run with a clear message (domain 115).
+add_test(NAME federation_stall
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_stall.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim>)
+set_tests_properties(federation_stall PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# federation_stall: a federate that stops publishing, stalled but not dead
+# (issue 5, "Faults").  The motion federate is stopped with SIGSTOP in the
+# middle of a lockstep beach run:
+#   - for 3 s, then SIGCONT: the others report the missed deadline on
+#     CraftState, say every 2 s that they wait for it from motion (with its
+#     last state and tick), and the run then completes with lcac-sim's CSV
+#     byte for byte: the federation waited, nothing was lost;
+#   - for longer than the federates' timeout (8 s): the federation gives up
+#     with a message naming the topic, the tick and motion, and
+#     lcac-federation ends by itself, failed, within a bounded time.
+#     bash tests/federation/test_stall.sh LCAC_FEDERATION LCAC_SIM
+set -uo pipefail
+if [ $# -ne 2 ]; then
+  echo "usage: bash tests/federation/test_stall.sh LCAC_FEDERATION LCAC_SIM" >&2
+  exit 2
+fi
+fed=$1 sim=$2
+. "$(dirname "$0")/lib.sh"
+domain=115
+timed sim "$sim" --scenario beach --out "$work/beach.csv" --quiet || fail "lcac-sim beach"
+
+# motion_pid EXERCISE: the motion federate of that exercise, waited for up to 20 s
+motion_pid() {
+  local k pid
+  for ((k = 0; k < 200; k++)); do
+    pid=$(pgrep -f "lcac-motion .*--exercise $1( |$)" | head -1)
+    [ -n "$pid" ] && { echo "$pid"; return 0; }
+    sleep 0.1
+  done
+  return 1
+}
+# wait_frames OUT: until the launcher's progress shows a tick past 300 (the run is going)
+wait_frames() {
+  local k
+  for ((k = 0; k < 600; k++)); do
+    grep -qE "\(tick ([3-9][0-9]{2}|[0-9]{4,})\)" "$1" 2>/dev/null && return 0
+    sleep 0.02
+  done
+  return 1
+}
+
+# ---- a 3 s stall --------------------------------------------------------------
+ex="stall-$$-1" dir="$work/short"
+mkdir -p "$dir"
+"$fed" --scenario beach --out "$dir" --timeout 120 --domain $domain --exercise "$ex" \
+  > "$work/short.out" 2>&1 &
+run=$!
+pid=$(motion_pid "$ex") || fail "no motion federate"
+wait_frames "$work/short.out" || fail "the run did not start"
+kill -STOP "$pid"; sleep 3; kill -CONT "$pid"
+if wait $run; then pass "3 s stall: the run completed after motion went on"; else fail "3 s stall: the run failed"; tail -5 "$work/short.out"; fi
+grep -h "deadline missed" "$dir"/logs/*.log | grep -q "lcac_CraftState.*from motion" \
+  && pass "3 s stall: a missed deadline on lcac_CraftState from motion was reported" \
+  || fail "3 s stall: no missed deadline reported on lcac_CraftState"
+grep -hE "waiting [0-9]+ s for lcac_CraftState tick [0-9]+ from motion \(RUNNING at tick [0-9]+" \
+  "$dir"/logs/*.log | head -2 | sed 's/^/  /'
+grep -qhE "waiting [0-9]+ s for lcac_CraftState tick [0-9]+ from motion" "$dir"/logs/*.log \
+  && pass "3 s stall: the federates said they wait for motion's CraftState" \
+  || fail "3 s stall: nobody said who it waits for"
+check "3 s stall: the CSV equals lcac-sim's byte for byte" cmp -s "$work/beach.csv" "$dir/trajectory.csv"
+
+# ---- a stall past the timeout --------------------------------------------------
+ex="stall-$$-2" dir="$work/long"
+mkdir -p "$dir"
+t0=$(date +%s)
+"$fed" --scenario beach --out "$dir" --timeout 8 --domain $domain --exercise "$ex" \
+  > "$work/long.out" 2>&1 &
+run=$!
+pid=$(motion_pid "$ex") || fail "no motion federate"
+wait_frames "$work/long.out" || fail "the run did not start"
+kill -STOP "$pid"
+wait $run; rc=$?
+kill -CONT "$pid" 2>/dev/null; kill -KILL "$pid" 2>/dev/null
+t1=$(date +%s)
+[ $rc -ne 0 ] && pass "long stall: lcac-federation failed (exit $rc) after $((t1 - t0)) s, by itself" \
+  || fail "long stall: lcac-federation reported success"
+[ $((t1 - t0)) -le 40 ] && pass "long stall: ended within 40 s" || fail "long stall: took $((t1 - t0)) s"
+msg=$(grep -hE "no lcac_CraftState for tick [0-9]+ within [0-9.]+ s: motion .* stalled or gone" "$dir"/logs/*.log | head -1)
+[ -n "$msg" ] && pass "long stall: the message names the topic, the tick and motion: ${msg#*] }" \
+  || fail "long stall: no message naming motion"
+lib_finish
