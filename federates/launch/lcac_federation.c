@@ -75,10 +75,13 @@ typedef struct options {
     int threads;        /* all federates as threads of one lcac-host process */
     int external_pilot; /* --pilot external: the scenario federate publishes no PilotControls */
     const char *solver; /* --solver: the overland federate's pressure solution; NULL default */
+    int standby;        /* --standby overland: a hot standby overland beside the primary */
 } options;
 
 typedef struct child {
     const char *role;
+    const char *name;      /* its instance name, NULL: the role's (the standby's differs) */
+    int standby;           /* lcac-overland --standby --name NAME */
     pid_t pid;
     int done, status;
     int have_status;
@@ -99,6 +102,7 @@ static void usage(FILE *f)
             "                       [--domain N] [--exercise NAME] [--reverse] [--timeout S]\n"
             "                       [--stagger S] [--hosting processes|threads]\n"
             "                       [--pilot scenario|external] [--solver realtime|reference]\n"
+            "                       [--standby overland]\n"
             "\n"
             "Runs the whole LCAC federation (scenario, weight, visual, media, propulsion,\n"
             "overland, motion, recorder) as processes on loopback and leaves in DIR the\n"
@@ -118,6 +122,8 @@ static void usage(FILE *f)
             "                    another program publishes PilotControls(T) every frame\n"
             "  --solver S        the overland federate's pressure solution: realtime (default)\n"
             "                    or reference (CVODE over each frame; processes hosting only)\n"
+            "  --standby overland  also start a hot standby overland (overland-standby) that\n"
+            "                    takes over the forces if the primary is lost (processes only)\n"
             "  --help            this text\n"
             "The scenario's instructor timeline (FREEZE with a hold, RESET) is applied by\n"
             "every federate at the same tick; lcac-instructor sends the same commands to a\n"
@@ -135,10 +141,11 @@ static int parse_args(int argc, char **argv, options *o)
         {"timeout", required_argument, NULL, 't'},  {"help", no_argument, NULL, 'h'},
         {"stagger", required_argument, NULL, 'g'},  {"hosting", required_argument, NULL, 'H'},
         {"pilot", required_argument, NULL, 'p'},    {"solver", required_argument, NULL, 'S'},
+        {"standby", required_argument, NULL, 'B'},
         {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (options){"beach", "lcac-federation-out", "lockstep", (int)(120 + pid % 111), "", 0,
-                   600.0, 0.0, 0, 0, NULL};
+                   600.0, 0.0, 0, 0, NULL, 0};
     snprintf(o->exercise, sizeof o->exercise, "lcac-%ld", pid);
     int ch;
     while ((ch = getopt_long(argc, argv, "s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
@@ -175,6 +182,14 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             o->solver = optarg;
+            break;
+        case 'B':
+            if (strcmp(optarg, "overland") != 0) {
+                fprintf(stderr, "lcac-federation: --standby: only overland has one, got '%s'\n",
+                        optarg);
+                return -1;
+            }
+            o->standby = 1;
             break;
         case 's': o->scenario = optarg; break;
         case 'o': o->out = optarg; break;
@@ -218,6 +233,10 @@ static int parse_args(int argc, char **argv, options *o)
         fprintf(stderr, "lcac-federation: unexpected argument '%s'\n", argv[optind]);
         return -1;
     }
+    if (o->standby && o->threads) {
+        fprintf(stderr, "lcac-federation: --standby needs --hosting processes\n");
+        return -1;
+    }
     if (o->solver && o->threads) {
         fprintf(stderr, "lcac-federation: --solver needs --hosting processes\n");
         return -1;
@@ -258,7 +277,8 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
     snprintf(timeout, sizeof timeout, "%g", o->timeout_s < 60.0 ? o->timeout_s : 60.0);
     snprintf(db, sizeof db, "%s/recording.sqlite", o->out);
     snprintf(csv, sizeof csv, "%s/trajectory.csv", o->out);
-    if (snprintf(log, sizeof log, "%s/%s.log", logs_dir, c->role) >= (int)sizeof log) {
+    if (snprintf(log, sizeof log, "%s/%s.log", logs_dir, c->name ? c->name : c->role) >=
+        (int)sizeof log) {
         fprintf(stderr, "lcac-federation: the log folder's name is too long\n");
         return -1;
     }
@@ -282,6 +302,11 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
     if (o->external_pilot && (host_roles || strcmp(c->role, "scenario") == 0)) {
         argv[n++] = "--pilot";
         argv[n++] = "external";
+    }
+    if (c->standby) {
+        argv[n++] = "--standby";
+        argv[n++] = "--name";
+        argv[n++] = (char *)c->name;
     }
     if (o->solver && !host_roles && strcmp(c->role, "overland") == 0) {
         argv[n++] = "--solver";
@@ -345,7 +370,7 @@ static void read_status(dds_entity_t reader, child *kids, int n)
             if (!infos[k].valid_data)
                 continue;
             for (int i = 0; i < n; i++)
-                if (strcmp(s->role, kids[i].role) == 0) {
+                if (strcmp(s->federate, kids[i].name ? kids[i].name : kids[i].role) == 0) {
                     kids[i].last = *s;
                     kids[i].have_status = 1;
                 }
@@ -427,7 +452,8 @@ static void write_summary(const options *o, long long frames, child *kids, int n
     for (int i = 0; i < n; i++) {
         char ex[64];
         const lcac_fom_FederateStatus *st = &kids[i].last;
-        fprintf(f, "  %-10s %-22s", kids[i].role, exit_text(&kids[i], ex, sizeof ex));
+        fprintf(f, "  %-10s %-22s", kids[i].name ? kids[i].name : kids[i].role,
+                exit_text(&kids[i], ex, sizeof ex));
         if (kids[i].have_status) {
             fprintf(f, " last tick %lld, late inputs %lld, missed deadlines %lld, rejected %lld",
                     (long long)st->tick, (long long)st->late_inputs,
@@ -448,7 +474,7 @@ static void write_summary(const options *o, long long frames, child *kids, int n
             if (!kids[i].have_status || !(st->mean_period_s > 0.0))
                 continue;
             fprintf(f, "  %-10s mean period %.4f ms (%.3f Hz), error p50 %.3f p99 %.3f max %.3f ms\n",
-                    kids[i].role, 1e3 * st->mean_period_s, 1.0 / st->mean_period_s,
+                    kids[i].name ? kids[i].name : kids[i].role, 1e3 * st->mean_period_s, 1.0 / st->mean_period_s,
                     1e3 * st->period_p50_error_s, 1e3 * st->period_p99_error_s,
                     1e3 * st->period_max_error_s);
         }
@@ -595,7 +621,7 @@ int main(int argc, char **argv)
 
     fprintf(stderr, "lcac-federation: %s, %s, %lld frames, domain %d, exercise %s -> %s\n",
             o.scenario, o.mode, frames, o.domain, o.exercise, o.out);
-    child kids[NFED];
+    child kids[NFED + 1]; /* the eight, and a standby overland */
     memset(kids, 0, sizeof kids);
     const double t0 = mono_s();
     int failed = 0;
@@ -626,17 +652,21 @@ int main(int argc, char **argv)
                 break;
             }
         }
+        kids[NFED] = (child){.role = "overland", .name = "overland-standby", .standby = 1};
+        if (!failed && o.standby && spawn_child(&o, &kids[NFED], programs[5], logs, NULL) != 0)
+            failed = 1;
     }
+    const int nkids = NFED + (o.standby && !o.threads);
     for (int i = 0; i < NFED; i++)
         kids[i].role = roles[i];
     child *waited = o.threads ? &host : kids;
-    const int n_waited = o.threads ? 1 : NFED;
+    const int n_waited = o.threads ? 1 : nkids;
     int timed_out = 0, interrupted = 0, last_pct = -1;
     double kill_at = -1.0;
     while (reap(waited, n_waited) > 0) {
         const double now = mono_s();
         if (status_reader > 0) {
-            read_status(status_reader, kids, NFED);
+            read_status(status_reader, kids, nkids);
             lcac_fed_poll_peers(fed, err, sizeof err);
             const child *rec = &kids[NFED - 1];
             int frozen = -1;
@@ -682,7 +712,7 @@ int main(int argc, char **argv)
     }
     const double wall = mono_s() - t0;
     if (status_reader > 0)
-        read_status(status_reader, kids, NFED);
+        read_status(status_reader, kids, nkids);
     if (fed)
         lcac_fed_resign(fed);
     fprintf(stderr, "\nlcac-federation: done in %.2f s\n", wall);
@@ -694,16 +724,17 @@ int main(int argc, char **argv)
             kids[i].done = host.done;
             kids[i].status = host.status;
         }
-    for (int i = 0; i < NFED; i++) {
+    for (int i = 0; i < nkids; i++) {
         char ex[64];
         const int ok = kids[i].done && WIFEXITED(kids[i].status) && WEXITSTATUS(kids[i].status) == 0;
         if (!ok) {
-            fprintf(stderr, "lcac-federation: %s: %s (see %s/%s.log)\n", kids[i].role,
-                    exit_text(&kids[i], ex, sizeof ex), logs, kids[i].role);
+            const char *who = kids[i].name ? kids[i].name : kids[i].role;
+            fprintf(stderr, "lcac-federation: %s: %s (see %s/%s.log)\n", who,
+                    exit_text(&kids[i], ex, sizeof ex), logs, who);
             rc = 1;
         }
     }
-    write_summary(&o, frames, kids, NFED, wall);
+    write_summary(&o, frames, kids, nkids, wall);
     plots(&o);
     fprintf(stderr, "lcac-federation: %s/summary.txt, %s/trajectory.csv, %s/recording.sqlite\n",
             o.out, o.out, o.out);

@@ -34,6 +34,7 @@
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
+#include "fed_standby.h"
 #include "lcac/solver.h"
 #include "fom.h"
 #include "load.h"
@@ -45,7 +46,10 @@ const char lcac_overland_usage[] =
     "publishes the overland forces and the bag pressure of each frame.\n"
     "  --solver S      realtime (default: the paper's backward step per frame) or\n"
     "                  reference (CVODE BDF over the frame, core/include/lcac/solver.h)\n"
-    "  --substeps N    realtime: backward steps per frame (default 1; 5 = 150 Hz)\n";
+    "  --substeps N    realtime: backward steps per frame (default 1; 5 = 150 Hz)\n"
+    "  --standby       a hot standby (weaker ownership strength) of the primary:\n"
+    "                  takes over its forces when it is lost; give it its own --name\n"
+    "  --primary NAME  the primary's instance name (default overland)\n";
 
 /* Terrain altitudes beyond this are no terrain (ft). */
 #define OVERLAND_MAX_ALT_FT 1e5
@@ -68,6 +72,8 @@ typedef struct overland_fed {
     dds_entity_t forces_writer, bag_writer;
     long long frames;
     lcac_solver solver;            /* the pressure solution (solver.h) */
+    lcac_fed_standby sb;           /* a standby's kept outputs (fed_standby.h) */
+    const char *writer_profile;    /* forces_owned_primary or _standby */
     int solver_made;
     lcac_fed_run run;
     double ic_cushion_psf[LCAC_COMPARTMENTS], ic_bag_psf; /* the trim: memory at 0 and at a reset */
@@ -320,12 +326,12 @@ static int make_inputs(overland_fed *ov, char *err, size_t err_size)
 static int publish(overland_fed *ov, const lcac_fom_OverlandForces *f, int with_bag, char *err,
                    size_t err_size)
 {
-    dds_return_t rc = dds_write(ov->forces_writer, f);
+    dds_return_t rc = lcac_fed_standby_write(&ov->sb, ov->forces_writer, f);
     const char *topic = LCAC_TOPIC_OVERLAND_FORCES;
     if (rc == DDS_RETCODE_OK && with_bag) {
         const lcac_fom_BagPressure bag = {
             .craft_id = f->craft_id, .tick = f->tick, .p_bag_psf = f->p_bag_psf};
-        rc = dds_write(ov->bag_writer, &bag);
+        rc = lcac_fed_standby_write(&ov->sb, ov->bag_writer, &bag);
         topic = LCAC_TOPIC_BAG_PRESSURE;
     }
     if (rc != DDS_RETCODE_OK) {
@@ -358,6 +364,7 @@ static int step(overland_fed *ov, long long T, char *err, size_t err_size)
     const lcac_fom_CraftState *st = frame_input(ov, &ov->state, T, err, err_size);
     if (!st)
         return -1;
+    lcac_fed_standby_delivered(&ov->sb, T - LCAC_FRAME_TICKS); /* state(T) came of forces(T - 5) */
     const lcac_fom_TerrainMedia *md =
         frame_input(ov, &ov->media, first ? T : T - LCAC_FRAME_TICKS, err, err_size);
     if (!md)
@@ -446,15 +453,22 @@ static int run(overland_fed *ov, char *err, size_t err_size)
     if (load_models(ov, err, err_size) != 0 || make_inputs(ov, err, err_size) != 0)
         return -1;
     ov->forces_writer = lcac_fed_open_writer(ov->fed, &lcac_fom_OverlandForces_desc,
-                                             LCAC_TOPIC_OVERLAND_FORCES,
-                                             "lcac::forces_owned_primary", err, err_size);
+                                             LCAC_TOPIC_OVERLAND_FORCES, ov->writer_profile, err,
+                                             err_size);
     if (ov->forces_writer < 0)
         return -1;
     ov->bag_writer = lcac_fed_open_writer(ov->fed, &lcac_fom_BagPressure_desc,
-                                          LCAC_TOPIC_BAG_PRESSURE, "lcac::forces_owned_primary",
-                                          err, err_size);
+                                          LCAC_TOPIC_BAG_PRESSURE, ov->writer_profile, err,
+                                          err_size);
     if (ov->bag_writer < 0)
         return -1;
+    if (lcac_fed_standby_add_writer(&ov->sb, ov->forces_writer, sizeof(lcac_fom_OverlandForces),
+                                    offsetof(lcac_fom_OverlandForces, tick)) != 0 ||
+        lcac_fed_standby_add_writer(&ov->sb, ov->bag_writer, sizeof(lcac_fom_BagPressure),
+                                    offsetof(lcac_fom_BagPressure, tick)) != 0) {
+        snprintf(err, err_size, "out of memory");
+        return -1;
+    }
     lcac_fed_set_state(ov->fed, lcac_fom_READY, 0);
     if (lcac_fed_wait_all_joined(ov->fed, ov->o->timeout_s, err, err_size) != 0 ||
         /* each writer matched with its reader (motion's forces reader,
@@ -495,12 +509,13 @@ static void overland_fed_free(overland_fed *ov)
         lcac_scenario_free(&ov->scenario);
     if (ov->solver_made)
         lcac_solver_destroy(&ov->solver);
+    lcac_fed_standby_fini(&ov->sb);
     free(ov);
 }
 
 int lcac_overland_federate(const lcac_fed_options *o, char *err, size_t err_size)
 {
-    const lcac_overland_fed_options oo = {LCAC_SOLVER_REALTIME, 1};
+    const lcac_overland_fed_options oo = {LCAC_SOLVER_REALTIME, 1, 0, "overland"};
     return lcac_overland_federate_with(o, &oo, err, err_size);
 }
 
@@ -519,12 +534,17 @@ int lcac_overland_federate_with(const lcac_fed_options *o, const lcac_overland_f
         return -1;
     }
     ov->solver_made = 1;
+    ov->writer_profile = oo->standby ? "lcac::forces_owned_standby" : "lcac::forces_owned_primary";
     ov->o = o;
     ov->fed = lcac_fed_join(o, err, err_size);
     if (!ov->fed) {
         overland_fed_free(ov);
         return -1;
     }
+    lcac_fed_standby_init(&ov->sb, ov->fed, oo->standby, oo->primary);
+    lcac_fed_set_idle(ov->fed, lcac_fed_standby_idle, &ov->sb);
+    if (oo->standby)
+        lcac_fed_log(ov->fed, "hot standby of '%s'", oo->primary);
     const int rc = run(ov, err, err_size);
     if (rc != 0)
         lcac_fed_log(ov->fed, "%s", err);

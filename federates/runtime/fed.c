@@ -130,6 +130,8 @@ struct lcac_fed {
     int32_t seen_request[FED_CONTROL_QUEUE]; /* serials of requests already queued (a ring) */
     size_t nseen_request;
     int64_t stats_ns;                /* CLOCK_MONOTONIC of the last period statistics */
+    void (*idle)(void *);            /* called while the federate waits (lcac_fed_set_idle) */
+    void *idle_ctx;
 
     /* dds_take buffers, here so that a poll neither allocates nor uses much stack */
     lcac_fom_FederateStatus status_buf[FED_TAKE_BATCH];
@@ -1230,6 +1232,20 @@ dds_entity_t lcac_fed_open_control_writer(lcac_fed *f, char *err, size_t err_siz
 dds_entity_t lcac_fed_control_writer(const lcac_fed *f)
 {
     return f ? f->control_writer : 0;
+}
+
+void lcac_fed_set_idle(lcac_fed *f, void (*fn)(void *ctx), void *ctx)
+{
+    if (!f)
+        return;
+    f->idle = fn;
+    f->idle_ctx = ctx;
+}
+
+void lcac_fed_idle(lcac_fed *f)
+{
+    if (f && f->idle)
+        f->idle(f->idle_ctx);
 }
 
 void lcac_fed_note_late(lcac_fed *f, long long tick)

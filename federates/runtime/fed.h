@@ -163,6 +163,12 @@ dds_entity_t lcac_fed_open_control_writer(lcac_fed *f, char *err, size_t err_siz
 /* The control writer (0 before the first lcac_fed_publish_control). */
 dds_entity_t lcac_fed_control_writer(const lcac_fed *f);
 
+/* Work to do while the federate waits for an input (a standby's
+ * republishing, fed_standby.h): fn(ctx) is called by every wait of
+ * fed_input about every 10 ms, and by lcac_fed_idle. */
+void lcac_fed_set_idle(lcac_fed *f, void (*fn)(void *ctx), void *ctx);
+void lcac_fed_idle(lcac_fed *f);
+
 /* For the status: the tick of an input that came late (the first one is
  * kept), and the FREEZE and RESET commands applied so far. */
 void lcac_fed_note_late(lcac_fed *f, long long tick);

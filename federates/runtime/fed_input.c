@@ -76,6 +76,7 @@ int lcac_fed_input_init(lcac_fed_input *in, lcac_fed *f, const dds_topic_descrip
  * in slices of at most 10 ms so that a stop request is seen. */
 static void wait_for_data(lcac_fed_input *in, double until_s)
 {
+    lcac_fed_idle(in->fed);
     double left = until_s - lcac_fed_monotonic_s();
     if (left <= 0.0)
         return;

@@ -78,3 +78,10 @@ add_test(NAME federation_stall
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_stall.sh $<TARGET_FILE:lcac-federation>
           $<TARGET_FILE:lcac-sim>)
 set_tests_properties(federation_stall PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
+
+# Issue 5, faults: a hot standby overland takes over when the primary is
+# killed with SIGKILL, and the lockstep CSV is unchanged (domain 114).
+add_test(NAME federation_standby
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_standby.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim>)
+set_tests_properties(federation_standby PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
