@@ -58,8 +58,11 @@
       Topics: TerrainMedia, FanFlow, PropulsionForces, PilotControls, and the
       base of forces_owned (CraftState, OverlandForces, BagPressure).
        - reliable: lockstep needs every frame's input;
-       - keep_last 64: over two seconds of frames per craft, far more than a
-         lockstep reader ever falls behind (it waits for the frame it needs);
+       - writers keep_last 64 (over two seconds of frames per craft, for
+         repairs and late joiners); readers keep_all: nothing waits for a
+         passive reader such as the recorder, so one that falls behind the
+         lockstep federation by more than 64 frames on a busy host must not
+         lose the oldest (every reader takes all it holds at each poll);
        - transient local, the writer keeping its last 64 frames per craft: a
          reader that matches late (a federate that starts after its source,
          or whose discovery is slower) still gets every frame from tick 0,
@@ -101,7 +104,7 @@
           <kind>RELIABLE_RELIABILITY_QOS</kind>
           <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
-        <history><kind>KEEP_LAST_HISTORY_QOS</kind><depth>64</depth></history>
+        <history><kind>KEEP_ALL_HISTORY_QOS</kind></history>
         <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
         <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
         <liveliness>
@@ -166,7 +169,7 @@
           <kind>RELIABLE_RELIABILITY_QOS</kind>
           <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
-        <history><kind>KEEP_LAST_HISTORY_QOS</kind><depth>64</depth></history>
+        <history><kind>KEEP_ALL_HISTORY_QOS</kind></history>
         <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
         <deadline><period><sec>0</sec><nanosec>60000000</nanosec></period></deadline>
         <liveliness>

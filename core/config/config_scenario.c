@@ -486,12 +486,14 @@ static int read_collisions(const lcac_ymap *root, lcac_scenario *s)
     return 0;
 }
 
-/* instructor: [{at_s: T, command: freeze, hold_s: S}, {at_s: T, command: reset}]
- * - the instructor's timeline, in ascending at_s. */
+/* instructor: [{at_s: T, command: freeze, hold_s: S}, {at_s: T, command: reset},
+ *              {at_s: T, command: save, name: N}, {at_s: T, command: restore, name: N}]
+ * - the instructor's timeline, in ascending at_s; a restore names an
+ * earlier save. */
 static int read_instructor_event(const lcac_ymap *root, yaml_node_t *seq, size_t i,
                                  lcac_scenario *s)
 {
-    static const char *const keys[] = {"at_s", "command", "hold_s", NULL};
+    static const char *const keys[] = {"at_s", "command", "hold_s", "name", NULL};
     lcac_instructor_event *e = &s->instructor[i];
     char command[16];
     lcac_ymap em;
@@ -510,12 +512,36 @@ static int read_instructor_event(const lcac_ymap *root, yaml_node_t *seq, size_t
             return -1;
         if (!(e->hold_s >= 0.0 && e->hold_s <= 3600.0))
             return lcac_ymap_fail(&em, "hold_s", "must be in [0, 3600] s, got %g", e->hold_s);
-    } else if (strcmp(command, "reset") == 0) {
-        e->command = LCAC_INSTRUCT_RESET;
+    } else if (strcmp(command, "reset") == 0 || strcmp(command, "save") == 0 ||
+               strcmp(command, "restore") == 0) {
+        e->command = strcmp(command, "reset") == 0  ? LCAC_INSTRUCT_RESET
+                     : strcmp(command, "save") == 0 ? LCAC_INSTRUCT_SAVE
+                                                    : LCAC_INSTRUCT_RESTORE;
         if (lcac_ymap_get(&em, "hold_s"))
-            return lcac_ymap_fail(&em, "hold_s", "is for a freeze, not a reset");
+            return lcac_ymap_fail(&em, "hold_s", "is for a freeze, not a %s", command);
     } else {
-        return lcac_ymap_fail(&em, "command", "unknown command '%s' (freeze or reset)", command);
+        return lcac_ymap_fail(&em, "command",
+                              "unknown command '%s' (freeze, reset, save or restore)", command);
+    }
+    const int named = e->command == LCAC_INSTRUCT_SAVE || e->command == LCAC_INSTRUCT_RESTORE;
+    if (!named && lcac_ymap_get(&em, "name"))
+        return lcac_ymap_fail(&em, "name", "is for a save or a restore, not a %s", command);
+    if (named && lcac_ymap_string(&em, "name", e->name, sizeof e->name) != 0)
+        return -1;
+    if (named && !e->name[0])
+        return lcac_ymap_fail(&em, "name", "a save needs a name");
+    for (const char *c = e->name; *c; c++)
+        if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') ||
+              *c == '-' || *c == '_'))
+            return lcac_ymap_fail(&em, "name", "'%s': letters, digits, '-' and '_' only", e->name);
+    if (e->command == LCAC_INSTRUCT_RESTORE) {
+        int saved = 0;
+        for (size_t k = 0; k < i; k++)
+            saved |= s->instructor[k].command == LCAC_INSTRUCT_SAVE &&
+                     strcmp(s->instructor[k].name, e->name) == 0;
+        if (!saved)
+            return lcac_ymap_fail(&em, "name", "restores '%s', which no earlier event saves",
+                                  e->name);
     }
     return 0;
 }

@@ -16,6 +16,7 @@
  *   summary.txt        frames, final state, max pressures, each federate's
  *                      exit status and counters
  *   logs/ROLE.log      each federate's stderr and stdout
+ *   saves/NAME/        the instructor's SAVEs, one file per federate
  *   plots.gp, trajectory.png, pressures.png, attitude.png (gnuplot, when
  *   it is on PATH; else a message and no plots)
  *
@@ -75,7 +76,7 @@ typedef struct options {
     int threads;        /* all federates as threads of one lcac-host process */
     int external_pilot; /* --pilot external: the scenario federate publishes no PilotControls */
     const char *solver; /* --solver: the overland federate's pressure solution; NULL default */
-    int standby;        /* --standby overland: a hot standby overland beside the primary */
+    int standby[2];     /* --standby overland,motion: a hot standby beside the primary */
 } options;
 
 typedef struct child {
@@ -102,7 +103,7 @@ static void usage(FILE *f)
             "                       [--domain N] [--exercise NAME] [--reverse] [--timeout S]\n"
             "                       [--stagger S] [--hosting processes|threads]\n"
             "                       [--pilot scenario|external] [--solver realtime|reference]\n"
-            "                       [--standby overland]\n"
+            "                       [--standby overland|motion|overland,motion]\n"
             "\n"
             "Runs the whole LCAC federation (scenario, weight, visual, media, propulsion,\n"
             "overland, motion, recorder) as processes on loopback and leaves in DIR the\n"
@@ -122,8 +123,9 @@ static void usage(FILE *f)
             "                    another program publishes PilotControls(T) every frame\n"
             "  --solver S        the overland federate's pressure solution: realtime (default)\n"
             "                    or reference (CVODE over each frame; processes hosting only)\n"
-            "  --standby overland  also start a hot standby overland (overland-standby) that\n"
-            "                    takes over the forces if the primary is lost (processes only)\n"
+            "  --standby ROLES   also start a hot standby of overland and/or motion\n"
+            "                    (overland-standby, motion-standby) that takes over the\n"
+            "                    outputs if the primary is lost (processes hosting only)\n"
             "  --help            this text\n"
             "The scenario's instructor timeline (FREEZE with a hold, RESET) is applied by\n"
             "every federate at the same tick; lcac-instructor sends the same commands to a\n"
@@ -145,7 +147,7 @@ static int parse_args(int argc, char **argv, options *o)
         {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (options){"beach", "lcac-federation-out", "lockstep", (int)(120 + pid % 111), "", 0,
-                   600.0, 0.0, 0, 0, NULL, 0};
+                   600.0, 0.0, 0, 0, NULL, {0, 0}};
     snprintf(o->exercise, sizeof o->exercise, "lcac-%ld", pid);
     int ch;
     while ((ch = getopt_long(argc, argv, "s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
@@ -184,12 +186,15 @@ static int parse_args(int argc, char **argv, options *o)
             o->solver = optarg;
             break;
         case 'B':
-            if (strcmp(optarg, "overland") != 0) {
-                fprintf(stderr, "lcac-federation: --standby: only overland has one, got '%s'\n",
-                        optarg);
+            o->standby[0] = strcmp(optarg, "overland") == 0 || strcmp(optarg, "overland,motion") == 0 ||
+                            strcmp(optarg, "motion,overland") == 0;
+            o->standby[1] = strcmp(optarg, "motion") == 0 || strcmp(optarg, "overland,motion") == 0 ||
+                            strcmp(optarg, "motion,overland") == 0;
+            if (!o->standby[0] && !o->standby[1]) {
+                fprintf(stderr, "lcac-federation: --standby: overland, motion or overland,motion, "
+                        "got '%s'\n", optarg);
                 return -1;
             }
-            o->standby = 1;
             break;
         case 's': o->scenario = optarg; break;
         case 'o': o->out = optarg; break;
@@ -233,7 +238,7 @@ static int parse_args(int argc, char **argv, options *o)
         fprintf(stderr, "lcac-federation: unexpected argument '%s'\n", argv[optind]);
         return -1;
     }
-    if (o->standby && o->threads) {
+    if ((o->standby[0] || o->standby[1]) && o->threads) {
         fprintf(stderr, "lcac-federation: --standby needs --hosting processes\n");
         return -1;
     }
@@ -272,7 +277,8 @@ static int find_program(const char *role, char *path, size_t size)
 static int spawn_child(const options *o, child *c, const char *program, const char *logs_dir,
                        const char *host_roles)
 {
-    char domain[16], timeout[32], db[PATH_MAX], csv[PATH_MAX], log[PATH_MAX];
+    char domain[16], timeout[32], db[PATH_MAX], csv[PATH_MAX], log[PATH_MAX], saves[PATH_MAX];
+    snprintf(saves, sizeof saves, "%s/saves", o->out);
     snprintf(domain, sizeof domain, "%d", o->domain);
     snprintf(timeout, sizeof timeout, "%g", o->timeout_s < 60.0 ? o->timeout_s : 60.0);
     snprintf(db, sizeof db, "%s/recording.sqlite", o->out);
@@ -282,7 +288,7 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
         fprintf(stderr, "lcac-federation: the log folder's name is too long\n");
         return -1;
     }
-    char *argv[24];
+    char *argv[32];
     int n = 0;
     argv[n++] = (char *)program;
     argv[n++] = "--domain";
@@ -295,6 +301,8 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
     argv[n++] = (char *)o->scenario;
     argv[n++] = "--timeout";
     argv[n++] = timeout;
+    argv[n++] = "--save-dir";
+    argv[n++] = saves;
     if (host_roles) {
         argv[n++] = "--roles";
         argv[n++] = (char *)host_roles;
@@ -559,14 +567,33 @@ static long long frames_of(const char *scenario)
         fprintf(stderr, "lcac-federation: %s\n", err);
         return -1;
     }
-    long long frames = lcac_sim_frame_count(&sc);
-    /* a reset at tick R makes the run R / 5 frames longer (fed_run.h) */
-    for (size_t i = 0; i < sc.n_instructor; i++)
-        if (sc.instructor[i].command == LCAC_INSTRUCT_RESET)
-            frames = lcac_fed_command_tick((long long)llround(sc.instructor[i].at_s *
-                                                              LCAC_FED_TICKS_PER_S)) /
-                         LCAC_FRAME_TICKS +
-                     lcac_sim_frame_count(&sc);
+    const long long run_ticks = lcac_sim_frame_count(&sc) * LCAC_FRAME_TICKS;
+    /* the instructor's timeline moves the run's origin (fed_run.h): a
+     * reset at R to R, a restore at R of the save at S (origin O) to
+     * R - (S - O); the run ends run_ticks after the last origin */
+    long long origin = 0, save_tick[16], save_origin[16];
+    char save_name[16][LCAC_NAME_LEN];
+    int nsaves = 0;
+    for (size_t i = 0; i < sc.n_instructor; i++) {
+        const lcac_instructor_event *e = &sc.instructor[i];
+        const long long at =
+            lcac_fed_command_tick((long long)llround(e->at_s * LCAC_FED_TICKS_PER_S));
+        if (at >= origin + run_ticks)
+            break; /* after the run's end: never issued */
+        if (e->command == LCAC_INSTRUCT_RESET)
+            origin = at;
+        if (e->command == LCAC_INSTRUCT_SAVE && nsaves < 16) {
+            snprintf(save_name[nsaves], sizeof save_name[nsaves], "%s", e->name);
+            save_tick[nsaves] = at;
+            save_origin[nsaves++] = origin;
+        }
+        for (int k = nsaves - 1; e->command == LCAC_INSTRUCT_RESTORE && k >= 0; k--)
+            if (strcmp(save_name[k], e->name) == 0) {
+                origin = at - (save_tick[k] - save_origin[k]);
+                break;
+            }
+    }
+    const long long frames = (origin + run_ticks) / LCAC_FRAME_TICKS;
     lcac_scenario_free(&sc);
     return frames;
 }
@@ -621,7 +648,7 @@ int main(int argc, char **argv)
 
     fprintf(stderr, "lcac-federation: %s, %s, %lld frames, domain %d, exercise %s -> %s\n",
             o.scenario, o.mode, frames, o.domain, o.exercise, o.out);
-    child kids[NFED + 1]; /* the eight, and a standby overland */
+    child kids[NFED + 2]; /* the eight, and standbys of overland and motion */
     memset(kids, 0, sizeof kids);
     const double t0 = mono_s();
     int failed = 0;
@@ -652,11 +679,18 @@ int main(int argc, char **argv)
                 break;
             }
         }
-        kids[NFED] = (child){.role = "overland", .name = "overland-standby", .standby = 1};
-        if (!failed && o.standby && spawn_child(&o, &kids[NFED], programs[5], logs, NULL) != 0)
-            failed = 1;
     }
-    const int nkids = NFED + (o.standby && !o.threads);
+    int nkids = NFED;
+    static const struct { const char *role, *name; int program; } standbys[2] = {
+        {"overland", "overland-standby", 5}, {"motion", "motion-standby", 6}};
+    for (int k = 0; k < 2 && !o.threads; k++) {
+        if (!o.standby[k])
+            continue;
+        kids[nkids] = (child){.role = standbys[k].role, .name = standbys[k].name, .standby = 1};
+        if (!failed && spawn_child(&o, &kids[nkids], programs[standbys[k].program], logs, NULL) != 0)
+            failed = 1;
+        nkids++;
+    }
     for (int i = 0; i < NFED; i++)
         kids[i].role = roles[i];
     child *waited = o.threads ? &host : kids;

@@ -2,7 +2,9 @@
  * lcac-instructor - the instructor's console: asks a running federation to
  * FREEZE, RUN, RESET or STOP.
  *
- *   lcac-instructor COMMAND [--wait S] [--domain N] [--exercise NAME] ...
+ *   lcac-instructor COMMAND [NAME] [--wait S] [--domain N] [--exercise NAME] ...
+ *
+ * COMMAND: freeze, run, reset, stop, or save NAME / restore NAME.
  *
  * It joins the exercise as a federate of role "instructor-console" and
  * publishes a request (FederationControl with serial < 0, tick -1); the
@@ -31,15 +33,16 @@ static const char *const frame_roles[] = {"scenario", "visual",   "media",
 #define N_FRAME_ROLES (sizeof frame_roles / sizeof frame_roles[0])
 
 static const char extra_usage[] =
-    "COMMAND: freeze, run, reset or stop (the request goes to the instructor, the\n"
-    "scenario federate, which schedules it for every federate at one tick).\n"
+    "COMMAND: freeze, run, reset, stop, save NAME or restore NAME (the request goes\n"
+    "to the instructor, the scenario federate, which schedules it for every federate\n"
+    "at one tick; a restore names an earlier save of the same run).\n"
     "  --wait S   wait up to S seconds until the frame federates report it done\n";
 
 static int command_of(const char *word)
 {
     static const struct { const char *name; lcac_fom_ControlCommand c; } known[] = {
         {"freeze", lcac_fom_FREEZE}, {"run", lcac_fom_RUN}, {"reset", lcac_fom_RESET},
-        {"stop", lcac_fom_STOP}};
+        {"stop", lcac_fom_STOP}, {"save", lcac_fom_SAVE}, {"restore", lcac_fom_RESTORE}};
     for (size_t i = 0; i < sizeof known / sizeof known[0]; i++)
         if (strcmp(word, known[i].name) == 0)
             return (int)known[i].c;
@@ -99,16 +102,27 @@ int main(int argc, char **argv)
         return 2;
     }
     int command = -1;
+    const char *save_name = NULL;
     for (int i = 1; i < argc; i++)
         if (argv[i][0] != '-' && (i == 1 || argv[i - 1][0] != '-' || strchr(argv[i - 1], '='))) {
             command = command_of(argv[i]);
             if (command < 0) {
-                fprintf(stderr, "lcac-instructor: unknown command '%s' (freeze, run, reset, stop)\n",
-                        argv[i]);
+                fprintf(stderr, "lcac-instructor: unknown command '%s' (freeze, run, reset, stop, "
+                        "save, restore)\n", argv[i]);
                 return 2;
             }
-            memmove(&argv[i], &argv[i + 1], (size_t)(argc - i) * sizeof argv[0]);
-            argc--;
+            int taken = 1;
+            if (command == lcac_fom_SAVE || command == lcac_fom_RESTORE) {
+                if (i + 1 >= argc || argv[i + 1][0] == '-' ||
+                    strlen(argv[i + 1]) >= sizeof(((lcac_fom_FederationControl *)0)->argument)) {
+                    fprintf(stderr, "lcac-instructor: %s needs the save's name\n", argv[i]);
+                    return 2;
+                }
+                save_name = argv[i + 1];
+                taken = 2;
+            }
+            memmove(&argv[i], &argv[i + taken], (size_t)(argc - i - taken + 1) * sizeof argv[0]);
+            argc -= taken;
             break;
         }
     lcac_fed_options o;
@@ -139,6 +153,8 @@ int main(int argc, char **argv)
     req.serial = -(int32_t)(1 + (lcac_fed_wall_ns() / 1000000) % 2000000000);
     req.command = (lcac_fom_ControlCommand)command;
     req.tick = -1;
+    if (save_name)
+        snprintf(req.argument, sizeof req.argument, "%s", save_name);
     lcac_fed_set_state(f, lcac_fom_RUNNING, -1);
     /* the instructor must hear it: wait for its control reader (and the others') */
     const double t0 = lcac_fed_monotonic_s();

@@ -238,6 +238,32 @@ static void wait_for_acks(media_fed *v)
     dds_wait_for_acks(v->event_wr, DDS_SECS(5));
 }
 
+/* SAVE: the collision volumes reached (the events are changes of it). */
+static int save_state(void *ctx, FILE *f, long long tick)
+{
+    media_fed *v = ctx;
+    (void)tick;
+    return lcac_fed_save_put(f, &v->n_reached, sizeof v->n_reached) != 0 ||
+                   lcac_fed_save_put(f, v->reached, v->n_reached * sizeof v->reached[0]) != 0
+               ? -1
+               : 0;
+}
+
+static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
+{
+    media_fed *v = ctx;
+    (void)from_tick;
+    (void)at_tick;
+    size_t n = 0;
+    if (lcac_fed_save_get(f, &n, sizeof n) != 0 || n > LCAC_MAX_COLLISIONS ||
+        lcac_fed_save_get(f, v->reached, n * sizeof v->reached[0]) != 0)
+        return -1;
+    v->n_reached = n;
+    return 0;
+}
+
+static const lcac_fed_run_hooks media_hooks = {save_state, restore_state};
+
 static int run(media_fed *v, char *err, size_t err_size)
 {
     lcac_fed_set_state(v->fed, lcac_fom_READY, 0);
@@ -249,6 +275,7 @@ static int run(media_fed *v, char *err, size_t err_size)
                            v->opt.timeout_s, err, err_size) != 0)
         return lcac_fed_should_stop(v->fed) ? 0 : -1;
     lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
+    lcac_fed_run_set_hooks(&run, &media_hooks, v);
     /* the frames to the run's end (fed_run.h); a reset forgets the
      * collision volumes reached, as at frame 0 */
     for (long long T = 0;; T += LCAC_FRAME_TICKS) {

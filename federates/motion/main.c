@@ -9,12 +9,15 @@
 int main(int argc, char **argv)
 {
     lcac_fed_install_signals();
+    lcac_fed_standby_options sb;
+    if (lcac_fed_take_standby_options(&argc, argv, "lcac-motion", "motion", &sb) != 0)
+        return 2;
     lcac_fed_options o;
     const int rc = lcac_fed_parse_args(argc, argv, "motion", lcac_motion_usage, &o);
     if (rc != 0)
         return rc > 0 ? 0 : 2;
     char err[512];
-    if (lcac_motion_federate(&o, err, sizeof err) != 0) {
+    if (lcac_motion_federate_with(&o, &sb, err, sizeof err) != 0) {
         fprintf(stderr, "lcac-motion: %s\n", err);
         return 1;
     }

@@ -32,15 +32,16 @@
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
+#include "fed_standby.h"
 #include "fom.h"
 #include "lcac/vec3.h"
 #include "load.h"
 #include "sim.h"
 
 const char lcac_motion_usage[] =
-    "The motion federate takes no options of its own: it reads the initial\n"
-    "conditions, the weight and balance and each frame's overland and\n"
-    "propulsion forces, and publishes the craft state of each frame.\n";
+    "The motion federate reads the initial conditions, the weight and balance\n"
+    "and each frame's overland and propulsion forces, and publishes the craft\n"
+    "state of each frame.\n" LCAC_FED_STANDBY_USAGE;
 
 /* A force or moment beyond this is no physical input (lbf, ft lbf). */
 #define MOTION_MAX_WRENCH 1e12
@@ -59,7 +60,10 @@ typedef struct motion_fed {
     dds_entity_t state_writer;
     long long frames;
     lcac_fed_run run;
+    lcac_fed_standby sb;      /* a standby's kept states (fed_standby.h) */
+    const char *writer_profile;
     lcac_craft_state initial; /* the initial conditions' state: state(0), and state(R) of a reset */
+    lcac_craft_state *current; /* the state of the frame being run (run_frames') */
     double release_s;  /* when the current frame was released (monotonic s) */
 } motion_fed;
 
@@ -207,9 +211,16 @@ static int make_endpoints(motion_fed *m, char *err, size_t err_size)
         return -1;
     m->inputs_made = 4;
     m->state_writer = lcac_fed_open_writer(m->fed, &lcac_fom_CraftState_desc,
-                                           LCAC_TOPIC_CRAFT_STATE, "lcac::forces_owned_primary",
-                                           err, err_size);
-    return m->state_writer < 0 ? -1 : 0;
+                                           LCAC_TOPIC_CRAFT_STATE, m->writer_profile, err,
+                                           err_size);
+    if (m->state_writer < 0)
+        return -1;
+    if (lcac_fed_standby_add_writer(&m->sb, m->state_writer, sizeof(lcac_fom_CraftState),
+                                    offsetof(lcac_fom_CraftState, tick)) != 0) {
+        snprintf(err, err_size, "out of memory");
+        return -1;
+    }
+    return 0;
 }
 
 /* Every role motion reads from, and every role reading CraftState: the
@@ -221,7 +232,7 @@ static int publish_state(motion_fed *m, const lcac_craft_state *s, long long tic
 {
     lcac_fom_CraftState out;
     lcac_fed_state_to_fom(s, m->o->craft_id, tick, &out);
-    const dds_return_t rc = dds_write(m->state_writer, &out);
+    const dds_return_t rc = lcac_fed_standby_write(&m->sb, m->state_writer, &out);
     if (rc != DDS_RETCODE_OK) {
         snprintf(err, err_size, "writing %s at tick %lld: %s", LCAC_TOPIC_CRAFT_STATE, tick,
                  dds_strretcode(rc));
@@ -238,6 +249,7 @@ static int step(motion_fed *m, long long T, lcac_craft_state *s, char *err, size
     const lcac_fom_OverlandForces *of = frame_input(m, &m->overland, T, err, err_size);
     if (!of)
         return -1;
+    lcac_fed_standby_delivered(&m->sb, T); /* overland(T) read state(T) */
     const lcac_fom_PropulsionForces *pf = frame_input(m, &m->thrust, T, err, err_size);
     if (!pf)
         return -1;
@@ -281,8 +293,29 @@ static int frame_end(motion_fed *m, long long T, int *rc, char *err, size_t err_
  * output is the initial state instead of a step, so every federate's frame
  * R starts from the initial conditions as frame 0 did.
  */
+/* SAVE before frame tick: the state of tick tick (motion's only memory:
+ * CVODE starts afresh every frame). */
+static int save_state(void *ctx, FILE *f, long long tick)
+{
+    motion_fed *m = ctx;
+    (void)tick;
+    return lcac_fed_save_put(f, m->current, sizeof *m->current);
+}
+
+static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
+{
+    motion_fed *m = ctx;
+    (void)from_tick;
+    (void)at_tick;
+    return lcac_fed_save_get(f, m->current, sizeof *m->current);
+}
+
+static const lcac_fed_run_hooks motion_hooks = {save_state, restore_state};
+
 static int run_frames(motion_fed *m, lcac_craft_state *s, char *err, size_t err_size)
 {
+    m->current = s;
+    lcac_fed_run_set_hooks(&m->run, &motion_hooks, m);
     for (long long T = 0;; T += LCAC_FRAME_TICKS) {
         if (lcac_fed_run_gate(&m->run, T, NULL, NULL) == LCAC_FED_END)
             return 0;
@@ -290,7 +323,17 @@ static int run_frames(motion_fed *m, lcac_craft_state *s, char *err, size_t err_
         if (T == 0 && publish_state(m, s, 0, err, err_size) != 0)
             return -1;
         const long long next = T + LCAC_FRAME_TICKS;
-        if (lcac_fed_run_reset_at(&m->run, next)) {
+        long long from = -1;
+        FILE *saved = lcac_fed_run_restore_at(&m->run, next, &from);
+        if (saved) { /* a RESTORE at next: state(next) is the saved state */
+            const int got = lcac_fed_save_get(saved, s, sizeof *s);
+            fclose(saved);
+            if (got != 0 || publish_state(m, s, next, err, err_size) != 0) {
+                snprintf(err, err_size, "RESTORE at tick %lld: the saved state of tick %lld "
+                         "could not be read or published", next, from);
+                return -1;
+            }
+        } else if (lcac_fed_run_reset_at(&m->run, next)) {
             *s = m->initial;
             if (publish_state(m, s, next, err, err_size) != 0)
                 return -1;
@@ -343,6 +386,7 @@ static void motion_fed_free(motion_fed *m)
     for (int i = 0; i < m->inputs_made; i++)
         lcac_fed_input_fini(ins[i]);
     lcac_motion_free(m->motion);
+    lcac_fed_standby_fini(&m->sb);
     if (m->scenario_loaded)
         lcac_scenario_free(&m->scenario);
     free(m);
@@ -350,17 +394,29 @@ static void motion_fed_free(motion_fed *m)
 
 int lcac_motion_federate(const lcac_fed_options *o, char *err, size_t err_size)
 {
+    const lcac_fed_standby_options sb = {0, "motion"};
+    return lcac_motion_federate_with(o, &sb, err, err_size);
+}
+
+int lcac_motion_federate_with(const lcac_fed_options *o, const lcac_fed_standby_options *sb,
+                              char *err, size_t err_size)
+{
     motion_fed *m = calloc(1, sizeof *m);
     if (!m) {
         snprintf(err, err_size, "out of memory");
         return -1;
     }
     m->o = o;
+    m->writer_profile = sb->standby ? "lcac::forces_owned_standby" : "lcac::forces_owned_primary";
     m->fed = lcac_fed_join(o, err, err_size);
     if (!m->fed) {
         motion_fed_free(m);
         return -1;
     }
+    lcac_fed_standby_init(&m->sb, m->fed, sb->standby, sb->primary);
+    lcac_fed_set_idle(m->fed, lcac_fed_standby_idle, &m->sb);
+    if (sb->standby)
+        lcac_fed_log(m->fed, "hot standby of '%s'", sb->primary);
     const int rc = run(m, err, err_size);
     if (rc != 0)
         lcac_fed_log(m->fed, "%s", err);

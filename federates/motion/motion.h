@@ -15,6 +15,7 @@
 #include <stddef.h>
 
 #include "fed.h"
+#include "fed_standby.h"
 
 /* The options lcac-motion adds to the common ones (for --help). */
 extern const char lcac_motion_usage[];
@@ -27,5 +28,9 @@ extern const char lcac_motion_usage[];
  * failing; overland reporting a refused step; a refused peer).
  */
 int lcac_motion_federate(const lcac_fed_options *o, char *err, size_t err_size);
+
+/* As a hot standby of the primary motion (fed_standby.h) when sb->standby. */
+int lcac_motion_federate_with(const lcac_fed_options *o, const lcac_fed_standby_options *sb,
+                              char *err, size_t err_size);
 
 #endif

@@ -4,7 +4,6 @@
  */
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "fed_args.h"
 #include "overland.h"
@@ -12,23 +11,15 @@
 int main(int argc, char **argv)
 {
     lcac_fed_install_signals();
-    const char *solver = NULL, *substeps = NULL, *primary = NULL;
+    const char *solver = NULL, *substeps = NULL;
     if (lcac_fed_take_option(&argc, argv, "--solver", &solver) < 0 ||
-        lcac_fed_take_option(&argc, argv, "--substeps", &substeps) < 0 ||
-        lcac_fed_take_option(&argc, argv, "--primary", &primary) < 0) {
-        fprintf(stderr, "lcac-overland: --solver, --substeps and --primary need a value (try --help)\n");
+        lcac_fed_take_option(&argc, argv, "--substeps", &substeps) < 0) {
+        fprintf(stderr, "lcac-overland: --solver and --substeps need a value (try --help)\n");
         return 2;
     }
-    lcac_overland_fed_options oo = {LCAC_SOLVER_REALTIME, 1, 0, "overland"};
-    for (int i = 1; i < argc; i++)
-        if (strcmp(argv[i], "--standby") == 0) { /* a flag: taken out here */
-            oo.standby = 1;
-            memmove(&argv[i], &argv[i + 1], (size_t)(argc - i) * sizeof argv[0]);
-            argc--;
-            break;
-        }
-    if (primary)
-        snprintf(oo.primary, sizeof oo.primary, "%s", primary);
+    lcac_overland_fed_options oo = {LCAC_SOLVER_REALTIME, 1, {0, "overland"}};
+    if (lcac_fed_take_standby_options(&argc, argv, "lcac-overland", "overland", &oo.sb) != 0)
+        return 2;
     if (solver && lcac_solver_parse(solver, &oo.solver) != 0) {
         fprintf(stderr, "lcac-overland: --solver: realtime or reference, got '%s'\n", solver);
         return 2;

@@ -47,9 +47,7 @@ const char lcac_overland_usage[] =
     "  --solver S      realtime (default: the paper's backward step per frame) or\n"
     "                  reference (CVODE BDF over the frame, core/include/lcac/solver.h)\n"
     "  --substeps N    realtime: backward steps per frame (default 1; 5 = 150 Hz)\n"
-    "  --standby       a hot standby (weaker ownership strength) of the primary:\n"
-    "                  takes over its forces when it is lost; give it its own --name\n"
-    "  --primary NAME  the primary's instance name (default overland)\n";
+    LCAC_FED_STANDBY_USAGE;
 
 /* Terrain altitudes beyond this are no terrain (ft). */
 #define OVERLAND_MAX_ALT_FT 1e5
@@ -57,6 +55,14 @@ const char lcac_overland_usage[] =
 #define OVERLAND_MAX_FRICTION 5.0
 /* The status of OverlandForces when the craft reaches water. */
 #define OVERLAND_STATUS_WATER (-10)
+
+/* The inputs of a frame that earlier frames produced (frame_terrain). */
+typedef struct overland_terrain {
+    double alt_ft[LCAC_GRID_POINTS];
+    double friction_coef[LCAC_SKIRT_SEGMENTS];
+    size_t n_features;                 /* in overland_fed.features */
+    int water_segments;
+} overland_terrain;
 
 typedef struct overland_fed {
     const lcac_fed_options *o;
@@ -76,6 +82,8 @@ typedef struct overland_fed {
     const char *writer_profile;    /* forces_owned_primary or _standby */
     int solver_made;
     lcac_fed_run run;
+    overland_terrain restored;     /* a RESTORE's frame's earlier inputs */
+    long long restored_tick;       /* that frame; -1 none */
     double ic_cushion_psf[LCAC_COMPARTMENTS], ic_bag_psf; /* the trim: memory at 0 and at a reset */
     double release_s;                          /* when the frame was released (monotonic s) */
     lcac_feature features[LCAC_MAX_FEATURES_PER_STEP]; /* media(T - 5)'s, for the step */
@@ -358,39 +366,63 @@ static void publish_refusal(overland_fed *ov, long long T, int status, int water
 }
 
 /* Overland(T): inputs by the schedule, the core step, the outputs. */
-static int step(overland_fed *ov, long long T, char *err, size_t err_size)
+/* The inputs of frame T that earlier frames produced: the visual's
+ * points (the 25 grid heights), the media of T - 5 (friction, features in
+ * ov->features, water), both of tick T at the run's first frame.  What a
+ * SAVE keeps, so that a RESTORE can compute frame T again. */
+static int frame_terrain(overland_fed *ov, long long T, overland_terrain *t, char *err,
+                         size_t err_size)
 {
     const int first = T == ov->run.origin; /* frame 0, or the frame of a reset */
-    const lcac_fom_CraftState *st = frame_input(ov, &ov->state, T, err, err_size);
-    if (!st)
-        return -1;
-    lcac_fed_standby_delivered(&ov->sb, T - LCAC_FRAME_TICKS); /* state(T) came of forces(T - 5) */
     const lcac_fom_TerrainMedia *md =
         frame_input(ov, &ov->media, first ? T : T - LCAC_FRAME_TICKS, err, err_size);
     if (!md)
         return -1;
-    lcac_cushion_input in;
-    memset(&in, 0, sizeof in);
-    lcac_fed_state_from_fom(st, &in.state);
-    if (md->water_segments > 0) {
-        lcac_fed_log(ov->fed, "over water: the overwater model is outside this project");
-        publish_refusal(ov, T, OVERLAND_STATUS_WATER, (int)md->water_segments);
-        snprintf(err, err_size,
-                 "tick %lld: %d skirt segments over water or off the terrain at N %.1f E %.1f ft; "
-                 "the overwater model is outside this project, so the overland run stops here",
-                 T, (int)md->water_segments, in.state.pos_ned_ft[0], in.state.pos_ned_ft[1]);
-        return -1;
-    }
     const long long points_tick = first ? T : ((T - 1) / LCAC_VISUAL_TICKS) * LCAC_VISUAL_TICKS;
     const lcac_fom_TerrainPoints *pt = frame_input(ov, &ov->points, points_tick, err, err_size);
     if (!pt)
         return -1;
+    lcac_cushion_input in;
+    memset(&in, 0, sizeof in);
+    grid_heights(pt, t->alt_ft);
+    media_into(ov, md, &in);
+    memcpy(t->friction_coef, in.friction_coef, sizeof t->friction_coef);
+    t->n_features = in.n_features;
+    t->water_segments = md->water_segments;
+    return 0;
+}
+
+/* Overland(T): inputs by the schedule, the core step, the outputs. */
+static int step(overland_fed *ov, long long T, char *err, size_t err_size)
+{
+    const lcac_fom_CraftState *st = frame_input(ov, &ov->state, T, err, err_size);
+    if (!st)
+        return -1;
+    lcac_fed_standby_delivered(&ov->sb, T - LCAC_FRAME_TICKS); /* state(T) came of forces(T - 5) */
+    overland_terrain t;
+    if (T == ov->restored_tick) /* a RESTORE's frame: its earlier inputs from the save */
+        t = ov->restored;
+    else if (frame_terrain(ov, T, &t, err, err_size) != 0)
+        return -1;
+    lcac_cushion_input in;
+    memset(&in, 0, sizeof in);
+    lcac_fed_state_from_fom(st, &in.state);
+    if (t.water_segments > 0) {
+        lcac_fed_log(ov->fed, "over water: the overwater model is outside this project");
+        publish_refusal(ov, T, OVERLAND_STATUS_WATER, t.water_segments);
+        snprintf(err, err_size,
+                 "tick %lld: %d skirt segments over water or off the terrain at N %.1f E %.1f ft; "
+                 "the overwater model is outside this project, so the overland run stops here",
+                 T, t.water_segments, in.state.pos_ned_ft[0], in.state.pos_ned_ft[1]);
+        return -1;
+    }
     const lcac_fom_FanFlow *fan = frame_input(ov, &ov->fan, T, err, err_size);
     if (!fan)
         return -1;
-
-    grid_heights(pt, in.terrain_alt_ft);
-    media_into(ov, md, &in);
+    memcpy(in.terrain_alt_ft, t.alt_ft, sizeof in.terrain_alt_ft);
+    memcpy(in.friction_coef, t.friction_coef, sizeof in.friction_coef);
+    in.features = ov->features;
+    in.n_features = t.n_features;
     in.fan.q_cfs = fan->q_cfs;
     in.fan.dq_dp_cfs_per_psf = fan->dq_dp_cfs_per_psf;
     in.fan.p_ref_psf = fan->p_ref_psf;
@@ -398,7 +430,7 @@ static int step(overland_fed *ov, long long T, char *err, size_t err_size)
     in.dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
     const int rc = lcac_cushion_step_solver(&ov->craft, &ov->solver, &ov->mem, &in, &ov->out);
     if (rc != LCAC_OK) {
-        publish_refusal(ov, T, rc, (int)md->water_segments);
+        publish_refusal(ov, T, rc, t.water_segments);
         snprintf(err, err_size, "tick %lld: overland refused its input (status %d)", T, rc);
         return -1;
     }
@@ -407,10 +439,45 @@ static int step(overland_fed *ov, long long T, char *err, size_t err_size)
     f.craft_id = ov->o->craft_id;
     f.tick = T;
     forces_to_fom(&in, &ov->out, &f);
-    f.water_segments = md->water_segments;
+    f.water_segments = t.water_segments;
     f.status = 0;
     return publish(ov, &f, 1, err, err_size);
 }
+
+/* SAVE: the cushion's memory and frame tick's earlier inputs. */
+static int save_state(void *ctx, FILE *f, long long tick)
+{
+    overland_fed *ov = ctx;
+    overland_terrain t;
+    char err[256];
+    if (frame_terrain(ov, tick, &t, err, sizeof err) != 0) {
+        lcac_fed_log(ov->fed, "SAVE: %s", err);
+        return -1;
+    }
+    return lcac_fed_save_put(f, &ov->mem, sizeof ov->mem) != 0 ||
+                   lcac_fed_save_put(f, &t, sizeof t) != 0 ||
+                   lcac_fed_save_put(f, ov->features, t.n_features * sizeof ov->features[0]) != 0
+               ? -1
+               : 0;
+}
+
+static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
+{
+    overland_fed *ov = ctx;
+    (void)from_tick;
+    overland_terrain t;
+    lcac_cushion_memory mem;
+    if (lcac_fed_save_get(f, &mem, sizeof mem) != 0 || lcac_fed_save_get(f, &t, sizeof t) != 0 ||
+        t.n_features > LCAC_MAX_FEATURES_PER_STEP ||
+        lcac_fed_save_get(f, ov->features, t.n_features * sizeof ov->features[0]) != 0)
+        return -1;
+    ov->mem = mem;
+    ov->restored = t;
+    ov->restored_tick = at_tick;
+    return 0;
+}
+
+static const lcac_fed_run_hooks overland_hooks = {save_state, restore_state};
 
 /* The frames to the run's end (fed_run.h); a reset starts the cushion's
  * memory (previous pressures, terrain pumping) from the trim again. */
@@ -493,6 +560,8 @@ static int run(overland_fed *ov, char *err, size_t err_size)
     if (lcac_fed_run_start(&ov->run, ov->fed, ov->frames * LCAC_FRAME_TICKS, ov->o->timeout_s, err,
                            err_size) != 0)
         return lcac_fed_should_stop(ov->fed) ? 0 : -1;
+    ov->restored_tick = -1;
+    lcac_fed_run_set_hooks(&ov->run, &overland_hooks, ov);
     lcac_fed_set_state(ov->fed, lcac_fom_RUNNING, 0);
     const int rc = run_frames(ov, err, err_size);
     report_counters(ov, 1); /* before the ack waits: deadlines run on once the frames end */
@@ -515,7 +584,7 @@ static void overland_fed_free(overland_fed *ov)
 
 int lcac_overland_federate(const lcac_fed_options *o, char *err, size_t err_size)
 {
-    const lcac_overland_fed_options oo = {LCAC_SOLVER_REALTIME, 1, 0, "overland"};
+    const lcac_overland_fed_options oo = {LCAC_SOLVER_REALTIME, 1, {0, "overland"}};
     return lcac_overland_federate_with(o, &oo, err, err_size);
 }
 
@@ -534,17 +603,17 @@ int lcac_overland_federate_with(const lcac_fed_options *o, const lcac_overland_f
         return -1;
     }
     ov->solver_made = 1;
-    ov->writer_profile = oo->standby ? "lcac::forces_owned_standby" : "lcac::forces_owned_primary";
+    ov->writer_profile = oo->sb.standby ? "lcac::forces_owned_standby" : "lcac::forces_owned_primary";
     ov->o = o;
     ov->fed = lcac_fed_join(o, err, err_size);
     if (!ov->fed) {
         overland_fed_free(ov);
         return -1;
     }
-    lcac_fed_standby_init(&ov->sb, ov->fed, oo->standby, oo->primary);
+    lcac_fed_standby_init(&ov->sb, ov->fed, oo->sb.standby, oo->sb.primary);
     lcac_fed_set_idle(ov->fed, lcac_fed_standby_idle, &ov->sb);
-    if (oo->standby)
-        lcac_fed_log(ov->fed, "hot standby of '%s'", oo->primary);
+    if (oo->sb.standby)
+        lcac_fed_log(ov->fed, "hot standby of '%s'", oo->sb.primary);
     const int rc = run(ov, err, err_size);
     if (rc != 0)
         lcac_fed_log(ov->fed, "%s", err);

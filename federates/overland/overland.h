@@ -15,6 +15,7 @@
 #include <stddef.h>
 
 #include "fed.h"
+#include "fed_standby.h"
 #include "lcac/solver.h"
 
 /* The options lcac-overland adds to the common ones (for --help). */
@@ -35,8 +36,7 @@ int lcac_overland_federate(const lcac_fed_options *o, char *err, size_t err_size
 typedef struct lcac_overland_fed_options {
     enum lcac_solver_kind solver;
     int substeps;
-    int standby;           /* a hot standby of the primary called primary (fed_standby.h) */
-    char primary[LCAC_FED_NAME_LEN];
+    lcac_fed_standby_options sb; /* a hot standby? (fed_standby.h) */
 } lcac_overland_fed_options;
 
 int lcac_overland_federate_with(const lcac_fed_options *o, const lcac_overland_fed_options *oo,

@@ -105,6 +105,7 @@ typedef struct prop_fed {
     double ic_fan_speed_rpm, ic_bag_psf; /* the initial conditions: frame 0 and a reset */
     lcac_fed_run run;
     double release_s;                    /* when the frame was released (monotonic s) */
+    long long restored_tick;             /* a RESTORE's frame: the bag pressure from the save */
 } prop_fed;
 
 typedef struct input_spec {
@@ -243,7 +244,9 @@ static int frame(prop_fed *p, long long T, char *err, size_t err_size)
     const lcac_fom_CraftState *sm = frame_input(p, IN_STATE, T, err, err_size);
     if (!sm)
         return -1;
-    if (T > p->run.origin) { /* at frame 0 and a reset: the initial conditions' bag pressure */
+    /* at frame 0 and a reset: the initial conditions' bag pressure; at a
+     * restore's frame: the saved one */
+    if (T > p->run.origin && T != p->restored_tick) {
         const lcac_fom_BagPressure *bm = frame_input(p, IN_BAG, T - dt_ticks, err, err_size);
         if (!bm)
             return -1;
@@ -264,10 +267,46 @@ static int frame(prop_fed *p, long long T, char *err, size_t err_size)
     return publish(p, T, fan_speed_rpm, &fan, &thrust, err, err_size);
 }
 
+/* SAVE before frame tick: the fan speed and the bag pressure frame tick reads. */
+static int save_state(void *ctx, FILE *f, long long tick)
+{
+    prop_fed *p = ctx;
+    double p_bag_psf = p->p_bag_prev_psf;
+    if (tick > p->run.origin) {
+        char err[256];
+        const lcac_fom_BagPressure *bm = frame_input(p, IN_BAG, tick - LCAC_FRAME_TICKS, err,
+                                                     sizeof err);
+        if (!bm) {
+            lcac_fed_log(p->f, "SAVE: %s", err);
+            return -1;
+        }
+        p_bag_psf = bm->p_bag_psf;
+    }
+    return lcac_fed_save_put(f, &p->mem, sizeof p->mem) != 0 ||
+                   lcac_fed_save_put(f, &p_bag_psf, sizeof p_bag_psf) != 0
+               ? -1
+               : 0;
+}
+
+static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
+{
+    prop_fed *p = ctx;
+    (void)from_tick;
+    if (lcac_fed_save_get(f, &p->mem, sizeof p->mem) != 0 ||
+        lcac_fed_save_get(f, &p->p_bag_prev_psf, sizeof p->p_bag_prev_psf) != 0)
+        return -1;
+    p->restored_tick = at_tick;
+    return 0;
+}
+
+static const lcac_fed_run_hooks prop_hooks = {save_state, restore_state};
+
 /* The frames to the run's end (fed_run.h); a reset starts the fan speed
  * and the bag pressure from the initial conditions again. */
 static int run_frames(prop_fed *p, int *refused, char *err, size_t err_size)
 {
+    p->restored_tick = -1;
+    lcac_fed_run_set_hooks(&p->run, &prop_hooks, p);
     for (long long T = 0;; T += LCAC_FRAME_TICKS) {
         const enum lcac_fed_gate g = lcac_fed_run_gate(&p->run, T, NULL, NULL);
         if (g == LCAC_FED_END)

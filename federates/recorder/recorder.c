@@ -27,6 +27,7 @@
 
 #include <sqlite3.h>
 
+#include "fed_run.h"
 #include "fom.h"
 #include "lcac/config.h"
 #include "load.h"
@@ -577,14 +578,26 @@ static void note_frame(recorder *r, int topic, const void *s, int craft_id)
 }
 
 /* A RESET at tick R (fed_run.h) makes the run R / 5 frames longer than
- * the scenario: the recording goes on to R + the scenario's length. */
+ * the scenario: the recording goes on to R + the scenario's length; a
+ * RESTORE at R of the save at S (origin O then) to R + the scenario's
+ * length - (S - O). */
 static int note_control(recorder *r, const lcac_fom_FederationControl *c, char *err,
                         size_t err_size)
 {
-    if (c->serial <= 0 || c->command != lcac_fom_RESET || c->tick < 0 ||
-        c->tick % LCAC_FRAME_TICKS != 0 || c->tick / LCAC_FRAME_TICKS > r->frames)
+    if (c->serial <= 0 || (c->command != lcac_fom_RESET && c->command != lcac_fom_RESTORE) ||
+        c->tick < 0 || c->tick % LCAC_FRAME_TICKS != 0 || c->tick / LCAC_FRAME_TICKS > r->frames)
         return 0;
-    const long long frames = c->tick / LCAC_FRAME_TICKS + r->scenario_frames;
+    long long done_ticks = 0; /* of the scenario, at the restore's tick */
+    if (c->command == lcac_fom_RESTORE) {
+        char name[LCAC_FED_NAME_LEN];
+        long long s_tick, s_origin;
+        if (lcac_fed_parse_restore(c->argument, name, sizeof name, &s_tick, &s_origin) != 0 ||
+            (s_tick - s_origin) % LCAC_FRAME_TICKS != 0)
+            return 0;
+        done_ticks = s_tick - s_origin;
+    }
+    const long long frames =
+        c->tick / LCAC_FRAME_TICKS + r->scenario_frames - done_ticks / LCAC_FRAME_TICKS;
     if (frames <= r->frames)
         return 0;
     unsigned char *have = realloc(r->have, (size_t)frames * ROW_TOPICS);
@@ -594,8 +607,8 @@ static int note_control(recorder *r, const lcac_fom_FederationControl *c, char *
     }
     memset(have + (size_t)r->frames * ROW_TOPICS, 0, (size_t)(frames - r->frames) * ROW_TOPICS);
     r->have = have;
-    lcac_fed_log(r->fed, "RESET at tick %lld: recording %lld frames instead of %lld",
-                 (long long)c->tick, frames, r->frames);
+    lcac_fed_log(r->fed, "%s at tick %lld: recording %lld frames instead of %lld",
+                 lcac_fed_command_name(c->command), (long long)c->tick, frames, r->frames);
     r->frames = frames;
     return 0;
 }

@@ -268,6 +268,8 @@ static void print_usage(FILE *out, const char *prog, const char *role, const cha
             "  -Q, --qos FILE          QoS profile file (default: %s)\n"
             "  -s, --scenario NAME     built-in scenario or scenario file (default: beach)\n"
             "  -t, --timeout SECONDS   lockstep: give up waiting for an input after this (default: 30)\n"
+            "  -S, --save-dir DIR      where the instructor's SAVE writes and RESTORE reads\n"
+            "                          (default: lcac-saves)\n"
             "  -q, --quiet             no log on stderr\n"
             "  -h, --help              this help\n",
             prog, role, role, lcac_qos_default_path());
@@ -320,6 +322,7 @@ static void options_default(lcac_fed_options *o, const char *role)
         o->qos_path[0] = '\0';
     copy_bounded(o->scenario, sizeof o->scenario, "beach");
     o->timeout_s = 30.0;
+    copy_bounded(o->save_dir, sizeof o->save_dir, "lcac-saves");
     o->terrain_hash = 0;
     o->quiet = 0;
 }
@@ -388,7 +391,7 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
         {"mode", required_argument, NULL, 'm'},   {"qos", required_argument, NULL, 'Q'},
         {"scenario", required_argument, NULL, 's'}, {"timeout", required_argument, NULL, 't'},
         {"quiet", no_argument, NULL, 'q'},        {"help", no_argument, NULL, 'h'},
-        {NULL, 0, NULL, 0}};
+        {"save-dir", required_argument, NULL, 'S'}, {NULL, 0, NULL, 0}};
     const char *prog = (argc > 0 && argv && argv[0]) ? argv[0] : "lcac-federate";
     if (!o)
         return -1;
@@ -410,7 +413,7 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
     for (;;) {
         longindex = -1;
         int at = optind ? optind : 1; /* where the option about to be parsed starts */
-        c = getopt_long(argc, argv, "+:n:d:e:c:m:Q:s:t:qh", longopts, &longindex);
+        c = getopt_long(argc, argv, "+:n:d:e:c:m:Q:s:t:S:qh", longopts, &longindex);
         if (c == -1)
             break;
         const char *optname = longindex >= 0 ? longopts[longindex].name : NULL;
@@ -461,6 +464,13 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
                 o->mode = LCAC_FED_REALTIME;
             else {
                 usage_error(prog, "%s: the mode must be 'lockstep' or 'realtime', got '%s'", label, optarg);
+                return -1;
+            }
+            break;
+        case 'S':
+            if (!optarg[0] || copy_bounded(o->save_dir, sizeof o->save_dir, optarg) != 0) {
+                usage_error(prog, "%s: the save folder must be 1 to %zu characters", label,
+                            sizeof o->save_dir - 1);
                 return -1;
             }
             break;

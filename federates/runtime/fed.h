@@ -44,6 +44,7 @@ typedef struct lcac_fed_options {
     char scenario[256];                 /* built-in name or file; default "beach" */
     double timeout_s;                   /* lockstep: give up waiting for an input after this; default 30 */
     uint64_t terrain_hash;              /* set by federates that load a terrain database; 0 none */
+    char save_dir[256];                 /* where SAVE writes and RESTORE reads; default lcac-saves */
     int quiet;
 } lcac_fed_options;
 

@@ -48,6 +48,7 @@ int lcac_fed_input_init(lcac_fed_input *in, lcac_fed *f, const dds_topic_descrip
     in->validate = validate;
     for (int i = 0; i < LCAC_FED_INPUT_SLOTS; i++)
         in->slot_tick[i] = -1;
+    in->asked = -1;
     in->slots = calloc(LCAC_FED_INPUT_SLOTS, sample_size);
     in->scratch = calloc(1, sample_size);
     const dds_entity_t t = lcac_fed_topic(f, desc, topic);
@@ -183,11 +184,27 @@ static void report_deadlines(lcac_fed_input *in)
     in->deadlines_reported = st.total_count;
 }
 
+/* A slot free, or holding a tick no step will ask for again. */
+static int has_room(const lcac_fed_input *in)
+{
+    for (int i = 0; i < LCAC_FED_INPUT_SLOTS; i++)
+        if (in->slot_tick[i] < 0 ||
+            (in->asked >= 0 && in->slot_tick[i] < in->asked - LCAC_FED_INPUT_KEEP_TICKS))
+            return 1;
+    return 0;
+}
+
+static void ask(lcac_fed_input *in, long long tick)
+{
+    if (tick > in->asked)
+        in->asked = tick;
+}
+
 int lcac_fed_input_poll(lcac_fed_input *in)
 {
     report_deadlines(in);
     int filed = 0;
-    for (int guard = 0; guard < 100000; guard++) {
+    for (int guard = 0; guard < 100000 && has_room(in); guard++) {
         void *samples[1] = {in->scratch};
         dds_sample_info_t info;
         const dds_return_t n = dds_take(in->reader, samples, &info, 1, 1);
@@ -234,6 +251,7 @@ double lcac_fed_monotonic_s(void)
 
 const void *lcac_fed_input_wait(lcac_fed_input *in, long long tick, double timeout_s)
 {
+    ask(in, tick);
     const double start = lcac_fed_monotonic_s(), end = start + timeout_s;
     double report_at = start + LCAC_FED_WAIT_REPORT_S;
     for (;;) {
@@ -260,6 +278,7 @@ const void *lcac_fed_input_frame(lcac_fed_input *in, long long tick, enum lcac_f
                                  size_t err_size)
 {
     const void *s = NULL;
+    ask(in, tick);
     if (mode == LCAC_FED_REALTIME) {
         for (;;) {
             lcac_fed_input_poll(in);
@@ -301,6 +320,7 @@ const void *lcac_fed_input_static(lcac_fed_input *in, double timeout_s, char *er
 {
     const double end = lcac_fed_monotonic_s() + timeout_s;
     const struct timespec pause = {0, 1000000};
+    ask(in, 0);
     for (;;) {
         lcac_fed_input_poll(in);
         const void *s = lcac_fed_input_latest(in, 1, NULL);

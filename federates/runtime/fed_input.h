@@ -23,6 +23,11 @@
 
 #define LCAC_FED_INPUT_SLOTS 64
 #define LCAC_FED_WAIT_REPORT_S 2.0
+/* A slot may be reused once its tick is this far below the newest tick
+ * asked for (a step reads at most T - 5); until then the ring holds on
+ * and further samples wait in the reader (keep-all), so a federate far
+ * behind its sources - a hot standby - loses none. */
+#define LCAC_FED_INPUT_KEEP_TICKS 15
 #define LCAC_FED_NO_OFFSET ((size_t)-1)
 
 /* 0 when the sample may be used; else -1 and a reason in why. */
@@ -44,6 +49,7 @@ typedef struct lcac_fed_input {
     void *scratch;                  /* one sample to take into */
     long long rejected;             /* samples refused: range, other craft */
     long long late;                 /* real-time reads that fell back to an older tick */
+    long long asked;                /* the newest tick a wait asked for; -1 none yet */
     long long deadlines_reported;   /* missed deadlines already logged */
     double deadline_logged_s;       /* when the last was logged (monotonic s) */
 } lcac_fed_input;

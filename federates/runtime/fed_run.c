@@ -4,9 +4,14 @@
  */
 #include "fed_run.h"
 
+#include <errno.h>
+#include <inttypes.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
+
+#include "fom.h"
 
 #define RUN_FROZEN_POLL_NS 1000000L /* the frozen wait's poll period */
 #define RUN_START_POLL_NS 1000000L
@@ -113,6 +118,163 @@ int lcac_fed_run_start(lcac_fed_run *r, lcac_fed *f, long long run_ticks, double
     return -1;
 }
 
+int lcac_fed_save_put(FILE *f, const void *p, size_t size)
+{
+    return size == 0 || fwrite(p, size, 1, f) == 1 ? 0 : -1;
+}
+
+int lcac_fed_save_get(FILE *f, void *p, size_t size)
+{
+    return size == 0 || fread(p, size, 1, f) == 1 ? 0 : -1;
+}
+
+void lcac_fed_run_set_hooks(lcac_fed_run *r, const lcac_fed_run_hooks *h, void *ctx)
+{
+    r->hooks = h;
+    r->hooks_ctx = ctx;
+}
+
+int lcac_fed_parse_restore(const char *arg, char *name, size_t name_size, long long *save_tick,
+                           long long *save_origin)
+{
+    const char *c1 = strchr(arg, ':');
+    if (!c1 || c1 == arg || (size_t)(c1 - arg) >= name_size)
+        return -1;
+    char tail;
+    if (sscanf(c1 + 1, "%lld:%lld%c", save_tick, save_origin, &tail) != 2 || *save_tick < 0 ||
+        *save_origin < 0 || *save_origin > *save_tick)
+        return -1;
+    memcpy(name, arg, (size_t)(c1 - arg));
+    name[c1 - arg] = '\0';
+    return 0;
+}
+
+/* A save's name is a file name: letters, digits, '-', '_', '.' (no '..'). */
+static int save_name_ok(const char *name)
+{
+    if (!name[0] || strcmp(name, ".") == 0 || strstr(name, ".."))
+        return 0;
+    for (const char *p = name; *p; p++)
+        if (!((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') ||
+              *p == '-' || *p == '_' || *p == '.'))
+            return 0;
+    return 1;
+}
+
+/* SAVE_DIR/NAME/FEDERATE.save; the folders made when writing. */
+static FILE *open_save(const lcac_fed_run *r, const char *name, int write, char *path,
+                       size_t size)
+{
+    const lcac_fed_options *o = lcac_fed_options_of(r->fed);
+    if (!save_name_ok(name)) {
+        lcac_fed_log(r->fed, "save name '%s': letters, digits, '-', '_' and '.' only", name);
+        return NULL;
+    }
+    snprintf(path, size, "%s/%s", o->save_dir, name);
+    if (write && ((mkdir(o->save_dir, 0755) != 0 && errno != EEXIST) ||
+                  (mkdir(path, 0755) != 0 && errno != EEXIST))) {
+        lcac_fed_log(r->fed, "cannot make the save folder %s: %s", path, strerror(errno));
+        return NULL;
+    }
+    snprintf(path, size, "%s/%s/%s.save", o->save_dir, name, o->name);
+    FILE *f = fopen(path, write ? "wb" : "rb");
+    if (!f)
+        lcac_fed_log(r->fed, "cannot %s %s: %s", write ? "write" : "read", path, strerror(errno));
+    return f;
+}
+
+/* SAVE before tick: the header line, then the federate's part. */
+static void save(lcac_fed_run *r, const char *name, long long tick)
+{
+    char path[512];
+    if (!r->hooks) {
+        lcac_fed_log(r->fed, "SAVE '%s' at tick %lld: this federate has no state to save", name,
+                     tick);
+        return;
+    }
+    FILE *f = open_save(r, name, 1, path, sizeof path);
+    if (!f)
+        return;
+    fprintf(f, "lcac-save 1 fom %016" PRIx64 " tick %lld origin %lld federate %s\n", lcac_fom_hash(),
+            tick, r->origin, lcac_fed_options_of(r->fed)->name);
+    const int rc = r->hooks->save(r->hooks_ctx, f, tick);
+    if (fclose(f) != 0 || rc != 0)
+        lcac_fed_log(r->fed, "SAVE '%s' at tick %lld: writing %s failed", name, tick, path);
+    else
+        lcac_fed_log(r->fed, "SAVE '%s': the state before tick %lld in %s", name, tick, path);
+}
+
+/* The save of NAME for this federate, past its header, checked against the
+ * object model and the tick the RESTORE names; NULL (logged) else. */
+static FILE *open_restore(lcac_fed_run *r, const char *name, long long save_tick)
+{
+    char path[512], fed[LCAC_FED_NAME_LEN];
+    FILE *f = open_save(r, name, 0, path, sizeof path);
+    if (!f)
+        return NULL;
+    unsigned long long fom = 0;
+    long long tick = -1, origin = -1;
+    if (fscanf(f, "lcac-save 1 fom %llx tick %lld origin %lld federate %47s", &fom, &tick, &origin,
+               fed) != 4 || fgetc(f) != '\n') {
+        lcac_fed_log(r->fed, "%s:1: not an lcac-save 1 header", path);
+    } else if (fom != lcac_fom_hash()) {
+        lcac_fed_log(r->fed, "%s: saved by a federate of object model %016llx, this is %016" PRIx64,
+                     path, fom, lcac_fom_hash());
+    } else if (tick != save_tick) {
+        lcac_fed_log(r->fed, "%s: saved at tick %lld, the RESTORE names tick %lld", path, tick,
+                     save_tick);
+    } else {
+        return f;
+    }
+    fclose(f);
+    return NULL;
+}
+
+/* RESTORE at tick: the federate's part loaded, its frames from here on as
+ * from the save's tick.  0, or -1 (logged: the run cannot go on). */
+static int restore(lcac_fed_run *r, const char *arg, long long tick)
+{
+    char name[LCAC_FED_NAME_LEN];
+    long long s_tick, s_origin;
+    if (lcac_fed_parse_restore(arg, name, sizeof name, &s_tick, &s_origin) != 0) {
+        lcac_fed_log(r->fed, "RESTORE at tick %lld: argument '%s' is not NAME:TICK:ORIGIN", tick,
+                     arg);
+        return -1;
+    }
+    if (r->hooks) {
+        FILE *f = open_restore(r, name, s_tick);
+        if (!f)
+            return -1;
+        const int rc = r->hooks->restore(r->hooks_ctx, f, s_tick, tick);
+        fclose(f);
+        if (rc != 0) {
+            lcac_fed_log(r->fed, "RESTORE '%s': its state could not be read", name);
+            return -1;
+        }
+    }
+    r->origin = tick - (s_tick - s_origin);
+    r->end = r->origin + r->run_ticks;
+    lcac_fed_log(r->fed, "RESTORE '%s' at tick %lld: the run goes on as from tick %lld and ends at "
+                 "tick %lld", name, tick, s_tick, r->end);
+    return 0;
+}
+
+FILE *lcac_fed_run_restore_at(lcac_fed_run *r, long long tick, long long *from_tick)
+{
+    take_new(r);
+    for (int i = 0; i < r->npending; i++) {
+        const lcac_fom_FederationControl *c = &r->pending[i];
+        char name[LCAC_FED_NAME_LEN];
+        long long s_tick, s_origin;
+        if (c->command == lcac_fom_RESTORE && c->tick == tick &&
+            lcac_fed_parse_restore(c->argument, name, sizeof name, &s_tick, &s_origin) == 0) {
+            *from_tick = s_tick;
+            return open_restore(r, name, s_tick);
+        }
+    }
+    return NULL;
+}
+
 /* FREEZE at tick: hold until RUN (0) or a stop (-1). */
 static int freeze_wait(lcac_fed_run *r, long long tick, lcac_fed_frozen_fn frozen, void *ctx)
 {
@@ -180,6 +342,13 @@ enum lcac_fed_gate lcac_fed_run_gate(lcac_fed_run *r, long long tick, lcac_fed_f
             return LCAC_FED_END;
         case lcac_fom_RUN:
             break; /* not frozen: nothing to resume */
+        case lcac_fom_SAVE:
+            save(r, c.argument, tick);
+            break;
+        case lcac_fom_RESTORE:
+            if (restore(r, c.argument, tick) != 0)
+                return LCAC_FED_END;
+            break;
         default:
             lcac_fed_log(r->fed, "%s at tick %lld (serial %d) is not applied by this federate",
                          lcac_fed_command_name(c.command), (long long)c.tick, (int)c.serial);

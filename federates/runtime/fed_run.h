@@ -23,11 +23,21 @@
  *                   federate computes its frame R as it computed frame 0
  *                   (the origin is R): the run from R repeats the run from
  *                   0, R ticks later, and ends run_ticks after R.
+ *   SAVE   tick S   every federate writes its state before frame S, hidden
+ *                   state included, and the inputs of frame S that an
+ *                   earlier frame produced, to SAVE_DIR/NAME/FEDERATE.save
+ *                   (argument NAME; lcac_fed_run_hooks).
+ *   RESTORE tick R  argument "NAME:S:O" (the save, its tick S, the origin
+ *                   then): every federate loads its save and computes its
+ *                   frame R as it computed frame S (motion publishes the
+ *                   saved state as state(R)): the run from R repeats the run
+ *                   from S, R - S ticks later, and ends accordingly.
  *   STOP            ends the run at once (lcac_fed_should_stop).
- * SAVE and RESTORE are not applied by this runtime (they are logged).
  */
 #ifndef LCAC_FED_RUN_H
 #define LCAC_FED_RUN_H
+
+#include <stdio.h>
 
 #include "fed.h"
 
@@ -57,8 +67,18 @@ enum lcac_fed_gate {
     LCAC_FED_END = 2,   /* the run is over (its end, or a stop) */
 };
 
+/* A federate's state for SAVE and RESTORE: save writes what the federate
+ * holds before its frame `tick` (0, or -1 with a message in the log);
+ * restore reads it back for the frame at_tick (saved before from_tick). */
+typedef struct lcac_fed_run_hooks {
+    int (*save)(void *ctx, FILE *f, long long tick);
+    int (*restore)(void *ctx, FILE *f, long long from_tick, long long at_tick);
+} lcac_fed_run_hooks;
+
 typedef struct lcac_fed_run {
     lcac_fed *fed;
+    const lcac_fed_run_hooks *hooks; /* NULL: SAVE and RESTORE are logged only */
+    void *hooks_ctx;
     long long run_ticks;  /* the scenario's length: its frames times 5 */
     long long origin;     /* tick of the last RESET; 0 before any */
     long long end;        /* origin + run_ticks: the first tick not run */
@@ -94,6 +114,24 @@ enum lcac_fed_gate lcac_fed_run_gate(lcac_fed_run *r, long long tick, lcac_fed_f
 /* 1 when a RESET is scheduled at exactly tick (motion publishes the
  * initial state as its output for that tick), else 0. */
 int lcac_fed_run_reset_at(lcac_fed_run *r, long long tick);
+
+/* The federate's SAVE and RESTORE (may be left unset: then logged). */
+void lcac_fed_run_set_hooks(lcac_fed_run *r, const lcac_fed_run_hooks *h, void *ctx);
+
+/* When a RESTORE is scheduled at exactly tick: the federate's save file,
+ * open for reading past its header, and the save's tick in *from_tick
+ * (motion publishes the saved state as its output for that tick); else
+ * NULL.  The caller closes it. */
+FILE *lcac_fed_run_restore_at(lcac_fed_run *r, long long tick, long long *from_tick);
+
+/* A save's fields, byte for byte (a save is read back by the same build:
+ * its header names the object model): 0, or -1. */
+int lcac_fed_save_put(FILE *f, const void *p, size_t size);
+int lcac_fed_save_get(FILE *f, void *p, size_t size);
+
+/* RESTORE's argument: "NAME:S:O".  0, or -1 when it is not that. */
+int lcac_fed_parse_restore(const char *arg, char *name, size_t name_size, long long *save_tick,
+                           long long *save_origin);
 
 /* The tick in the scenario's own time: tick - origin. */
 long long lcac_fed_run_scenario_tick(const lcac_fed_run *r, long long tick);

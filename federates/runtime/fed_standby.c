@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fed_args.h"
 #include "fed_input.h"
 
 void lcac_fed_standby_init(lcac_fed_standby *sb, lcac_fed *f, int is_standby,
@@ -122,4 +123,26 @@ void lcac_fed_standby_idle(void *ctx)
     sb->delivered_at_republish = sb->delivered;
     republish(sb);
     sb->republished_s = now;
+}
+
+int lcac_fed_take_standby_options(int *argc, char **argv, const char *prog, const char *role,
+                                  lcac_fed_standby_options *out)
+{
+    memset(out, 0, sizeof *out);
+    snprintf(out->primary, sizeof out->primary, "%s", role);
+    const char *primary = NULL;
+    if (lcac_fed_take_option(argc, argv, "--primary", &primary) < 0) {
+        fprintf(stderr, "%s: --primary needs the primary's name (try --help)\n", prog);
+        return -1;
+    }
+    if (primary)
+        snprintf(out->primary, sizeof out->primary, "%s", primary);
+    for (int i = 1; i < *argc; i++)
+        if (strcmp(argv[i], "--standby") == 0) { /* a flag: taken out here */
+            out->standby = 1;
+            memmove(&argv[i], &argv[i + 1], (size_t)(*argc - i) * sizeof argv[0]);
+            (*argc)--;
+            break;
+        }
+    return 0;
 }

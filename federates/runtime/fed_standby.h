@@ -50,6 +50,23 @@ typedef struct lcac_fed_standby {
     double peers_polled_s;          /* the peers' table refreshed (monotonic s) */
 } lcac_fed_standby;
 
+/* How a federate of a role with outputs to take over was started. */
+typedef struct lcac_fed_standby_options {
+    int standby;                        /* --standby */
+    char primary[LCAC_FED_NAME_LEN];    /* --primary NAME; default: the role */
+} lcac_fed_standby_options;
+
+/* Take --standby and --primary NAME out of argv (before lcac_fed_parse_args):
+ * 0, or -1 when --primary has no value (message on stderr, prog named). */
+int lcac_fed_take_standby_options(int *argc, char **argv, const char *prog, const char *role,
+                                  lcac_fed_standby_options *out);
+
+/* The --help lines of those options. */
+#define LCAC_FED_STANDBY_USAGE                                                                    \
+    "  --standby       a hot standby (weaker ownership strength) of the primary:\n"               \
+    "                  takes over its outputs when it is lost; give it its own --name\n"          \
+    "  --primary NAME  the primary's instance name (default: the role)\n"
+
 /* is_standby 0: every call below does nothing. */
 void lcac_fed_standby_init(lcac_fed_standby *sb, lcac_fed *f, int is_standby,
                            const char *primary_name);

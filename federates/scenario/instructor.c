@@ -14,11 +14,12 @@
 #define RUN_LEAD_S 0.1   /* real time: the frozen tick this long after RUN */
 
 void lcac_instructor_init(lcac_instructor *in, lcac_fed *f, const lcac_scenario *sc,
-                          double ack_timeout_s)
+                          const lcac_fed_run *run, double ack_timeout_s)
 {
     memset(in, 0, sizeof *in);
     in->fed = f;
     in->sc = sc;
+    in->run = run;
     in->ack_timeout_s = ack_timeout_s;
     in->hold_tick = -1;
     in->run_at_s = -1.0;
@@ -29,19 +30,66 @@ static int realtime(const lcac_instructor *in)
     return lcac_fed_options_of(in->fed)->mode == LCAC_FED_REALTIME;
 }
 
-static int issue(lcac_instructor *in, lcac_fom_ControlCommand command, long long tick,
-                 double lead_s, char *err, size_t err_size)
+static int issue_arg(lcac_instructor *in, lcac_fom_ControlCommand command, long long tick,
+                     double lead_s, const char *argument, char *err, size_t err_size)
 {
     lcac_fom_FederationControl c;
     memset(&c, 0, sizeof c);
+    snprintf(c.argument, sizeof c.argument, "%s", argument ? argument : "");
     c.serial = ++in->serial;
     c.command = command;
     c.tick = tick;
     c.wall_time_ns = realtime(in) && lead_s > 0.0 ? lcac_fed_wall_ns() + (long long)(lead_s * 1e9)
                                                   : 0;
-    lcac_fed_log(in->fed, "instructor: %s at tick %lld (serial %d)", lcac_fed_command_name(command),
-                 tick, (int)c.serial);
+    lcac_fed_log(in->fed, "instructor: %s%s%s at tick %lld (serial %d)",
+                 lcac_fed_command_name(command), c.argument[0] ? " " : "", c.argument, tick,
+                 (int)c.serial);
     return lcac_fed_publish_control(in->fed, &c, in->ack_timeout_s, err, err_size);
+}
+
+static int issue(lcac_instructor *in, lcac_fom_ControlCommand command, long long tick,
+                 double lead_s, char *err, size_t err_size)
+{
+    return issue_arg(in, command, tick, lead_s, NULL, err, err_size);
+}
+
+/* SAVE name at tick, remembered for its RESTORE. */
+static int issue_save(lcac_instructor *in, const char *name, long long tick, char *err,
+                      size_t err_size)
+{
+    int k = 0;
+    while (k < in->nsaves && strcmp(in->saves[k].name, name) != 0)
+        k++;
+    if (k == (int)(sizeof in->saves / sizeof in->saves[0])) {
+        lcac_fed_log(in->fed, "instructor: 16 saves already: SAVE '%s' not issued", name);
+        return 0;
+    }
+    snprintf(in->saves[k].name, sizeof in->saves[k].name, "%s", name);
+    in->saves[k].tick = tick;
+    in->saves[k].origin = in->run ? in->run->origin : 0;
+    if (k == in->nsaves)
+        in->nsaves++;
+    return issue_arg(in, lcac_fom_SAVE, tick, 0.0, name, err, err_size);
+}
+
+/* RESTORE of the save called name at tick, "NAME:S:O". */
+static int issue_restore(lcac_instructor *in, const char *name, long long tick, char *err,
+                         size_t err_size)
+{
+    for (int k = 0; k < in->nsaves; k++)
+        if (strcmp(in->saves[k].name, name) == 0) {
+            if (in->saves[k].tick >= tick) {
+                lcac_fed_log(in->fed, "instructor: RESTORE '%s' at tick %lld before its SAVE at "
+                             "tick %lld: not issued", name, tick, in->saves[k].tick);
+                return 0;
+            }
+            char arg[96];
+            snprintf(arg, sizeof arg, "%s:%lld:%lld", name, in->saves[k].tick,
+                     in->saves[k].origin);
+            return issue_arg(in, lcac_fom_RESTORE, tick, 0.0, arg, err, err_size);
+        }
+    lcac_fed_log(in->fed, "instructor: RESTORE '%s': no such save", name);
+    return 0;
 }
 
 int lcac_instructor_start(lcac_instructor *in, char *err, size_t err_size)
@@ -69,6 +117,10 @@ static int request(lcac_instructor *in, const lcac_fom_FederationControl *r, lon
         return issue(in, r->command, at, 0.0, err, err_size);
     case lcac_fom_STOP:
         return issue(in, lcac_fom_STOP, T, 0.0, err, err_size);
+    case lcac_fom_SAVE:
+        return issue_save(in, r->argument, at, err, err_size);
+    case lcac_fom_RESTORE:
+        return issue_restore(in, r->argument, at, err, err_size);
     default:
         lcac_fed_log(in->fed, "instructor: request %s ignored while running",
                      lcac_fed_command_name(r->command));
@@ -88,9 +140,19 @@ int lcac_instructor_frame(lcac_instructor *in, long long T, char *err, size_t er
         if (at != want)
             lcac_fed_log(in->fed, "instructor: event at %.3f s applies at tick %lld, the earliest "
                          "tick a command can reach every federate in time", e->at_s, at);
-        const lcac_fom_ControlCommand c =
-            e->command == LCAC_INSTRUCT_FREEZE ? lcac_fom_FREEZE : lcac_fom_RESET;
-        if (issue(in, c, at, 0.0, err, err_size) != 0)
+        lcac_fom_ControlCommand c = lcac_fom_RESET;
+        int rc;
+        if (e->command == LCAC_INSTRUCT_SAVE) {
+            c = lcac_fom_SAVE;
+            rc = issue_save(in, e->name, at, err, err_size);
+        } else if (e->command == LCAC_INSTRUCT_RESTORE) {
+            c = lcac_fom_RESTORE;
+            rc = issue_restore(in, e->name, at, err, err_size);
+        } else {
+            c = e->command == LCAC_INSTRUCT_FREEZE ? lcac_fom_FREEZE : lcac_fom_RESET;
+            rc = issue(in, c, at, 0.0, err, err_size);
+        }
+        if (rc != 0)
             return -1;
         if (c == lcac_fom_FREEZE) {
             in->hold_tick = at;

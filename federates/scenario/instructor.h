@@ -7,6 +7,8 @@
  *   FREEZE   from the scenario's timeline (instructor: at_s, hold_s) or a
  *            request; RUN after hold_s, or on a RUN request.
  *   RESET    from the timeline or a request.
+ *   SAVE     from the timeline or a request (argument: the save's name).
+ *   RESTORE  of an earlier SAVE, argument "NAME:S:O" (fed_run.h).
  *   STOP     on a request, at once.
  * Requests come from lcac-instructor (FederationControl with serial < 0).
  * Each command is scheduled at a tick at least LCAC_FED_COMMAND_LEAD after
@@ -20,6 +22,7 @@
 #include <stddef.h>
 
 #include "fed.h"
+#include "fed_run.h"
 #include "lcac/scenario.h"
 
 typedef struct lcac_instructor {
@@ -32,10 +35,16 @@ typedef struct lcac_instructor {
     double hold_s;
     double run_at_s;        /* CLOCK_MONOTONIC s of that RUN; < 0 not yet timed */
     int failed;             /* a command could not be published (logged) */
+    const lcac_fed_run *run; /* the instructor's own run: its origin for a SAVE */
+    struct {
+        char name[LCAC_FED_NAME_LEN];
+        long long tick, origin;
+    } saves[16];            /* the SAVEs issued, for their RESTOREs */
+    int nsaves;
 } lcac_instructor;
 
 void lcac_instructor_init(lcac_instructor *in, lcac_fed *f, const lcac_scenario *sc,
-                          double ack_timeout_s);
+                          const lcac_fed_run *run, double ack_timeout_s);
 
 /* START: 0, or -1 with a message. */
 int lcac_instructor_start(lcac_instructor *in, char *err, size_t err_size);

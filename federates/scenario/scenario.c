@@ -44,6 +44,8 @@ typedef struct scenario_fed {
     lcac_fed_run run;
     lcac_instructor instructor;
     lcac_scenario_fed_options so;
+    lcac_craft_state prev;  /* state(T - 5) for the pilot; the initial state at the first frame */
+    long long restored_tick; /* a RESTORE's frame: prev from the save; -1 none */
 } scenario_fed;
 
 /* Load the scenario and compute its initial conditions (as lcac_sim_init). */
@@ -157,9 +159,52 @@ static void report_counters(const scenario_fed *s)
  * commands now due, then PilotControls(T) from state(T - 5) (the initial
  * state at frame 0 and at a reset).  0, or -1 with err (an input timed
  * out, a write failed, a peer refused: *refused set). */
+/* state(T - 5) for frame T (the initial state at the run's first frame). */
+static int state_before(scenario_fed *s, long long T, double release_s, char *err,
+                        size_t err_size)
+{
+    if (T <= s->run.origin) {
+        s->prev = s->ic.state;
+        return 0;
+    }
+    const lcac_fom_CraftState *st = lcac_fed_input_frame(
+        &s->state_in, T - LCAC_FRAME_TICKS, s->o->mode,
+        release_s + LCAC_FED_BUDGET_SCENARIO * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S,
+        s->o->timeout_s, err, err_size);
+    if (!st)
+        return -1;
+    lcac_fed_state_from_fom(st, &s->prev);
+    return 0;
+}
+
+/* SAVE before frame tick: the state the pilot acts on at tick. */
+static int save_state(void *ctx, FILE *f, long long tick)
+{
+    scenario_fed *s = ctx;
+    char err[256];
+    if (state_before(s, tick, lcac_fed_monotonic_s(), err, sizeof err) != 0) {
+        lcac_fed_log(s->f, "SAVE: %s", err);
+        return -1;
+    }
+    return lcac_fed_save_put(f, &s->prev, sizeof s->prev);
+}
+
+static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
+{
+    scenario_fed *s = ctx;
+    (void)from_tick;
+    if (lcac_fed_save_get(f, &s->prev, sizeof s->prev) != 0)
+        return -1;
+    s->restored_tick = at_tick;
+    return 0;
+}
+
+static const lcac_fed_run_hooks scenario_hooks = {save_state, restore_state};
+
 static int run_frames(scenario_fed *s, int *refused, char *err, size_t err_size)
 {
-    lcac_craft_state prev = s->ic.state; /* state(T - 5); state(0) at T = 0 */
+    s->restored_tick = -1;
+    lcac_fed_run_set_hooks(&s->run, &scenario_hooks, s);
     for (long long T = 0;; T += LCAC_FRAME_TICKS) {
         const enum lcac_fed_gate g =
             lcac_fed_run_gate(&s->run, T, lcac_instructor_frozen, &s->instructor);
@@ -167,21 +212,12 @@ static int run_frames(scenario_fed *s, int *refused, char *err, size_t err_size)
             return 0;
         lcac_fed_release_tick(s->f, T);
         const double release_s = lcac_fed_monotonic_s();
-        if (T > s->run.origin) {
-            const lcac_fom_CraftState *st = lcac_fed_input_frame(
-                &s->state_in, T - LCAC_FRAME_TICKS, s->o->mode,
-                release_s + LCAC_FED_BUDGET_SCENARIO * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S,
-                s->o->timeout_s, err, err_size);
-            if (!st)
-                return lcac_fed_should_stop(s->f) ? 0 : -1;
-            lcac_fed_state_from_fom(st, &prev);
-        } else {
-            prev = s->ic.state;
-        }
+        if (T != s->restored_tick && state_before(s, T, release_s, err, err_size) != 0)
+            return lcac_fed_should_stop(s->f) ? 0 : -1;
         if (lcac_instructor_frame(&s->instructor, T, err, err_size) != 0)
             return -1;
         lcac_controls c;
-        controls_at(s, T, &prev, &c);
+        controls_at(s, T, &s->prev, &c);
         if (s->controls_writer > 0 && publish_controls(s, T, &c, err, err_size) != 0)
             return -1;
         report_counters(s);
@@ -239,7 +275,7 @@ int lcac_scenario_federate_with(const lcac_fed_options *o, const lcac_scenario_f
         return -1;
     }
     lcac_fed_set_state(s.f, lcac_fom_READY, 0);
-    lcac_instructor_init(&s.instructor, s.f, &s.sc, o->timeout_s);
+    lcac_instructor_init(&s.instructor, s.f, &s.sc, &s.run, o->timeout_s);
     /* START goes out once every role has joined and every federate's
      * control reader is matched, so that every one applies the same
      * commands (the control topic is kept for late joiners as well) */

@@ -157,6 +157,29 @@ static int visual_frame(visual_fed *v, long long t, int first, char *err, size_t
     return publish_points(v, t, err, err_size);
 }
 
+/* SAVE before visual tick tick: the 15 points and when each was measured. */
+static int save_state(void *ctx, FILE *f, long long tick)
+{
+    visual_fed *v = ctx;
+    (void)tick;
+    return lcac_fed_save_put(f, &v->points, sizeof v->points);
+}
+
+/* RESTORE: the points, their ticks moved by the restore's shift so that
+ * each point's age is what it was at the save. */
+static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
+{
+    visual_fed *v = ctx;
+    if (lcac_fed_save_get(f, &v->points, sizeof v->points) != 0)
+        return -1;
+    for (int i = 0; i < LCAC_VISUAL_POINTS; i++)
+        if (v->points.tick[i] >= 0)
+            v->points.tick[i] += at_tick - from_tick;
+    return 0;
+}
+
+static const lcac_fed_run_hooks visual_hooks = {save_state, restore_state};
+
 static int run(visual_fed *v, char *err, size_t err_size)
 {
     lcac_fed_set_state(v->fed, lcac_fom_READY, 0);
@@ -168,6 +191,7 @@ static int run(visual_fed *v, char *err, size_t err_size)
                            v->opt.timeout_s, err, err_size) != 0)
         return lcac_fed_should_stop(v->fed) ? 0 : -1;
     lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
+    lcac_fed_run_set_hooks(&run, &visual_hooks, v);
     lcac_visual_points_init(&v->points);
     /* visual ticks t = 0, 3, 6, ... below the run's end (fed_run.h): a
      * reset's tick is one of them, and starts the points afresh */

@@ -745,7 +745,15 @@ static void test_scenario_instructor(void **state)
     lcac_scenario_free(&s);
 
     scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: pause}", 30,
-                    "instructor[0].command", "unknown command 'pause' (freeze or reset)");
+                    "instructor[0].command", "unknown command 'pause' (freeze, reset, save or restore)");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: restore, name: a}", 30,
+                    "instructor[0].name", "restores 'a', which no earlier event saves");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: save}", 30, "instructor[0].name",
+                    "missing required key");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: save, name: a/b}", 30,
+                    "instructor[0].name", "letters, digits");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: reset, name: a}", 30,
+                    "instructor[0].name", "is for a save or a restore");
     scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: freeze}", 30,
                     "instructor[0].hold_s", "missing required key");
     scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: reset, hold_s: 1}", 30,

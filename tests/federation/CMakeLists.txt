@@ -85,3 +85,11 @@ add_test(NAME federation_standby
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_standby.sh $<TARGET_FILE:lcac-federation>
           $<TARGET_FILE:lcac-sim>)
 set_tests_properties(federation_standby PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
+
+# Issue 5, save and restore: the run from the restore repeats the run from
+# the save byte for byte (domain 113).
+add_test(NAME federation_save_restore
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_save_restore.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim> ${CMAKE_CURRENT_SOURCE_DIR}/data/save_restore.yaml
+          $<TARGET_FILE:lcac-instructor>)
+set_tests_properties(federation_save_restore PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)

@@ -1016,15 +1016,20 @@ static void test_shipped_durability(void **state)
             dds_delete_qos(q);
         }
     /* periodic state is transient local, so a reader matched late still gets
-     * every frame from tick 0, with a history deep enough for lockstep */
+     * every frame from tick 0, with a writer history deep enough for
+     * lockstep, and readers keep all (a recorder that falls behind) */
     for (e = 0; e < 3; e++) {
         dds_qos_t *q = shipped(state, "lcac::state_30hz", (enum lcac_qos_entity)e);
         dds_destination_order_kind_t order;
         assert_true(dds_qget_durability(q, &dk));
         assert_int_equal(dk, DDS_DURABILITY_TRANSIENT_LOCAL);
         assert_true(dds_qget_history(q, &hk, &depth));
-        assert_int_equal(hk, DDS_HISTORY_KEEP_LAST);
-        assert_true(depth >= 16);
+        if (e == LCAC_QOS_READER) { /* a reader behind the writers loses nothing */
+            assert_int_equal(hk, DDS_HISTORY_KEEP_ALL);
+        } else {
+            assert_int_equal(hk, DDS_HISTORY_KEEP_LAST);
+            assert_true(depth >= 16);
+        }
         assert_true(dds_qget_destination_order(q, &order));
         assert_int_equal(order, DDS_DESTINATIONORDER_BY_RECEPTION_TIMESTAMP);
         dds_delete_qos(q);

@@ -47,12 +47,15 @@ typedef struct lcac_control_keyframe {
 enum lcac_instructor_command {
     LCAC_INSTRUCT_FREEZE = 0, /* hold the state; RUN again after hold_s of wall-clock time */
     LCAC_INSTRUCT_RESET = 1,  /* back to the initial conditions */
+    LCAC_INSTRUCT_SAVE = 2,   /* every federate's state, as `name` */
+    LCAC_INSTRUCT_RESTORE = 3 /* back to the save `name` */
 };
 
 typedef struct lcac_instructor_event {
     double at_s;                          /* run time, s */
     enum lcac_instructor_command command;
     double hold_s;                        /* FREEZE: wall-clock seconds frozen */
+    char name[LCAC_NAME_LEN];             /* SAVE, RESTORE: the save's name */
 } lcac_instructor_event;
 
 #define LCAC_DESCRIPTION_LEN 160
