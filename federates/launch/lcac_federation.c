@@ -23,7 +23,9 @@
  * where the build puts both), else DIR_OF_EXE/../federates/lcac-ROLE; the
  * environment variable LCAC_FEDERATES_DIR overrides both.  DIR_OF_EXE comes
  * from /proc/self/exe.  CYCLONEDDS_URI, when unset, is set to the loopback
- * configuration the tests use.  The domain defaults to 120 + pid % 111
+ * configuration the tests use; LCAC_URI_DIR gives each process its own
+ * (role_uri: the DDS Security identities of deploy/security/make-pki.sh).
+ * The domain defaults to 120 + pid % 111
  * (120..230) and the exercise to "lcac-PID", so concurrent runs do not meet.
  */
 #include <errno.h>
@@ -106,7 +108,9 @@ static void usage(FILE *f)
             "                    lcac-host process, one thread each)\n"
             "  --help            this text\n"
             "The federates are found beside this program (or in ../federates, or in\n"
-            "$LCAC_FEDERATES_DIR).\n");
+            "$LCAC_FEDERATES_DIR).  With LCAC_URI_DIR set (deploy/security/make-pki.sh's\n"
+            "folder) each federate ROLE runs with CYCLONEDDS_URI=file://$LCAC_URI_DIR/ROLE.xml\n"
+            "and this program with launcher.xml (DDS Security, one identity each).\n");
 }
 
 static int parse_args(int argc, char **argv, options *o)
@@ -212,6 +216,43 @@ static int find_program(const char *role, char *path, size_t size)
     return access(path, X_OK) == 0 ? 0 : -1;
 }
 
+/* LCAC_URI_DIR (deploy/security/make-pki.sh's output folder): every
+ * process gets its own identity, CYCLONEDDS_URI=file://$LCAC_URI_DIR/ROLE.xml
+ * (the launcher's own participant launcher.xml).  The file: the URI of role
+ * in uri, 0; -1 when LCAC_URI_DIR is unset; -2 (message printed) when the
+ * file is not readable. */
+static int role_uri(const char *role, char *uri, size_t size)
+{
+    const char *dir = getenv("LCAC_URI_DIR");
+    if (!dir || !dir[0])
+        return -1;
+    if (snprintf(uri, size, "file://%s/%s.xml", dir, role) >= (int)size ||
+        access(uri + strlen("file://"), R_OK) != 0) {
+        fprintf(stderr, "lcac-federation: LCAC_URI_DIR: cannot read %s/%s.xml\n", dir, role);
+        return -2;
+    }
+    return 0;
+}
+
+/* Our environment with CYCLONEDDS_URI replaced by uri (malloc'd array of
+ * pointers into environ and uri; the caller frees the array), or NULL. */
+static char **environ_with_uri(char *uri_assignment)
+{
+    size_t n = 0;
+    while (environ[n])
+        n++;
+    char **env = malloc((n + 2) * sizeof *env);
+    if (!env)
+        return NULL;
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++)
+        if (strncmp(environ[i], "CYCLONEDDS_URI=", 15) != 0)
+            env[k++] = environ[i];
+    env[k++] = uri_assignment;
+    env[k] = NULL;
+    return env;
+}
+
 static int spawn_child(const options *o, child *c, const char *program, const char *logs_dir,
                        const char *host_roles)
 {
@@ -253,7 +294,16 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
     posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
     posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    const int rc = posix_spawn(&c->pid, program, &fa, NULL, argv, environ);
+    char uri[PATH_MAX + 32] = "CYCLONEDDS_URI=";
+    char **env = environ;
+    const int has_uri = role_uri(c->role, uri + strlen(uri), sizeof uri - strlen(uri));
+    if (has_uri == -2 || (has_uri == 0 && !(env = environ_with_uri(uri)))) {
+        posix_spawn_file_actions_destroy(&fa);
+        return -1;
+    }
+    const int rc = posix_spawn(&c->pid, program, &fa, NULL, argv, env);
+    if (env != environ)
+        free(env);
     posix_spawn_file_actions_destroy(&fa);
     if (rc != 0) {
         fprintf(stderr, "lcac-federation: cannot start %s: %s\n", program, strerror(rc));
@@ -491,6 +541,18 @@ int main(int argc, char **argv)
     }
     if (!getenv("CYCLONEDDS_URI"))
         setenv("CYCLONEDDS_URI", LOOPBACK_URI, 1);
+    if (getenv("LCAC_URI_DIR") && getenv("LCAC_URI_DIR")[0]) {
+        /* one identity per process: lcac-host's threads would share one */
+        char uri[PATH_MAX + 16];
+        if (o.threads) {
+            fprintf(stderr, "lcac-federation: LCAC_URI_DIR (an identity per federate) needs "
+                            "--hosting processes\n");
+            return 2;
+        }
+        if (role_uri("launcher", uri, sizeof uri) != 0)
+            return 1;
+        setenv("CYCLONEDDS_URI", uri, 1);
+    }
     char programs[NFED][PATH_MAX];
     for (int i = 0; i < NFED; i++)
         if (find_program(roles[i], programs[i], sizeof programs[i]) != 0) {
