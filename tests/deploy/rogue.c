@@ -12,7 +12,8 @@
  *          they would outrank the real overland's; PilotControls: fans
  *          off), counting the writes accepted and the readers matched,
  *
- * until --duration seconds pass or SIGTERM/SIGINT arrives, then prints one
+ * until --duration seconds pass, SIGTERM/SIGINT arrives or (read) --stop-after
+ * samples have arrived, then prints one
  * line the test reads:
  *
  *   result participant=ok|refused endpoint=ok|refused|none refused_at=STEP
@@ -27,7 +28,7 @@
  * 1 on another failure.
  *
  *   rogue --domain N --exercise NAME --mode read|write --topic state|forces|controls
- *         [--duration S] [--strength N] [--qos FILE]
+ *         [--duration S] [--stop-after N] [--strength N] [--qos FILE]
  */
 #include <getopt.h>
 #include <signal.h>
@@ -77,6 +78,7 @@ typedef struct rogue_options {
     int write;
     const rogue_topic *topic;
     double duration_s;
+    long long stop_after; /* read: stop after this many samples; 0 never */
     int strength;
     const char *qos_path;
 } rogue_options;
@@ -100,7 +102,7 @@ static void usage(FILE *f)
 {
     fprintf(f,
             "usage: rogue --domain N --exercise NAME --mode read|write --topic state|forces|controls\n"
-            "             [--duration S] [--strength N] [--qos FILE]\n"
+            "             [--duration S] [--stop-after N] [--strength N] [--qos FILE]\n"
             "\n"
             "A participant outside the federation, configured by CYCLONEDDS_URI like any\n"
             "other: reads a topic (counting samples and matched writers) or injects samples\n"
@@ -110,6 +112,7 @@ static void usage(FILE *f)
             "  --topic state     lcac_CraftState\n"
             "  --topic forces    lcac_OverlandForces (written owned, --strength, default 1000)\n"
             "  --topic controls  lcac_PilotControls\n"
+            "  --stop-after N    read: stop once N samples have arrived\n"
             "  --qos FILE        the QoS profiles (default: the federation's)\n"
             "Exit 0 ran, 3 participant refused, 4 reader/writer refused, 2 usage, 1 failure.\n");
 }
@@ -122,8 +125,8 @@ static int parse_args(int argc, char **argv, rogue_options *o)
         {"mode", required_argument, NULL, 'm'},     {"topic", required_argument, NULL, 't'},
         {"duration", required_argument, NULL, 'D'}, {"strength", required_argument, NULL, 's'},
         {"qos", required_argument, NULL, 'q'},      {"help", no_argument, NULL, 'h'},
-        {NULL, 0, NULL, 0}};
-    *o = (rogue_options){-1, NULL, -1, NULL, 30.0, 1000, lcac_qos_default_path()};
+        {"stop-after", required_argument, NULL, 'n'}, {NULL, 0, NULL, 0}};
+    *o = (rogue_options){-1, NULL, -1, NULL, 30.0, 0, 1000, lcac_qos_default_path()};
     int ch;
     while ((ch = getopt_long(argc, argv, "h", longopts, NULL)) != -1) {
         char *end = NULL;
@@ -163,6 +166,13 @@ static int parse_args(int argc, char **argv, rogue_options *o)
             o->strength = (int)strtol(optarg, &end, 10);
             if (end == optarg || *end || o->strength < 0) {
                 fprintf(stderr, "rogue: --strength: an integer >= 0, got '%s'\n", optarg);
+                return -1;
+            }
+            break;
+        case 'n':
+            o->stop_after = strtoll(optarg, &end, 10);
+            if (end == optarg || *end || o->stop_after < 1) {
+                fprintf(stderr, "rogue: --stop-after: a number of samples >= 1, got '%s'\n", optarg);
                 return -1;
             }
             break;
@@ -299,6 +309,8 @@ static void run(const rogue_options *o, dds_entity_t e, rogue_result *r)
                 r->write_errors++;
         } else {
             take_all(e, r);
+            if (o->stop_after > 0 && r->samples >= o->stop_after)
+                break;
         }
         const struct timespec pause = {0, ROGUE_PERIOD_NS};
         nanosleep(&pause, NULL);

@@ -83,8 +83,8 @@ start_rogue() { # NAME URI DOMAIN EXERCISE ROGUE-ARGS...: in the background, out
   eval "pid_$name=$!"
 }
 
-wait_ready() { # NAME...: each rogue printed ready or its result (bounded: 20 s in all)
-  local n deadline=$((SECONDS + 20))
+wait_ready() { # NAME...: each rogue printed ready or its result (bounded: 60 s in all)
+  local n deadline=$((SECONDS + 60))
   for n in "$@"; do
     while ! grep -q -E '^(ready|result)' "$work/$n.rogue" 2>/dev/null; do
       [ $SECONDS -lt $deadline ] || { echo "rogue $n not ready in time"; return 1; }
@@ -202,11 +202,14 @@ check "control: ... and take over the craft (the CSV's first row is not lcac-sim
   "$work/plainattack/trajectory.csv" "$work/sim.csv"
 
 d=$((base + 4)) ex="sec-$$-valid"
-start_rogue valid_reader "file://$pki/monitor.xml" $d $ex --mode read --topic forces
+start_rogue valid_reader "file://$pki/monitor.xml" $d $ex --mode read --topic forces --stop-after 50
 check "control: the monitor reader is up" wait_ready valid_reader
 start_rogue valid_writer "file://$pki/overland.xml" $d $ex --mode write --topic forces
 check "control: the writer with the overland's credentials is up" wait_ready valid_writer
-sleep 3 # the handshake, the match and a few hundred samples
+for _ in $(seq 600); do # bounded, 60 s: the handshake, the match and 50 samples
+  grep -q '^result' "$work/valid_reader.rogue" && break
+  sleep 0.1
+done
 stop_rogues valid_reader valid_writer
 check "control: valid credentials: the injected forces match a reader" rogue_says valid_writer matched = 1
 check "control: valid credentials: the injected forces arrive ($(field valid_reader samples) samples)" \
@@ -215,7 +218,7 @@ check "control: valid credentials: the injected forces arrive ($(field valid_rea
 # ---- the cost of security ---------------------------------------------------------
 plain_s=$(cat "$work/plain.time" 2>/dev/null || echo 0)
 secure_s=$(cat "$work/secure.time" 2>/dev/null || echo 0)
-ratio=$(awk -v s="$secure_s" -v p="$plain_s" 'BEGIN { printf "%.2f", p > 0 ? s / p : 0 }')
+ratio=$(awk -v s="$secure_s" -v p="$plain_s" 'BEGIN { printf "%.2f", (p > 0 ? s / p : 0) }')
 printf 'cost of security: hover lockstep, plain %.2f s, secure %.2f s (%.2f x), %s frames\n' \
   "$plain_s" "$secure_s" "$ratio" "$(($(wc -l < "$work/sim.csv") - 1))"
 if [ $failed -ne 0 ]; then
