@@ -23,7 +23,9 @@
 #      lcac-sim's at its first row); and with valid credentials (the
 #      overland's) the rogue's injected forces do reach the monitor.
 # So (2) cannot pass by accident: the rogue program reads and injects when
-# nothing but security is in its way.
+# nothing but security is in its way.  Before all that (0): permissions
+# edited after signing make Cyclone refuse the participant, and the
+# launcher's LCAC_URI_DIR errors are named.
 # The bash -c '...' checks take their paths as $1, $2 on purpose:
 # shellcheck disable=SC2016
 set -uo pipefail
@@ -34,10 +36,10 @@ if [ $# -ne 4 ]; then
 fi
 make_pki=$1 fed=$2 sim=$3 rogue=$4
 work=$(mktemp -d "${TMPDIR:-/tmp}/lcac-security-test.XXXXXX")
-rogue_pids=()
+declare -A rogue_pid # NAME -> pid of each rogue started
 cleanup() {
   local p
-  for p in "${rogue_pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  for p in "${rogue_pid[@]}"; do kill -TERM "$p" 2>/dev/null; done
   wait 2>/dev/null
   rm -rf "$work"
 }
@@ -79,8 +81,7 @@ start_rogue() { # NAME URI DOMAIN EXERCISE ROGUE-ARGS...: in the background, out
   local name=$1 uri=$2 domain=$3 exercise=$4; shift 4
   CYCLONEDDS_URI=$uri "$rogue" --domain "$domain" --exercise "$exercise" --duration 90 "$@" \
     > "$work/$name.rogue" 2> "$work/$name.rogue.err" &
-  rogue_pids+=($!)
-  eval "pid_$name=$!"
+  rogue_pid[$name]=$!
 }
 
 wait_ready() { # NAME...: each rogue printed ready or its result (bounded: 60 s in all)
@@ -94,11 +95,8 @@ wait_ready() { # NAME...: each rogue printed ready or its result (bounded: 60 s 
 }
 
 stop_rogues() { # NAME...: SIGTERM, then wait for their results (bounded)
-  local n pid
-  for n in "$@"; do
-    pid=$(eval echo "\$pid_$n")
-    kill -TERM "$pid" 2>/dev/null
-  done
+  local n
+  for n in "$@"; do kill -TERM "${rogue_pid[$n]}" 2>/dev/null; done
   for n in "$@"; do
     for _ in $(seq 100); do grep -q '^result' "$work/$n.rogue" && break; sleep 0.1; done
   done
@@ -132,6 +130,26 @@ check "every permissions document verifies against the permissions CA" bash -c '
   done' _ "$pki"
 check "the monitor's permissions publish nothing" bash -c '! grep -q "<publish>" "$1/monitor/permissions.xml"' _ "$pki"
 check "lcac-sim hover" timeout 120 "$sim" --scenario hover --out "$work/sim.csv" --quiet
+
+# ---- 0. credentials that fail, and the launcher's errors --------------------------
+# The monitor edits its signed permissions to publish what it may only read:
+# the signature no longer verifies and Cyclone creates no participant.
+mkdir -p "$work/tampered"
+sed 's/<subscribe>/<publish>/' "$pki/monitor/permissions.p7s" > "$work/tampered/permissions.p7s"
+sed "s|file:$pki/monitor/permissions.p7s|file:$work/tampered/permissions.p7s|" "$pki/monitor.xml" \
+  > "$work/tampered/monitor.xml"
+start_rogue tampered "file://$work/tampered/monitor.xml" $((base + 5)) "sec-$$-tampered" \
+  --mode write --topic forces --duration 5
+wait "${rogue_pid[tampered]}"
+check "tampered permissions: the participant is refused" rogue_says tampered refused_at = participant
+check "tampered permissions: ... because the signature fails" \
+  grep -q "signature failure" "$work/tampered.rogue.err"
+check "lcac-federation names an LCAC_URI_DIR without the launcher's configuration" bash -c '
+  LCAC_URI_DIR="$1/none" "$2" --scenario hover --out "$1/x" 2>&1 | grep -q "cannot read $1/none/launcher.xml"' \
+  _ "$work" "$fed"
+check "lcac-federation refuses LCAC_URI_DIR with --hosting threads (one identity per process)" \
+  bash -c 'LCAC_URI_DIR="$1" "$2" --scenario hover --out "$3/x" --hosting threads 2>&1 \
+    | grep -q "needs --hosting processes"' _ "$pki" "$fed" "$work"
 
 # ---- 1. timing: plain and secure --------------------------------------------
 check "plain federation run" timed_run plain $base 120
