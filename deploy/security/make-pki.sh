@@ -48,11 +48,12 @@
 # Participant indices: on an interface without multicast (lo) Cyclone
 # discovers by unicast to one port per participant index on the host, and
 # gives each process an index up to Discovery/MaxAutoParticipantIndex,
-# default 9: with the eight federates and the launcher running, a tenth
-# process on the host (a monitor) was refused ("Failed to find a free
-# participant index"), and so was a federate started after it.  Every ROLE.xml allows --participants
-# (default 30) processes per host; all of a federation's configurations
-# must agree on it.
+# default 9: nine processes of a domain fit on one host, exactly the eight
+# federates and the launcher, and a tenth (a monitor; or a federate, when
+# a monitor came first) is refused ("Failed to find a free participant
+# index", measured with 12 rogues on the default).  Every ROLE.xml allows
+# --participants (default 30) processes per host; all of a federation's
+# configurations must agree on it.
 #
 # Signing: `openssl smime -sign -text` in the default (S/MIME) output;
 # Cyclone 0.10 refuses -outform PEM ("no content type").  Needs openssl.

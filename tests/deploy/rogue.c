@@ -2,7 +2,7 @@
  * rogue - a participant that is not a federate, for the DDS Security tests
  * (issue 5, tests/deploy/test_security.sh).  It joins a domain and an
  * exercise's partition with whatever configuration CYCLONEDDS_URI gives it
- * (plain, a stolen-looking identity of another CA, or a valid one of
+ * (plain, a forged identity from another CA, or a valid one of
  * deploy/security/make-pki.sh), with the federation's own QoS profiles, so
  * nothing but security stands between it and the federation, and either
  *
@@ -12,15 +12,14 @@
  *          they would outrank the real overland's; PilotControls: fans
  *          off), counting the writes accepted and the readers matched,
  *
- * until --duration seconds pass, SIGTERM/SIGINT arrives or (read) --stop-after
- * samples have arrived, then prints one
- * line the test reads:
+ * until --duration seconds pass, SIGTERM/SIGINT arrives or (read)
+ * --stop-after samples have arrived, then prints one line the test reads:
  *
  *   result participant=ok|refused endpoint=ok|refused|none refused_at=STEP
  *          samples=N matched=N written=N write_errors=N seconds=S code=RC
  *
  * (one line; STEP is the call that failed: participant, topic, reader,
- * writer, or none; matched is the total count of matched writers or
+ * writer, publisher, subscriber, qos or none; matched is the total count of matched writers or
  * readers over the run; code is that call's DDS return code, 0 if none).
  * Before it, "ready" once the endpoint exists, so a test can start the
  * federation after it.  Exit 0 when it ran, 3 when the participant was
