@@ -10,6 +10,7 @@ packages=(
   libyaml-dev libcmocka-dev sqlite3
   libgdal-dev libxml2-dev libsqlite3-dev gnuplot-nox
   iproute2 bc   # tests/deploy: network namespaces and veth links (ip), timings (bc)
+  openssl       # deploy/security/make-pki.sh
 )
 
 missing=()

@@ -1,3 +1,4 @@
+# Tests of the deployment issues (label deploy).
 # ---- issue 5, deploy/ and "Several hosts" (tests/deploy/test_*.sh of the
 # deploy engineer): label deploy.  Domains 40..44, each test its own, and
 # exercises named after the test and its pid.
@@ -21,3 +22,6 @@ add_test(NAME deploy_netns
 set_tests_properties(deploy_netns PROPERTIES LABELS deploy TIMEOUT 1200 RUN_SERIAL ON
   SKIP_RETURN_CODE 77)
 # ---- end of the deploy engineer's block
+
+# DDS Security (deploy/security/), its own file.
+include(${CMAKE_CURRENT_SOURCE_DIR}/security.cmake)
