@@ -15,6 +15,7 @@
 
 #define RUN_FROZEN_POLL_NS 1000000L /* the frozen wait's poll period */
 #define RUN_START_POLL_NS 1000000L
+#define RUN_MAX_LEAD_NS 10000000000LL /* a START or RUN at most 10 s ahead (or behind) */
 
 const char *lcac_fed_command_name(int command)
 {
@@ -55,7 +56,16 @@ static void epoch_from_wall(lcac_fed_run *r, long long tick, long long wall_ns)
 {
     if (lcac_fed_options_of(r->fed)->mode != LCAC_FED_REALTIME || wall_ns <= 0)
         return;
-    const long long mono_at = mono_now_ns() + (wall_ns - lcac_fed_wall_ns());
+    long long ahead_ns = wall_ns - lcac_fed_wall_ns();
+    if (ahead_ns > RUN_MAX_LEAD_NS || ahead_ns < -RUN_MAX_LEAD_NS) {
+        /* a command's wall time is data like any other: one that would
+         * hold the federate for hours (a rogue, a host's clock far off) is
+         * not believed; the tick is released now */
+        lcac_fed_log(r->fed, "tick %lld: wall time %.1f s from now, beyond +-%.0f s: released now",
+                     tick, (double)ahead_ns / 1e9, (double)RUN_MAX_LEAD_NS / 1e9);
+        ahead_ns = 0;
+    }
+    const long long mono_at = mono_now_ns() + ahead_ns;
     lcac_fed_set_epoch_ns(r->fed, mono_at - tick * (1000000000LL / LCAC_FED_TICKS_PER_S));
 }
 
