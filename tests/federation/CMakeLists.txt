@@ -8,7 +8,7 @@ function(lcac_add_fed_test name)
     LCAC_QOS_FILE_PATH="${PROJECT_SOURCE_DIR}/qos/lcac_qos.xml")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS federation TIMEOUT 300
-    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces></General>")
+    ENVIRONMENT "CYCLONEDDS_URI=<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces></General><Discovery><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex></Discovery>")
 endfunction()
 
 lcac_add_fed_test(test_qos test_qos.c)

@@ -18,7 +18,7 @@ fi
 fed=$1 sim=$2
 work=$(mktemp -d "${TMPDIR:-/tmp}/lcac-late-joiner-test.XXXXXX")
 trap 'rm -rf "$work"' EXIT
-export CYCLONEDDS_URI=${CYCLONEDDS_URI:-'<General><Interfaces><NetworkInterface name="lo"/></Interfaces></General>'}
+export CYCLONEDDS_URI=${CYCLONEDDS_URI:-'<General><Interfaces><NetworkInterface name="lo"/></Interfaces></General><Discovery><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex></Discovery>'}
 passed=0 failed=0
 pass() { echo "PASS: $1"; passed=$((passed + 1)); }
 fail() { echo "FAIL: $1"; failed=$((failed + 1)); }
