@@ -9,6 +9,7 @@ packages=(
   libsundials-dev
   libyaml-dev libcmocka-dev
   libgdal-dev libxml2-dev libsqlite3-dev gnuplot-nox
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools g++
 )
 
 missing=()
