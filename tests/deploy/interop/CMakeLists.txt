@@ -47,3 +47,11 @@ add_executable(lcac-fastdds-pilot fastdds_pilot.cpp pilot_options.cpp federation
   fom_hash.cpp ${CMAKE_CURRENT_BINARY_DIR}/fom_text.c)
 target_link_libraries(lcac-fastdds-pilot PRIVATE lcac_fastdds_types)
 
+
+# The Cyclone end of the pair test (deploy_interop_pair): a stand-in for
+# motion on the project's runtime and QoS file, which checks every
+# PilotControls the Fast DDS pilot writes, on the wire and decoded.
+add_executable(interop_standin cyclone_standin.c)
+target_link_libraries(interop_standin PRIVATE lcac_fedrt)
+target_compile_definitions(interop_standin PRIVATE _POSIX_C_SOURCE=200809L
+  LCAC_QOS_FILE_PATH="${PROJECT_SOURCE_DIR}/qos/lcac_qos.xml")
