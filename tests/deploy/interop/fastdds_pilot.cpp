@@ -81,7 +81,8 @@ lcac::fom::FederateStatus status_of(const PilotOptions &o, lcac::fom::FederateSt
     s.state(st);
     s.tick(tick);
     s.fom_hash(lcac_interop::fom_hash());
-    s.terrain_hash(0); // a pilot loads no terrain
+    s.terrain_hash(0);     // a pilot loads no terrain
+    s.first_late_tick(-1); // lockstep: never late
     return s;
 }
 
