@@ -54,16 +54,22 @@ bool FederationLink::join(int domain, const std::string &exercise, int participa
                           std::string &err)
 {
     auto *factory = dds::DomainParticipantFactory::get_instance();
-    participant_ = factory->create_participant(domain, loopback_participant_qos(domain, participant_id, cyclone_peers));
+    participant_ =
+        factory->create_participant(domain, loopback_participant_qos(domain, participant_id, cyclone_peers));
     if (!participant_) {
         err = "creating the participant in domain " + std::to_string(domain) + " with participant id " +
               std::to_string(participant_id) + " (its ports in use? try another --participant-id)";
         return false;
     }
-    dds::Topic *state_t = make_topic(participant_, dds::TypeSupport(new lcac::fom::CraftStatePubSubType()), kStateTopic, err);
-    dds::Topic *controls_t = make_topic(participant_, dds::TypeSupport(new lcac::fom::PilotControlsPubSubType()), kControlsTopic, err);
-    dds::Topic *status_t = make_topic(participant_, dds::TypeSupport(new lcac::fom::FederateStatusPubSubType()), kStatusTopic, err);
-    dds::Topic *control_t = make_topic(participant_, dds::TypeSupport(new lcac::fom::FederationControlPubSubType()), kControlTopic, err);
+    using dds::TypeSupport;
+    dds::Topic *state_t = make_topic(participant_, TypeSupport(new lcac::fom::CraftStatePubSubType()),
+                                     kStateTopic, err);
+    dds::Topic *controls_t = make_topic(participant_, TypeSupport(new lcac::fom::PilotControlsPubSubType()),
+                                        kControlsTopic, err);
+    dds::Topic *status_t = make_topic(participant_, TypeSupport(new lcac::fom::FederateStatusPubSubType()),
+                                      kStatusTopic, err);
+    dds::Topic *control_t = make_topic(participant_, TypeSupport(new lcac::fom::FederationControlPubSubType()),
+                                       kControlTopic, err);
     if (!state_t || !controls_t || !status_t || !control_t)
         return false;
 
