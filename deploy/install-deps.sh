@@ -9,7 +9,8 @@ packages=(
   libsundials-dev
   libyaml-dev libcmocka-dev sqlite3
   libgdal-dev libxml2-dev libsqlite3-dev gnuplot-nox
-  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools g++
+  iproute2 bc   # tests/deploy: network namespaces and veth links (ip), timings (bc)
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools g++   # tests/deploy/interop: Fast DDS
 )
 
 missing=()

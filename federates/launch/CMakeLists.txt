@@ -19,3 +19,13 @@ add_executable(lcac-instructor launch/lcac_instructor.c)
 target_compile_definitions(lcac-instructor PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(lcac-instructor PRIVATE lcac_fedrt)
 install(TARGETS lcac-instructor)
+
+# lcac-deploy: one host's share of a federation manifest (issue 5, deploy/;
+# lcac_deploy.c, deploy_manifest.c).  The manifest is read with core/config's
+# strict YAML layer (yaml_doc.h, private to core/config, hence the include
+# path) so its errors read like the other configuration files'.
+add_executable(lcac-deploy launch/lcac_deploy.c launch/deploy_manifest.c)
+target_include_directories(lcac-deploy PRIVATE ${PROJECT_SOURCE_DIR}/core/config)
+target_compile_definitions(lcac-deploy PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+target_link_libraries(lcac-deploy PRIVATE lcac_config)
+install(TARGETS lcac-deploy)

@@ -64,3 +64,24 @@ add_test(NAME federation_realtime
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.sh $<TARGET_FILE:lcac-federation>
           $<TARGET_FILE:lcac-sim>)
 set_tests_properties(federation_realtime PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
+
+# Issue 6: the overland federate's --solver reference equals lcac-sim's (domain 116).
+add_test(NAME federation_reference_solver
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_solver.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim>)
+set_tests_properties(federation_reference_solver PROPERTIES LABELS federation TIMEOUT 300
+  RUN_SERIAL ON)
+
+# Issue 5, faults: a stalled federate (SIGSTOP) is reported and waited for,
+# and a stall past the timeout ends the run with a clear message (domain 115).
+add_test(NAME federation_stall
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_stall.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim>)
+set_tests_properties(federation_stall PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
+
+# Issue 5, faults: a hot standby overland takes over when the primary is
+# killed with SIGKILL, and the lockstep CSV is unchanged (domain 114).
+add_test(NAME federation_standby
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_standby.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim>)
+set_tests_properties(federation_standby PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
