@@ -51,6 +51,7 @@
 #include "lcac/config.h"
 #include "load.h"
 #include "sim.h"
+#include "fed_input.h"
 
 extern char **environ;
 
@@ -90,13 +91,6 @@ typedef struct child {
     int have_status;
     lcac_fom_FederateStatus last; /* its last FederateStatus */
 } child;
-
-static double mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void usage(FILE *f)
 {
@@ -712,7 +706,7 @@ int main(int argc, char **argv)
             o.scenario, o.mode, frames, o.domain, o.exercise, o.out);
     child kids[NFED + 2]; /* the eight, and standbys of overland and motion */
     memset(kids, 0, sizeof kids);
-    const double t0 = mono_s();
+    const double t0 = lcac_fed_monotonic_s();
     int failed = 0;
     child host = {0};
     if (o.threads) {
@@ -760,7 +754,7 @@ int main(int argc, char **argv)
     int timed_out = 0, interrupted = 0, last_pct = -1;
     double kill_at = -1.0;
     while (reap(waited, n_waited) > 0) {
-        const double now = mono_s();
+        const double now = lcac_fed_monotonic_s();
         if (status_reader > 0) {
             read_status(status_reader, kids, nkids);
             lcac_fed_poll_peers(fed, err, sizeof err);
@@ -806,7 +800,7 @@ int main(int argc, char **argv)
         struct timespec ts = {0, 20000000};
         nanosleep(&ts, NULL);
     }
-    const double wall = mono_s() - t0;
+    const double wall = lcac_fed_monotonic_s() - t0;
     if (status_reader > 0)
         read_status(status_reader, kids, nkids);
     if (fed)

@@ -32,6 +32,7 @@
 #include "lcac/config.h"
 #include "load.h"
 #include "sim.h"
+#include "fed_input.h"
 
 #define REC_TAKE_BATCH 32
 #define REC_DRAIN_S 0.5            /* after the last frame: what else is on the way */
@@ -165,13 +166,6 @@ static void fail(char *err, size_t err_size, const char *fmt, const char *a, con
 {
     if (err && err_size)
         snprintf(err, err_size, fmt, a, b);
-}
-
-static double mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 static size_t elem_size(enum col_kind k)
@@ -712,7 +706,7 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
                  files->db_path ? files->db_path : "memory");
 
     int rc = 0;
-    double last_sample = mono_s(), done_at = -1.0;
+    double last_sample = lcac_fed_monotonic_s(), done_at = -1.0;
     long long reported = 0;
     long long committed_frames = 0;
     while (!lcac_fed_should_stop(r.fed)) {
@@ -728,7 +722,7 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
             rc = -1;
             break;
         }
-        const double now = mono_s();
+        const double now = lcac_fed_monotonic_s();
         if (taken > 0)
             last_sample = now;
         if (r.complete > committed_frames || (taken == 0 && r.in_txn)) {

@@ -19,6 +19,7 @@
 #include "fom.h"
 #include "lcac/weight.h"
 #include "load.h"
+#include "fed_input.h"
 
 #define WEIGHT_MAX_PEERS 64
 #define WEIGHT_POLL_NS 10000000L  /* 10 ms between polls */
@@ -29,13 +30,6 @@ typedef struct weight_peers {
     int ever_alive[WEIGHT_MAX_PEERS];
     size_t n;
 } weight_peers;
-
-static double mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* The scenario's mass properties.  0, or -1 with err. */
 static int mass_of_scenario(const lcac_fed_options *o, lcac_mass_props *mass, char *err,
@@ -105,7 +99,7 @@ static int stay(lcac_fed *f, const lcac_fed_options *o, dds_entity_t status_read
 {
     weight_peers peers;
     memset(&peers, 0, sizeof peers);
-    double alone_since = mono_s();
+    double alone_since = lcac_fed_monotonic_s();
     for (;;) {
         if (lcac_fed_poll_peers(f, err, err_size) != 0)
             return -1;
@@ -119,7 +113,7 @@ static int stay(lcac_fed *f, const lcac_fed_options *o, dds_entity_t status_read
         learn_peers(status_reader, o->name, &peers);
         size_t ever = 0;
         const size_t alive = peers_alive(f, &peers, &ever);
-        const double now = mono_s();
+        const double now = lcac_fed_monotonic_s();
         if (alive > 0) {
             alone_since = now;
         } else if (ever > 0) {

@@ -41,6 +41,7 @@
 #include "fom.h"
 #include "lcac.h"
 #include "qos.h"
+#include "fed_input.h"
 
 #define ROGUE_CRAFT 1
 #define ROGUE_FRAME_TICKS 5
@@ -89,13 +90,6 @@ typedef struct rogue_result {
     double seconds;
     dds_return_t code;
 } rogue_result;
-
-static double mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void usage(FILE *f)
 {
@@ -298,9 +292,9 @@ static unsigned matched_count(dds_entity_t e, int write)
 
 static void run(const rogue_options *o, dds_entity_t e, rogue_result *r)
 {
-    const double t0 = mono_s();
+    const double t0 = lcac_fed_monotonic_s();
     long long k = 0;
-    while (!rogue_stop && mono_s() - t0 < o->duration_s) {
+    while (!rogue_stop && lcac_fed_monotonic_s() - t0 < o->duration_s) {
         if (o->write) {
             if (inject(e, o->topic, k++) == DDS_RETCODE_OK)
                 r->written++;
@@ -317,7 +311,7 @@ static void run(const rogue_options *o, dds_entity_t e, rogue_result *r)
     if (!o->write)
         take_all(e, r);
     r->matched = matched_count(e, o->write);
-    r->seconds = mono_s() - t0;
+    r->seconds = lcac_fed_monotonic_s() - t0;
 }
 
 int main(int argc, char **argv)

@@ -54,6 +54,7 @@
 #include "fom.h"
 #include "lcac.h"
 #include "sim.h"
+#include "fed_input.h"
 
 #define ROGUE_CRAFT_UNKNOWN 77
 #define AHEAD_TICKS 450 /* 90 frames ahead of the newest state */
@@ -88,13 +89,6 @@ static rogue_topic topics[T_N] = {
     [T_POINTS] = {LCAC_TOPIC_TERRAIN_POINTS, "overland", "lcac::points_50hz",
                   &lcac_fom_TerrainPoints_desc, 3, 1, 0},
 };
-
-static double mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* One bad sample of topic t, kind k (0 .. nan_kinds-1: a NaN field; then
  * K_CRAFT, K_NEGATIVE, K_NOT_FRAME relative to nan_kinds), for craft at tick.
@@ -234,7 +228,7 @@ static int wait_for_federation(lcac_fed *f, double timeout_s, char *err, size_t 
 static int run(lcac_fed *f, int behind, char *err, size_t err_size)
 {
     const lcac_fed_options *o = lcac_fed_options_of(f);
-    const double end = mono_s() + o->timeout_s;
+    const double end = lcac_fed_monotonic_s() + o->timeout_s;
     dds_entity_t state_reader;
     if (open_endpoints(f, &state_reader, err, err_size) != 0 ||
         wait_for_federation(f, o->timeout_s, err, err_size) != 0)
@@ -246,7 +240,7 @@ static int run(lcac_fed *f, int behind, char *err, size_t err_size)
      * so a real sample that reaches a reader after a newer rogue sample of
      * the same instance is dropped by DDS, and at start-up discovery can
      * delay a real sample by milliseconds (see the test's known gaps). */
-    for (int guard = 0; guard < 100000 && newest < RUNNING_TICK && mono_s() < end &&
+    for (int guard = 0; guard < 100000 && newest < RUNNING_TICK && lcac_fed_monotonic_s() < end &&
                         !lcac_fed_should_stop(f) && !readers_resigned(f);
          guard++) {
         track_state(state_reader, o->craft_id, &newest);
@@ -271,7 +265,7 @@ static int run(lcac_fed *f, int behind, char *err, size_t err_size)
     fflush(stdout);
     /* Later rounds: one kind per topic in turn, until the readers resign. */
     const struct timespec pause = {0, ROUND_MS * 1000000L};
-    for (int r = 1; r < 100000 && mono_s() < end && !lcac_fed_should_stop(f); r++) {
+    for (int r = 1; r < 100000 && lcac_fed_monotonic_s() < end && !lcac_fed_should_stop(f); r++) {
         nanosleep(&pause, NULL);
         if (lcac_fed_poll_peers(f, err, err_size) != 0)
             return -1;

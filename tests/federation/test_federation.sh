@@ -10,25 +10,11 @@ if [ $# -ne 2 ]; then
   exit 2
 fi
 fed=$1 sim=$2
-work=$(mktemp -d "${TMPDIR:-/tmp}/lcac-federation-test.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-export CYCLONEDDS_URI=${CYCLONEDDS_URI:-'<General><Interfaces><NetworkInterface name="lo"/></Interfaces></General><Discovery><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex></Discovery>'}
-passed=0 failed=0
-pass() { echo "PASS: $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL: $1"; failed=$((failed + 1)); }
+. "$(dirname "$0")/lib.sh"
 
 # Each run gets its own domain and exercise.
 base=$(( 120 + $$ % 100 ))
 
-timed() { # label, command...: runs it, prints its wall time, returns its status
-  local label=$1; shift
-  local t0 t1 rc
-  t0=$(date +%s.%N)
-  "$@" > "$work/$label.out" 2>&1; rc=$?
-  t1=$(date +%s.%N)
-  printf 'time %-10s %6.2f s (exit %d)\n' "$label" "$(echo "$t1 - $t0" | bc)" "$rc"
-  return $rc
-}
 
 timed sim "$sim" --scenario beach --out "$work/A.csv" --quiet \
   && pass "lcac-sim beach" || fail "lcac-sim beach: $(tail -3 "$work/sim.out")"
@@ -61,5 +47,4 @@ if [ $failed -ne 0 ]; then
     echo "--- D1/logs/$r.log (tail)"; tail -5 "$work/D1/logs/$r.log" 2>/dev/null
   done
 fi
-echo "$passed passed, $failed failed"
-[ $failed -eq 0 ]
+lib_finish

@@ -16,12 +16,7 @@ if [ $# -ne 2 ]; then
   exit 2
 fi
 fed=$1 sim=$2
-work=$(mktemp -d "${TMPDIR:-/tmp}/lcac-late-joiner-test.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-export CYCLONEDDS_URI=${CYCLONEDDS_URI:-'<General><Interfaces><NetworkInterface name="lo"/></Interfaces></General><Discovery><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex></Discovery>'}
-passed=0 failed=0
-pass() { echo "PASS: $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL: $1"; failed=$((failed + 1)); }
+. "$(dirname "$0")/lib.sh"
 
 # Domain 231 is this test's own (the launcher's default range is 120..230);
 # the two runs follow one another, each in an exercise of its own.
@@ -29,15 +24,6 @@ domain=231
 stagger=1.5
 order=(scenario weight visual media propulsion overland motion recorder)
 
-timed() { # label, command...: runs it, prints its wall time, returns its status
-  local label=$1; shift
-  local t0 t1 rc
-  t0=$(date +%s.%N)
-  "$@" > "$work/$label.out" 2>&1; rc=$?
-  t1=$(date +%s.%N)
-  printf 'time %-10s %6.2f s (exit %d)\n' "$label" "$(echo "$t1 - $t0" | bc)" "$rc"
-  return $rc
-}
 
 # joined_in_order DIR ROLE...: each role's log names every role before it
 # in the list as joined.
@@ -91,5 +77,4 @@ for variant in forward reverse; do
     done
   fi
 done
-echo "$passed passed, $failed failed"
-[ $failed -eq 0 ]
+lib_finish
