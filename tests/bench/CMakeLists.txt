@@ -19,3 +19,21 @@ target_link_libraries(bench_fidelity PRIVATE lcac_fidelity)
 
 add_custom_target(bench COMMAND bench_core COMMAND bench_terrain COMMAND bench_fidelity
   DEPENDS bench_core bench_terrain bench_fidelity USES_TERMINAL)
+
+# The federation benchmarks (issue 6): shell scripts over lcac-federation,
+# custom targets (never tests): they print figures, bounded in time.
+#   cmake --build build --target bench_federation   # lockstep, both hostings, ddsperf (~2 min)
+#   cmake --build build --target bench_realtime     # 3 x 60 s in real time (~3.5 min)
+add_custom_target(bench_federation
+  COMMAND ${CMAKE_COMMAND} -E env LCAC_BUILD=${CMAKE_BINARY_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_federation.sh
+  USES_TERMINAL)
+add_custom_target(bench_realtime
+  COMMAND ${CMAKE_COMMAND} -E env LCAC_BUILD=${CMAKE_BINARY_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_realtime.sh
+  USES_TERMINAL)
+# the launcher, the thread host and every federate program it starts
+foreach(t bench_federation bench_realtime)
+  add_dependencies(${t} lcac-federation lcac-host lcac-scenario lcac-weight lcac-visual
+    lcac-media lcac-propulsion lcac-overland lcac-motion lcac-recorder)
+endforeach()
