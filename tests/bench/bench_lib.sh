@@ -51,8 +51,8 @@ bench_ddsperf() {
   echo "$(cut -d' ' -f1 <<<"$lines" | bench_median) $(cut -d' ' -f2 <<<"$lines" | bench_median)"
 }
 
-# bench_find_build: the build folder with the federation in it: $LCAC_BUILD,
-# or build/ of the repository.
+# bench_find_fed ROOT: the launcher lcac-federation in $LCAC_BUILD,
+# or in build/ of the repository ROOT.
 bench_find_fed() {
   local root=$1 b=${LCAC_BUILD:-$1/build}
   if [ -x "$b/federates/lcac-federation" ]; then echo "$b/federates/lcac-federation"; return 0; fi
