@@ -125,6 +125,7 @@ struct lcac_fed {
     int have_serial;
     int32_t last_serial;             /* the last serial returned */
     int stop;                        /* a STOP command was seen */
+    long long control_rejected;      /* control samples refused (control_ok) */
     lcac_fom_FederationControl request[FED_CONTROL_QUEUE]; /* requests (serial < 0), in arrival order */
     size_t nrequest;
     int32_t seen_request[FED_CONTROL_QUEUE]; /* serials of requests already queued (a ring) */
@@ -800,7 +801,7 @@ void lcac_fed_set_counters(lcac_fed *f, long long late_inputs, long long missed_
         return;
     f->status.late_inputs = late_inputs;
     f->status.missed_deadlines = missed_deadlines;
-    f->status.rejected_samples = rejected_samples;
+    f->status.rejected_samples = rejected_samples + f->control_rejected;
 }
 
 /* ---- peers ---------------------------------------------------------------- */
@@ -1125,8 +1126,35 @@ static void request_queue(lcac_fed *f, const lcac_fom_FederationControl *c)
     f->nrequest++;
 }
 
+/* A control sample is data like any other: a command outside the enum, a
+ * tick that is no tick of a run, a request for a tick, an argument without
+ * its end, or a command that is neither, is refused and counted. */
+static int control_ok(lcac_fed *f, const lcac_fom_FederationControl *c)
+{
+    const char *why = NULL;
+    if ((int)c->command < (int)lcac_fom_START || (int)c->command > (int)lcac_fom_STOP)
+        why = "unknown command";
+    else if (c->serial == 0)
+        why = "serial 0";
+    else if (c->serial > 0 && (c->tick < 0 || c->tick > (long long)1e15))
+        why = "a command's tick out of range";
+    else if (c->serial < 0 && c->tick != -1)
+        why = "a request with a tick";
+    else if (!memchr(c->argument, '\0', sizeof c->argument))
+        why = "argument not terminated";
+    if (!why)
+        return 1;
+    if (f->control_rejected++ < 10)
+        lcac_fed_log(f, "%s: sample refused: %s (serial %d, command %d, tick %lld)",
+                     LCAC_TOPIC_FEDERATION_CONTROL, why, (int)c->serial, (int)c->command,
+                     (long long)c->tick);
+    return 0;
+}
+
 static void control_queue(lcac_fed *f, const lcac_fom_FederationControl *c)
 {
+    if (!control_ok(f, c))
+        return;
     if (c->serial < 0 || c->tick < 0) {
         request_queue(f, c);
         return;

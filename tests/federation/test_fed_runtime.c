@@ -646,6 +646,37 @@ static void control_in_serial_order_and_stop(void **state)
         nap();
     }
     assert_false(lcac_fed_should_stop(a));
+    /* bad samples are refused: no command of them, and nothing stops */
+    /* (an unknown command cannot be written: Cyclone's serializer refuses
+     * an enum value outside the type, so only another vendor's could) */
+    lcac_fom_FederationControl bad;
+    memset(&bad, 0, sizeof bad);
+    bad.serial = 10;
+    bad.command = (lcac_fom_ControlCommand)42;
+    assert_true(dds_write(w, &bad) != DDS_RETCODE_OK);
+    write_control(w, 11, lcac_fom_STOP, -7);               /* a command's tick < 0 */
+    write_control(w, -5, lcac_fom_STOP, 30);               /* a request with a tick */
+    write_control(w, 0, lcac_fom_STOP, 30);                /* serial 0 */
+    assert_int_equal(dds_wait_for_acks(w, DDS_SECS(5)), DDS_RETCODE_OK);
+    for (int k = 0; k < 20; k++) {
+        assert_int_equal(lcac_fed_next_control(a, &cmd), 0);
+        assert_int_equal(lcac_fed_next_request(a, &cmd), 0);
+        nap();
+    }
+    assert_false(lcac_fed_should_stop(a));
+    /* a request (serial < 0, tick -1) goes to the request queue, not the commands */
+    write_control(w, -6, lcac_fom_FREEZE, -1);
+    assert_int_equal(dds_wait_for_acks(w, DDS_SECS(5)), DDS_RETCODE_OK);
+    int got_request = 0;
+    for (int k = 0; k < 500 && !got_request; k++) {
+        assert_int_equal(lcac_fed_next_control(a, &cmd), 0);
+        got_request = lcac_fed_next_request(a, &cmd);
+        if (!got_request)
+            nap();
+    }
+    assert_true(got_request);
+    assert_int_equal(cmd.serial, -6);
+    assert_int_equal(cmd.command, lcac_fom_FREEZE);
     write_control(w, 3, lcac_fom_STOP, 20);
     assert_true(wait_control(a, &cmd));
     assert_int_equal(cmd.serial, 3);
