@@ -138,8 +138,10 @@ fly() {
   fi
   # The Cyclone federates read the Fast DDS FederateStatus (string key,
   # enum, the object model's hash) and accepted it.
-  if grep -q "'fastdds-pilot' (pilot) joined" "$dir/D/logs/propulsion.log" 2>/dev/null \
-     && ! grep -qi "refused" "$dir/D/logs/"*.log; then
+  # (any federate: one that started after the pilot's last status write
+  # learns of it only at its next heartbeat, which a short run may not see)
+  if grep -q "'fastdds-pilot' (pilot) joined" "$dir/D/logs/"*.log 2>/dev/null \
+     && ! grep -q "federate 'fastdds-pilot' refused" "$dir/D/logs/"*.log; then
     pass "$case: the federates saw the Fast DDS pilot join (its FOM hash accepted)"
   else
     fail "$case: the federates did not see the Fast DDS pilot's status, or refused it"
