@@ -647,13 +647,10 @@ static void control_in_serial_order_and_stop(void **state)
     }
     assert_false(lcac_fed_should_stop(a));
     /* bad samples are refused: no command of them, and nothing stops */
-    /* (an unknown command cannot be written: Cyclone's serializer refuses
-     * an enum value outside the type, so only another vendor's could) */
-    lcac_fom_FederationControl bad;
-    memset(&bad, 0, sizeof bad);
-    bad.serial = 10;
-    bad.command = (lcac_fom_ControlCommand)42;
-    assert_true(dds_write(w, &bad) != DDS_RETCODE_OK);
+    /* (an unknown command cannot be written from here: Cyclone 0.10's
+     * serializer refuses an enum value outside the type - and leaks its
+     * buffer doing so, which ASan reports - so only another vendor's
+     * writer could send one; control_ok refuses it all the same) */
     write_control(w, 11, lcac_fom_STOP, -7);               /* a command's tick < 0 */
     write_control(w, -5, lcac_fom_STOP, 30);               /* a request with a tick */
     write_control(w, 0, lcac_fom_STOP, 30);                /* serial 0 */
