@@ -115,10 +115,8 @@ static int wait_weight(media_fed *v, char *err, size_t err_size)
 
 static void report_counters(media_fed *v)
 {
-    dds_requested_deadline_missed_status_t dl = {0};
-    dds_get_requested_deadline_missed_status(v->state_in.reader, &dl);
-    lcac_fed_set_counters(v->fed, v->state_in.late, (long long)dl.total_count,
-                          v->state_in.rejected + v->weight_in.rejected);
+    lcac_fed_input *const ins[] = {&v->state_in, &v->weight_in};
+    lcac_fed_inputs_report(v->fed, ins, 2, 0);
 }
 
 /* TerrainMedia(T) from the sample: the feature sequence points into

@@ -142,17 +142,8 @@ static const void *frame_input(motion_fed *m, lcac_fed_input *in, long long tick
 
 static void report_counters(motion_fed *m, int final)
 {
-    lcac_fed_input *ins[] = {&m->ic, &m->weight, &m->overland, &m->thrust};
-    long long late = 0, missed = 0, rejected = 0;
-    for (size_t i = 0; i < sizeof ins / sizeof ins[0]; i++) {
-        late += ins[i]->late;
-        rejected += ins[i]->rejected;
-        missed += lcac_fed_input_missed_deadlines(ins[i]);
-    }
-    lcac_fed_set_counters(m->fed, late, missed, rejected);
-    if (final)
-        lcac_fed_log(m->fed, "late inputs %lld, missed deadlines %lld, rejected samples %lld",
-                     late, missed, rejected);
+    lcac_fed_input *const ins[] = {&m->ic, &m->weight, &m->overland, &m->thrust};
+    lcac_fed_inputs_report(m->fed, ins, (int)(sizeof ins / sizeof ins[0]), final);
 }
 
 /* ---- setup ----------------------------------------------------------------- */

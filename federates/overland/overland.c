@@ -253,17 +253,9 @@ static const void *frame_input(overland_fed *ov, lcac_fed_input *in, long long t
 
 static void report_counters(overland_fed *ov, int final)
 {
-    lcac_fed_input *ins[] = {&ov->state, &ov->points, &ov->media, &ov->fan, &ov->weight, &ov->ic};
-    long long late = 0, missed = 0, rejected = 0;
-    for (int i = 0; i < ov->inputs_made; i++) {
-        late += ins[i]->late;
-        rejected += ins[i]->rejected;
-        missed += lcac_fed_input_missed_deadlines(ins[i]);
-    }
-    lcac_fed_set_counters(ov->fed, late, missed, rejected);
-    if (final)
-        lcac_fed_log(ov->fed, "late inputs %lld, missed deadlines %lld, rejected samples %lld",
-                     late, missed, rejected);
+    lcac_fed_input *const ins[] = {&ov->state, &ov->points, &ov->media,
+                                   &ov->fan,   &ov->weight, &ov->ic};
+    lcac_fed_inputs_report(ov->fed, ins, ov->inputs_made, final);
 }
 
 /* ---- setup ----------------------------------------------------------------- */

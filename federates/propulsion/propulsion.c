@@ -157,17 +157,12 @@ static int make_entities(prop_fed *p, char *err, size_t err_size)
     return p->thrust_writer < 0 ? -1 : 0;
 }
 
-static void report_counters(const prop_fed *p)
+static void report_counters(prop_fed *p)
 {
-    long long late = 0, missed = 0, rejected = 0;
-    for (int i = 0; i < IN_COUNT; i++) {
-        dds_requested_deadline_missed_status_t dl;
-        late += p->in[i].late;
-        rejected += p->in[i].rejected;
-        if (dds_get_requested_deadline_missed_status(p->in[i].reader, &dl) == DDS_RETCODE_OK)
-            missed += dl.total_count;
-    }
-    lcac_fed_set_counters(p->f, late, missed, rejected);
+    lcac_fed_input *ins[IN_COUNT];
+    for (int i = 0; i < IN_COUNT; i++)
+        ins[i] = &p->in[i];
+    lcac_fed_inputs_report(p->f, ins, IN_COUNT, 0);
 }
 
 /* A static input's sample (tick 0), or NULL with err naming the topic. */

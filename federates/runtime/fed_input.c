@@ -334,6 +334,20 @@ const void *lcac_fed_input_static(lcac_fed_input *in, double timeout_s, char *er
     }
 }
 
+void lcac_fed_inputs_report(lcac_fed *f, lcac_fed_input *const *ins, int n, int final)
+{
+    long long late = 0, missed = 0, rejected = 0;
+    for (int i = 0; i < n; i++) {
+        late += ins[i]->late;
+        rejected += ins[i]->rejected;
+        missed += lcac_fed_input_missed_deadlines(ins[i]);
+    }
+    lcac_fed_set_counters(f, late, missed, rejected);
+    if (final)
+        lcac_fed_log(f, "late inputs %lld, missed deadlines %lld, rejected samples %lld", late,
+                     missed, rejected);
+}
+
 long long lcac_fed_input_missed_deadlines(const lcac_fed_input *in)
 {
     dds_requested_deadline_missed_status_t st;

@@ -109,4 +109,9 @@ const void *lcac_fed_input_static(lcac_fed_input *in, double timeout_s, char *er
 /* Deadlines its reader has missed so far (0 when DDS cannot say). */
 long long lcac_fed_input_missed_deadlines(const lcac_fed_input *in);
 
+/* The federate's status counters summed over its inputs ins[0..n): late
+ * inputs, missed deadlines, rejected samples (lcac_fed_set_counters);
+ * final: logged as well, at the end of the run. */
+void lcac_fed_inputs_report(lcac_fed *f, lcac_fed_input *const *ins, int n, int final);
+
 #endif

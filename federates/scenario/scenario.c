@@ -146,13 +146,10 @@ static int publish_controls(const scenario_fed *s, long long T, const lcac_contr
     return 0;
 }
 
-static void report_counters(const scenario_fed *s)
+static void report_counters(scenario_fed *s)
 {
-    dds_requested_deadline_missed_status_t dl;
-    long long missed = 0;
-    if (dds_get_requested_deadline_missed_status(s->state_in.reader, &dl) == DDS_RETCODE_OK)
-        missed = dl.total_count;
-    lcac_fed_set_counters(s->f, s->state_in.late, missed, s->state_in.rejected);
+    lcac_fed_input *const ins[] = {&s->state_in};
+    lcac_fed_inputs_report(s->f, ins, 1, 0);
 }
 
 /* The frames to the run's end (fed_run.h).  At each: the instructor's
