@@ -24,6 +24,7 @@ add_library(lcac_core STATIC
   src/terrain_file.c
   src/feature_db.c
   src/feature_file.c
+  src/text_file.c
   src/media.c
   src/visual.c
   src/pilot.c)
@@ -44,7 +45,8 @@ add_library(lcac_terrain_gen STATIC
   terrain_gen/dem.c
   terrain_gen/procedural.c
   terrain_gen/typemap.c
-  terrain_gen/picture.c)
+  terrain_gen/picture.c
+  terrain_gen/tg_error.c)
 target_include_directories(lcac_terrain_gen PUBLIC terrain_gen)
 target_compile_definitions(lcac_terrain_gen PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(lcac_terrain_gen PUBLIC lcac_config GDAL::GDAL)

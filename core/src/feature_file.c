@@ -19,6 +19,7 @@
  */
 #include "lcac/feature_db.h"
 #include "lcac/media.h"
+#include "text_file.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -501,41 +502,6 @@ int lcac_feature_db_parse(const char *name, const char *text, size_t len,
     return rc;
 }
 
-/* The whole file into memory; NULL with a message on failure. */
-static char *read_all(const char *path, size_t *len, char *err, size_t err_size)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        if (err && err_size)
-            snprintf(err, err_size, "%s: cannot open: %s", path, strerror(errno));
-        return NULL;
-    }
-    size_t cap = 1 << 16, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        n += fread(buf + n, 1, cap - n, f);
-        if (n < cap || ferror(f))
-            break;
-        char *bigger = cap <= SIZE_MAX / 2 ? realloc(buf, cap * 2) : NULL;
-        if (!bigger) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = bigger;
-        cap *= 2;
-    }
-    if (!buf || ferror(f)) {
-        if (err && err_size)
-            snprintf(err, err_size, "%s: %s", path, buf ? "read error" : "out of memory");
-        free(buf);
-        buf = NULL;
-    }
-    fclose(f);
-    *len = n;
-    return buf;
-}
-
 /* Read the feature file at path: as lcac_feature_db_parse, the path
  * standing for the file in messages. */
 int lcac_feature_db_load(const char *path, const lcac_terrain_db *terrain, lcac_feature_db *db,
@@ -545,7 +511,7 @@ int lcac_feature_db_load(const char *path, const lcac_terrain_db *terrain, lcac_
     if (!db)
         return -1;
     memset(db, 0, sizeof *db);
-    char *text = path ? read_all(path, &len, err, err_size) : NULL;
+    char *text = path ? lcac_text_file_read(path, &len, err, err_size) : NULL;
     if (!text)
         return -1;
     const int rc = lcac_feature_db_parse(path, text, len, terrain, db, err, err_size);

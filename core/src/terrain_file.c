@@ -39,6 +39,7 @@
 #include <string.h>
 
 #include "lcac/craft.h"
+#include "text_file.h"
 
 #define MAGIC "lcac-terrain"
 #define NUMBER_MAX 64    /* longest number token read */
@@ -574,45 +575,6 @@ int lcac_terrain_parse(const char *name, const char *text, size_t len, lcac_terr
 
 /* ---- load ------------------------------------------------------------ */
 
-/* The whole file into a malloc'd buffer; -1 with "PATH: ..." in err. */
-static int read_file(const char *path, char **text, size_t *len, char *err, size_t err_size)
-{
-    FILE *f = fopen(path, "rb");
-    size_t cap = 1u << 16, used = 0;
-    char *buf;
-
-    if (!f) {
-        if (err && err_size > 0)
-            snprintf(err, err_size, "%s: cannot open: %s", path, strerror(errno));
-        return -1;
-    }
-    buf = malloc(cap);
-    while (buf) {
-        used += fread(buf + used, 1, cap - used, f);
-        if (used < cap || ferror(f))
-            break;
-        char *bigger = cap <= SIZE_MAX / 2 ? realloc(buf, cap * 2) : NULL;
-        if (!bigger) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = bigger;
-        cap *= 2;
-    }
-    const int bad = !buf || ferror(f);
-    fclose(f);
-    if (bad) {
-        if (err && err_size > 0)
-            snprintf(err, err_size, "%s: cannot read: %s", path, buf ? "read error" : "out of memory");
-        free(buf);
-        return -1;
-    }
-    *text = buf;
-    *len = used;
-    return 0;
-}
-
 /* Contract (terrain.h): reads the file at path (lcac_terrain_parse, path
  * naming the messages).  A file that cannot be opened gives "PATH: cannot
  * open: REASON".  Returns 0, or -1 with *db zeroed. */
@@ -622,7 +584,7 @@ int lcac_terrain_load(const char *path, lcac_terrain_db *db, char *err, size_t e
     size_t len;
 
     memset(db, 0, sizeof *db);
-    if (read_file(path, &text, &len, err, err_size) != 0)
+    if (!(text = lcac_text_file_read(path, &len, err, err_size)))
         return -1;
     const int rc = lcac_terrain_parse(path, text, len, db, err, err_size);
     free(text);

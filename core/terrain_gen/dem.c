@@ -34,6 +34,7 @@
  * ground as water.  The demo DEM (lcac_dem_make_demo) is written here too.
  */
 #include "terrain_gen.h"
+#include "tg_error.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -50,23 +51,6 @@
 #include <ogr_srs_api.h>
 
 static const double two_pi = 6.283185307179586476925286766559;
-
-static int fail(char *err, size_t err_size, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
-static int fail(char *err, size_t err_size, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    if (err_size > 0)
-        vsnprintf(err, err_size, fmt, ap);
-    va_end(ap);
-    /* one line: GDAL's messages may end in a newline */
-    for (size_t n = err_size > 0 ? strlen(err) : 0; n > 0 && isspace((unsigned char)err[n - 1]);
-         n--)
-        err[n - 1] = '\0';
-    return -1;
-}
 
 /* GDAL's last error message, or a stand-in when it gave none. */
 static const char *gdal_msg(void)
@@ -105,14 +89,14 @@ static int src_open(dem_src *s, const char *path, char *err, size_t err_size)
     s->path = path;
     s->line_no[0] = s->line_no[1] = -1;
     if (stat(path, &st) != 0)
-        return fail(err, err_size, "%s: cannot read the DEM: %s", path, strerror(errno));
+        return lcac_tg_fail(err, err_size, "%s: cannot read the DEM: %s", path, strerror(errno));
     CPLErrorReset();
     s->ds = GDALOpenEx(path, GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, NULL, NULL,
                        NULL);
     if (!s->ds)
-        return fail(err, err_size, "%s: not a raster GDAL can read: %s", path, gdal_msg());
+        return lcac_tg_fail(err, err_size, "%s: not a raster GDAL can read: %s", path, gdal_msg());
     if (GDALGetRasterCount(s->ds) < 1)
-        return fail(err, err_size, "%s: the raster has no band", path);
+        return lcac_tg_fail(err, err_size, "%s: the raster has no band", path);
     s->band = GDALGetRasterBand(s->ds, 1);
     s->w = GDALGetRasterXSize(s->ds);
     s->h = GDALGetRasterYSize(s->ds);
@@ -138,18 +122,18 @@ static void src_close(dem_src *s)
 static int src_georef(dem_src *s, lcac_dem_info *info, char *err, size_t err_size)
 {
     if (GDALGetGeoTransform(s->ds, s->gt) != CE_None)
-        return fail(err, err_size,
+        return lcac_tg_fail(err, err_size,
                     "%s: no georeferencing (geotransform): the pixel size and corner are unknown",
                     s->path);
     if (s->gt[2] != 0.0 || s->gt[4] != 0.0)
-        return fail(err, err_size, "%s: the raster is rotated; warp it north-up first (gdalwarp)",
+        return lcac_tg_fail(err, err_size, "%s: the raster is rotated; warp it north-up first (gdalwarp)",
                     s->path);
     if (!(s->gt[1] > 0.0 && isfinite(s->gt[1])) || !(s->gt[5] != 0.0 && isfinite(s->gt[5])))
-        return fail(err, err_size, "%s: bad pixel size %g x %g in the geotransform", s->path,
+        return lcac_tg_fail(err, err_size, "%s: bad pixel size %g x %g in the geotransform", s->path,
                     s->gt[1], s->gt[5]);
     OGRSpatialReferenceH srs = GDALGetSpatialRef(s->ds);
     if (srs && OSRIsGeographic(srs))
-        return fail(err, err_size,
+        return lcac_tg_fail(err, err_size,
                     "%s: the DEM is in geographic coordinates (degrees); reproject it to a "
                     "projected CRS in metres or feet first (gdalwarp -t_srs EPSG:326NN)",
                     s->path);
@@ -163,7 +147,7 @@ static int src_read_line(dem_src *s, int k, int j, char *err, size_t err_size)
     CPLErrorReset();
     if (GDALRasterIO(s->band, GF_Read, 0, j, s->w, 1, s->line[k], s->w, 1, GDT_Float64, 0, 0) !=
         CE_None)
-        return fail(err, err_size, "%s: reading raster line %d: %s", s->path, j, gdal_msg());
+        return lcac_tg_fail(err, err_size, "%s: reading raster line %d: %s", s->path, j, gdal_msg());
     for (int i = 0; i < s->w; i++) {
         const double v = s->line[k][i];
         const int nd = isnan(v) || (s->has_nodata && v == s->nodata);
@@ -249,7 +233,7 @@ typedef struct dem_job {
 static int nodata_error(const dem_job *j, int r, int c, axis_pos x, axis_pos y, int bad, char *err,
                         size_t err_size)
 {
-    return fail(err, err_size,
+    return lcac_tg_fail(err, err_size,
                 "%s: nodata at pixel (%d, %d) under vertex row %d column %d (N %.1f E %.1f ft); "
                 "give a fill altitude (lcac-terrain --nodata-alt FT)",
                 j->src->path, (bad & 1) ? x.i1 : x.i0, (bad & 2) ? y.i1 : y.i0, r, c,
@@ -282,7 +266,7 @@ static int fill_row(dem_job *j, int r, char *err, size_t err_size)
             v = j->o->nodata_alt_ft;
             j->info->nodata_filled++;
         } else if (!(fabs(v) <= LCAC_TERRAIN_MAX_ABS_ALT_FT)) {
-            return fail(err, err_size,
+            return lcac_tg_fail(err, err_size,
                         "%s: height %g ft near pixel (%d, %d) is not an altitude (beyond +-%g ft; "
                         "are the units right?)",
                         s->path, v, x.i0, y.i0, LCAC_TERRAIN_MAX_ABS_ALT_FT);
@@ -323,11 +307,11 @@ static int dem_grid(dem_job *j, int *rows, int *cols, char *err, size_t err_size
                             j->o->origin_east_ft, j->o->origin_east_ft + east_ft};
     const double nr = floor(north_ft / cell + 1e-9) + 1.0, nc = floor(east_ft / cell + 1e-9) + 1.0;
     if (nr < 2.0 || nc < 2.0)
-        return fail(err, err_size,
+        return lcac_tg_fail(err, err_size,
                     "%s: the DEM covers %.1f x %.1f ft (N x E): less than one %g ft cell", s->path,
                     north_ft, east_ft, cell);
     if (nr > LCAC_TERRAIN_MAX_SIDE || nc > LCAC_TERRAIN_MAX_SIDE)
-        return fail(
+        return lcac_tg_fail(
             err, err_size,
             "%s: the DEM covers %.0f x %.0f ft (N x E), %.0f x %.0f vertices at %g ft: more "
             "than the database's %d a side; crop it (gdal_translate -projwin)",
@@ -343,13 +327,13 @@ static int check_options(const char *path, const lcac_dem_options *o, char *err,
 {
     if (!(o->h_unit_ft > 0.0 && isfinite(o->h_unit_ft)) ||
         !(o->v_unit_ft > 0.0 && isfinite(o->v_unit_ft)))
-        return fail(err, err_size, "%s: the DEM's units must be positive", path);
+        return lcac_tg_fail(err, err_size, "%s: the DEM's units must be positive", path);
     if (!(fabs(o->origin_north_ft) <= LCAC_TERRAIN_MAX_ABS_ORIGIN_FT) ||
         !(fabs(o->origin_east_ft) <= LCAC_TERRAIN_MAX_ABS_ORIGIN_FT))
-        return fail(err, err_size, "%s: the origin must be within +-%g ft", path,
+        return lcac_tg_fail(err, err_size, "%s: the origin must be within +-%g ft", path,
                     LCAC_TERRAIN_MAX_ABS_ORIGIN_FT);
     if (o->fill_nodata && !(fabs(o->nodata_alt_ft) <= LCAC_TERRAIN_MAX_ABS_ALT_FT))
-        return fail(err, err_size, "%s: the nodata altitude must be within +-%g ft", path,
+        return lcac_tg_fail(err, err_size, "%s: the nodata altitude must be within +-%g ft", path,
                     LCAC_TERRAIN_MAX_ABS_ALT_FT);
     return 0;
 }
@@ -371,7 +355,7 @@ static int build(dem_job *j, const lcac_terrain_types *types, char *err, size_t 
     dem_src *s = j->src;
     const int type = j->o->type_name ? lcac_terrain_types_find(types, j->o->type_name) : 0;
     if (type < 0)
-        return fail(err, err_size, "%s: no terrain type '%s' in the type table", s->path,
+        return lcac_tg_fail(err, err_size, "%s: no terrain type '%s' in the type table", s->path,
                     j->o->type_name);
     if (src_georef(s, j->info, err, err_size) != 0 || dem_grid(j, &rows, &cols, err, err_size) != 0)
         return -1;
@@ -381,7 +365,7 @@ static int build(dem_job *j, const lcac_terrain_types *types, char *err, size_t 
     if (!s->line[0] || !s->line[1] ||
         lcac_terrain_alloc(j->db, rows, cols, LCAC_TERRAIN_CELL_FT, j->o->origin_north_ft,
                            j->o->origin_east_ft) != 0)
-        return fail(err, err_size, "%s: out of memory for %d x %d vertices", s->path, rows, cols);
+        return lcac_tg_fail(err, err_size, "%s: out of memory for %d x %d vertices", s->path, rows, cols);
     j->db->types = *types;
     memset(j->db->tri_type, type, (size_t)(rows - 1) * (size_t)(cols - 1) * 2);
     if (fill_rows(j, err, err_size) != 0)
@@ -510,21 +494,21 @@ static int make_demo(const char *path, char *err, size_t err_size)
     char *opts[] = {"COMPRESS=DEFLATE", "PREDICTOR=3", "ZLEVEL=9", NULL};
     GDALDriverH drv = GDALGetDriverByName("GTiff");
     if (!drv)
-        return fail(err, err_size, "%s: GDAL has no GTiff driver", path);
+        return lcac_tg_fail(err, err_size, "%s: GDAL has no GTiff driver", path);
     float *z = demo_pixels();
     if (!z)
-        return fail(err, err_size, "%s: out of memory", path);
+        return lcac_tg_fail(err, err_size, "%s: out of memory", path);
     CPLErrorReset();
     GDALDatasetH ds = GDALCreate(drv, path, LCAC_DEMO_DEM_WIDTH_PX, LCAC_DEMO_DEM_HEIGHT_PX, 1,
                                  GDT_Float32, opts);
-    int rc = ds ? 0 : fail(err, err_size, "%s: cannot create: %s", path, gdal_msg());
+    int rc = ds ? 0 : lcac_tg_fail(err, err_size, "%s: cannot create: %s", path, gdal_msg());
     if (rc == 0 && demo_georef(ds) != 0)
-        rc = fail(err, err_size, "%s: cannot set the georeferencing (EPSG:32618): %s", path,
+        rc = lcac_tg_fail(err, err_size, "%s: cannot set the georeferencing (EPSG:32618): %s", path,
                   gdal_msg());
     if (rc == 0 && demo_write(ds, z) != 0)
-        rc = fail(err, err_size, "%s: writing: %s", path, gdal_msg());
+        rc = lcac_tg_fail(err, err_size, "%s: writing: %s", path, gdal_msg());
     if (ds && close_checked(ds) != 0 && rc == 0)
-        rc = fail(err, err_size, "%s: writing: %s", path, gdal_msg());
+        rc = lcac_tg_fail(err, err_size, "%s: writing: %s", path, gdal_msg());
     free(z);
     return rc;
 }

@@ -12,6 +12,7 @@
  * with the PNG driver; row 0 is the north edge.
  */
 #include "terrain_gen.h"
+#include "tg_error.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -28,23 +29,6 @@
 #define PICTURE_DEFAULT_MAX_PX 4096
 #define PICTURE_RELIEF 4.0 /* slope exaggeration of the hillshade */
 #define PICTURE_DOT_PX 2.5 /* circles smaller than this are drawn as dots */
-
-static int fail(char *err, size_t err_size, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
-static int fail(char *err, size_t err_size, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    if (err_size > 0)
-        vsnprintf(err, err_size, fmt, ap);
-    va_end(ap);
-    /* one line: GDAL's messages may end in a newline */
-    for (size_t n = err_size > 0 ? strlen(err) : 0; n > 0 && isspace((unsigned char)err[n - 1]);
-         n--)
-        err[n - 1] = '\0';
-    return -1;
-}
 
 typedef struct rgb {
     double r, g, b;
@@ -177,7 +161,7 @@ static int choose_scale(const lcac_terrain_db *db, const lcac_picture_options *o
         s = s > PICTURE_MAX_SCALE ? PICTURE_MAX_SCALE : s;
     }
     if (s < 1 || (long)s * cells > max_px)
-        return fail(err, err_size,
+        return lcac_tg_fail(err, err_size,
                     "the picture of %d cells at %d px per cell is larger than %d px on a side",
                     cells, s < 1 ? 1 : s, max_px);
     return s;
@@ -209,24 +193,24 @@ static int write_png(const char *path, const canvas *cv, char *err, size_t err_s
 {
     GDALDriverH mem = GDALGetDriverByName("MEM"), png = GDALGetDriverByName("PNG");
     if (!mem || !png)
-        return fail(err, err_size, "%s: GDAL lacks the MEM or PNG driver", path);
+        return lcac_tg_fail(err, err_size, "%s: GDAL lacks the MEM or PNG driver", path);
     CPLErrorReset();
     GDALDatasetH ds = GDALCreate(mem, "", cv->w, cv->h, 3, GDT_Byte, NULL);
     if (!ds)
-        return fail(err, err_size, "%s: out of memory for %d x %d px", path, cv->w, cv->h);
+        return lcac_tg_fail(err, err_size, "%s: out of memory for %d x %d px", path, cv->w, cv->h);
     int rc = 0;
     for (int k = 0; k < 3 && rc == 0; k++)
         if (GDALRasterIO(GDALGetRasterBand(ds, k + 1), GF_Write, 0, 0, cv->w, cv->h, cv->plane[k],
                          cv->w, cv->h, GDT_Byte, 0, 0) != CE_None)
-            rc = fail(err, err_size, "%s: drawing: %s", path, CPLGetLastErrorMsg());
+            rc = lcac_tg_fail(err, err_size, "%s: drawing: %s", path, CPLGetLastErrorMsg());
     GDALDatasetH out = rc == 0 ? GDALCreateCopy(png, path, ds, FALSE, NULL, NULL, NULL) : NULL;
     if (rc == 0 && !out)
-        rc = fail(err, err_size, "%s: cannot write the PNG: %s", path, CPLGetLastErrorMsg());
+        rc = lcac_tg_fail(err, err_size, "%s: cannot write the PNG: %s", path, CPLGetLastErrorMsg());
     if (out) {
         CPLErrorReset();
         GDALClose(out);
         if (CPLGetLastErrorType() >= CE_Failure)
-            rc = fail(err, err_size, "%s: writing the PNG: %s", path, CPLGetLastErrorMsg());
+            rc = lcac_tg_fail(err, err_size, "%s: writing the PNG: %s", path, CPLGetLastErrorMsg());
     }
     GDALClose(ds);
     return rc;
@@ -242,7 +226,7 @@ int lcac_picture_write(const char *path, const lcac_terrain_db *db, const lcac_p
     canvas cv;
     if (canvas_init(&cv, db, scale) != 0) {
         canvas_free(&cv);
-        return fail(err, err_size, "%s: out of memory for the picture", path);
+        return lcac_tg_fail(err, err_size, "%s: out of memory for the picture", path);
     }
     paint_terrain(&cv, db);
     paint_features(&cv, o->features);

@@ -12,6 +12,7 @@
  * of deploy/terrain/types.yaml; its layout is in terrain_gen.h.
  */
 #include "terrain_gen.h"
+#include "tg_error.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -21,19 +22,6 @@
 #include "lcac/terrain_analytic.h"
 
 static const double pi = 3.141592653589793238462643383280;
-
-static int fail(char *err, size_t err_size, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
-static int fail(char *err, size_t err_size, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    if (err_size > 0)
-        vsnprintf(err, err_size, fmt, ap);
-    va_end(ap);
-    return -1;
-}
 
 void lcac_procedural_params_init(lcac_procedural_params *p)
 {
@@ -49,7 +37,7 @@ static int find_type(const lcac_terrain_types *types, const char *terrain, const
 {
     const int t = lcac_terrain_types_find(types, name);
     if (t < 0)
-        fail(err, err_size, "procedural terrain '%s': no terrain type '%s' in the type table",
+        lcac_tg_fail(err, err_size, "procedural terrain '%s': no terrain type '%s' in the type table",
              terrain, name);
     return t;
 }
@@ -77,13 +65,13 @@ static int alloc_centred(const char *name, const lcac_procedural_params *p, lcac
     const int cn = cells_for(p->size_north_ft), ce = cells_for(p->size_east_ft);
     const double cell = LCAC_TERRAIN_CELL_FT;
     if (cn < 1 || ce < 1)
-        return fail(
+        return lcac_tg_fail(
             err, err_size,
             "procedural terrain '%s': size %g x %g ft is not in (0, %g] (%d vertices a side)", name,
             p->size_north_ft, p->size_east_ft, (LCAC_TERRAIN_MAX_SIDE - 1) * cell,
             LCAC_TERRAIN_MAX_SIDE);
     if (lcac_terrain_alloc(db, cn + 1, ce + 1, cell, -(cn / 2) * cell, -(ce / 2) * cell) != 0)
-        return fail(err, err_size, "procedural terrain '%s': out of memory", name);
+        return lcac_tg_fail(err, err_size, "procedural terrain '%s': out of memory", name);
     return 0;
 }
 
@@ -102,9 +90,9 @@ static int analytic_of(const char *name, const lcac_procedural_params *p,
     t->wave_heading_rad = p->heading_deg * pi / 180.0;
     if (!isfinite(p->base_alt_ft) || !isfinite(p->grade_north) || !isfinite(p->grade_east) ||
         !isfinite(p->amplitude_ft) || !isfinite(p->heading_deg))
-        return fail(err, err_size, "procedural terrain '%s': parameters must be finite", name);
+        return lcac_tg_fail(err, err_size, "procedural terrain '%s': parameters must be finite", name);
     if (kind == LCAC_TERRAIN_UNDULATION && !(p->wavelength_ft > 0.0 && isfinite(p->wavelength_ft)))
-        return fail(err, err_size, "procedural terrain '%s': wavelength %g ft must be positive",
+        return lcac_tg_fail(err, err_size, "procedural terrain '%s': wavelength %g ft must be positive",
                     name, p->wavelength_ft);
     return 0;
 }
@@ -124,7 +112,7 @@ static int build_analytic(const char *name, enum lcac_terrain_kind kind,
             const double e = db->origin_east_ft + c * db->cell_ft;
             const double alt = lcac_analytic_terrain_alt_ft(&t, n, e);
             if (!(fabs(alt) <= LCAC_TERRAIN_MAX_ABS_ALT_FT))
-                return fail(
+                return lcac_tg_fail(
                     err, err_size,
                     "procedural terrain '%s': altitude %g ft at N %g E %g is beyond +-%g ft", name,
                     alt, n, e, LCAC_TERRAIN_MAX_ABS_ALT_FT);
@@ -223,7 +211,7 @@ static int build_beach(const lcac_terrain_types *types, lcac_terrain_db *db, cha
         return -1;
     if (lcac_terrain_alloc(db, BEACH_ROWS, BEACH_COLS, LCAC_TERRAIN_CELL_FT, LCAC_BEACH_SOUTH_FT,
                            -BEACH_EAST_WEST_FT) != 0)
-        return fail(err, err_size, "procedural terrain 'beach': out of memory");
+        return lcac_tg_fail(err, err_size, "procedural terrain 'beach': out of memory");
     for (int r = 0; r < db->rows; r++)
         for (int c = 0; c < db->cols; c++)
             db->alt_ft[(long)r * db->cols + c] = lcac_beach_alt_ft(
@@ -251,7 +239,7 @@ static int build_named(const char *name, const lcac_procedural_params *p,
         return build_analytic(name, LCAC_TERRAIN_UNDULATION, p, types, db, err, err_size);
     if (strcmp(name, "beach") == 0)
         return build_beach(types, db, err, err_size);
-    return fail(err, err_size,
+    return lcac_tg_fail(err, err_size,
                 "no procedural terrain '%s' (there are flat, slope, undulation, beach)", name);
 }
 

@@ -17,6 +17,7 @@
  *              marking low ground as water.
  */
 #include "terrain_gen.h"
+#include "tg_error.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -33,23 +34,6 @@
 #define TYPEMAP_MAX_TEXT (16L * 1024 * 1024)
 #define TYPEMAP_MAX_PIXELS (256L * 1024 * 1024)
 #define TYPEMAP_MAX_TOKENS 8
-
-static int fail(char *err, size_t err_size, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
-static int fail(char *err, size_t err_size, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    if (err_size > 0)
-        vsnprintf(err, err_size, fmt, ap);
-    va_end(ap);
-    /* one line: GDAL's messages may end in a newline */
-    for (size_t n = err_size > 0 ? strlen(err) : 0; n > 0 && isspace((unsigned char)err[n - 1]);
-         n--)
-        err[n - 1] = '\0';
-    return -1;
-}
 
 /* ------------------------------------------------------ shared helpers */
 
@@ -180,7 +164,7 @@ static int parse_number(const line_ctx *x, const char *s, double *v)
     errno = 0;
     *v = strtod(s, &end);
     if (end == s || *end != '\0' || isnan(*v))
-        return fail(x->err, x->err_size, "%s:%d: expected a number (ft, or -inf/inf), got '%s'",
+        return lcac_tg_fail(x->err, x->err_size, "%s:%d: expected a number (ft, or -inf/inf), got '%s'",
                     x->name, x->line, s);
     return 0;
 }
@@ -190,7 +174,7 @@ static int check_ranges(const line_ctx *x, const rule_spec *sp, const rule *u)
 {
     for (int k = 0; k + 1 < sp->n_numbers; k += 2)
         if (u->v[k] > u->v[k + 1])
-            return fail(x->err, x->err_size, "%s:%d: '%s': the range %g .. %g is empty", x->name,
+            return lcac_tg_fail(x->err, x->err_size, "%s:%d: '%s': the range %g .. %g is empty", x->name,
                         x->line, sp->usage, u->v[k], u->v[k + 1]);
     return 0;
 }
@@ -203,11 +187,11 @@ static int parse_rule(const line_ctx *x, char **tok, int n, rule *u)
         if (strcmp(tok[0], rule_specs[k].word) == 0)
             sp = &rule_specs[k];
     if (!sp)
-        return fail(x->err, x->err_size,
+        return lcac_tg_fail(x->err, x->err_size,
                     "%s:%d: unknown rule '%s' (rules: default, north, east, box, below, above)",
                     x->name, x->line, tok[0]);
     if (n != sp->n_numbers + 2)
-        return fail(x->err, x->err_size, "%s:%d: expected '%s'", x->name, x->line, sp->usage);
+        return lcac_tg_fail(x->err, x->err_size, "%s:%d: expected '%s'", x->name, x->line, sp->usage);
     u->kind = sp->kind;
     for (int k = 0; k < sp->n_numbers; k++)
         if (parse_number(x, tok[1 + k], &u->v[k]) != 0)
@@ -216,7 +200,7 @@ static int parse_rule(const line_ctx *x, char **tok, int n, rule *u)
     if (u->type < 0) {
         char names[512];
         type_names(x->types, names, sizeof names);
-        return fail(x->err, x->err_size, "%s:%d: no terrain type '%s' (the table has %s)", x->name,
+        return lcac_tg_fail(x->err, x->err_size, "%s:%d: no terrain type '%s' (the table has %s)", x->name,
                     x->line, tok[n - 1], names);
     }
     return check_ranges(x, sp, u);
@@ -246,7 +230,7 @@ static int parse_line(line_ctx *x, char *line, int *seen_header, rule_list *l)
         return 0;
     if (!*seen_header) {
         if (n != 1 || strcmp(tok[0], "bands") != 0)
-            return fail(x->err, x->err_size, "%s:%d: expected 'bands' as the first line", x->name,
+            return lcac_tg_fail(x->err, x->err_size, "%s:%d: expected 'bands' as the first line", x->name,
                         x->line);
         *seen_header = 1;
         return 0;
@@ -256,7 +240,7 @@ static int parse_line(line_ctx *x, char *line, int *seen_header, rule_list *l)
     if (parse_rule(x, tok, n, &u) != 0)
         return -1;
     if (rules_push(l, &u) != 0)
-        return fail(x->err, x->err_size, "%s:%d: out of memory", x->name, x->line);
+        return lcac_tg_fail(x->err, x->err_size, "%s:%d: out of memory", x->name, x->line);
     return 0;
 }
 
@@ -271,18 +255,18 @@ static int parse_text(line_ctx *x, const char *text, size_t len, rule_list *l)
         while (j < len && text[j] != '\n')
             j++;
         if (j - i >= sizeof buf)
-            return fail(x->err, x->err_size, "%s:%d: line too long", x->name, x->line);
+            return lcac_tg_fail(x->err, x->err_size, "%s:%d: line too long", x->name, x->line);
         memcpy(buf, text + i, j - i);
         buf[j - i] = '\0';
         if (memchr(buf, '\0', j - i))
-            return fail(x->err, x->err_size, "%s:%d: a NUL byte: not a text file", x->name,
+            return lcac_tg_fail(x->err, x->err_size, "%s:%d: a NUL byte: not a text file", x->name,
                         x->line);
         if (parse_line(x, buf, &seen_header, l) != 0)
             return -1;
         i = j + 1;
     }
     if (!seen_header)
-        return fail(x->err, x->err_size, "%s: empty: expected 'bands' and rules", x->name);
+        return lcac_tg_fail(x->err, x->err_size, "%s: empty: expected 'bands' and rules", x->name);
     return 0;
 }
 
@@ -318,7 +302,7 @@ static int image_value(const char *path, const lcac_terrain_types *types, double
     if (!(v == floor(v) && v >= 0.0 && v < types->n_types)) {
         char names[512];
         type_names(types, names, sizeof names);
-        return fail(err, err_size, "%s: pixel (%d, %d) holds %g: not a type index (0 .. %d: %s)",
+        return lcac_tg_fail(err, err_size, "%s: pixel (%d, %d) holds %g: not a type index (0 .. %d: %s)",
                     path, i, j, v, types->n_types - 1, names);
     }
     *out = (int16_t)v;
@@ -332,14 +316,14 @@ static int image_lines(const char *path, GDALRasterBandH band, const lcac_terrai
     const double nd = GDALGetRasterNoDataValue(band, &has_nd);
     double *line = malloc(sizeof(double) * (size_t)im->w);
     if (!line)
-        return fail(err, err_size, "%s: out of memory", path);
+        return lcac_tg_fail(err, err_size, "%s: out of memory", path);
     int rc = 0;
     for (int j = 0; j < im->h && rc == 0; j++) {
         CPLErrorReset();
         if (GDALRasterIO(band, GF_Read, 0, j, im->w, 1, line, im->w, 1, GDT_Float64, 0, 0) !=
             CE_None) {
             const char *m = CPLGetLastErrorMsg();
-            rc = fail(err, err_size, "%s: reading raster line %d: %s", path, j,
+            rc = lcac_tg_fail(err, err_size, "%s: reading raster line %d: %s", path, j,
                       m[0] ? m : "GDAL gave no reason");
         }
         for (int i = 0; i < im->w && rc == 0; i++)
@@ -358,19 +342,19 @@ static int image_read(const char *path, const lcac_terrain_types *types, type_im
                                  NULL, NULL, NULL);
     if (!ds) {
         const char *m = CPLGetLastErrorMsg();
-        return fail(err, err_size, "%s: neither a 'bands' rule list nor a raster GDAL reads: %s",
+        return lcac_tg_fail(err, err_size, "%s: neither a 'bands' rule list nor a raster GDAL reads: %s",
                     path, m[0] ? m : "GDAL gave no reason");
     }
     int rc = 0;
     im->w = GDALGetRasterXSize(ds);
     im->h = GDALGetRasterYSize(ds);
     if (GDALGetRasterCount(ds) < 1)
-        rc = fail(err, err_size, "%s: the raster has no band", path);
+        rc = lcac_tg_fail(err, err_size, "%s: the raster has no band", path);
     else if ((long long)im->w * im->h > TYPEMAP_MAX_PIXELS)
-        rc = fail(err, err_size, "%s: %d x %d pixels: more than a type map may have (%ld)", path,
+        rc = lcac_tg_fail(err, err_size, "%s: %d x %d pixels: more than a type map may have (%ld)", path,
                   im->w, im->h, TYPEMAP_MAX_PIXELS);
     else if (!(im->px = malloc(sizeof(int16_t) * (size_t)im->w * (size_t)im->h)))
-        rc = fail(err, err_size, "%s: out of memory", path);
+        rc = lcac_tg_fail(err, err_size, "%s: out of memory", path);
     else
         rc = image_lines(path, GDALGetRasterBand(ds, 1), types, im, err, err_size);
     GDALClose(ds);
@@ -409,7 +393,7 @@ static int apply_image(const char *path, const lcac_ne_box *cover, lcac_terrain_
                        size_t err_size)
 {
     if (!(cover->north_ft > cover->south_ft && cover->east_ft > cover->west_ft))
-        return fail(err, err_size, "%s: the type map must cover a non-empty rectangle", path);
+        return lcac_tg_fail(err, err_size, "%s: the type map must cover a non-empty rectangle", path);
     type_image im = {0, 0, NULL};
     GDALAllRegister();
     CPLPushErrorHandler(CPLQuietErrorHandler);
@@ -429,7 +413,7 @@ static int read_head(const char *path, size_t max, char **text, size_t *len, cha
 {
     FILE *f = fopen(path, "rb");
     if (!f)
-        return fail(err, err_size, "%s: cannot read the type map: %s", path, strerror(errno));
+        return lcac_tg_fail(err, err_size, "%s: cannot read the type map: %s", path, strerror(errno));
     char *buf = malloc(max + 1);
     const size_t n = buf ? fread(buf, 1, max, f) : 0;
     const int bad = ferror(f);
@@ -437,7 +421,7 @@ static int read_head(const char *path, size_t max, char **text, size_t *len, cha
     fclose(f);
     if (!buf || bad) {
         free(buf);
-        return fail(err, err_size, "%s: cannot read the type map%s", path,
+        return lcac_tg_fail(err, err_size, "%s: cannot read the type map%s", path,
                     buf ? "" : ": out of memory");
     }
     buf[n] = '\0';
@@ -478,7 +462,7 @@ int lcac_typemap_apply(const char *path, const lcac_ne_box *cover, lcac_terrain_
         return apply_image(path, cover, db, err, err_size);
     if (read_head(path, TYPEMAP_MAX_TEXT, &text, &len, err, err_size) != 0)
         return -1;
-    int rc = len > TYPEMAP_MAX_TEXT ? fail(err, err_size, "%s: a rule list larger than %ld bytes",
+    int rc = len > TYPEMAP_MAX_TEXT ? lcac_tg_fail(err, err_size, "%s: a rule list larger than %ld bytes",
                                            path, TYPEMAP_MAX_TEXT)
                                     : lcac_typemap_parse_bands(path, text, len, db, err, err_size);
     free(text);
