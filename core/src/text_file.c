@@ -37,7 +37,8 @@ char *lcac_text_file_read(const char *path, size_t *len, char *err, size_t err_s
     fclose(f);
     if (bad) {
         if (err && err_size > 0)
-            snprintf(err, err_size, "%s: cannot read: %s", path, buf ? "read error" : "out of memory");
+            snprintf(err, err_size, "%s: cannot read: %s", path,
+                     buf ? "read error" : "out of memory");
         free(buf);
         return NULL;
     }

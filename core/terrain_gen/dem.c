@@ -122,21 +122,21 @@ static void src_close(dem_src *s)
 static int src_georef(dem_src *s, lcac_dem_info *info, char *err, size_t err_size)
 {
     if (GDALGetGeoTransform(s->ds, s->gt) != CE_None)
-        return lcac_tg_fail(err, err_size,
-                    "%s: no georeferencing (geotransform): the pixel size and corner are unknown",
-                    s->path);
+        return lcac_tg_fail(
+            err, err_size,
+            "%s: no georeferencing (geotransform): the pixel size and corner are unknown", s->path);
     if (s->gt[2] != 0.0 || s->gt[4] != 0.0)
-        return lcac_tg_fail(err, err_size, "%s: the raster is rotated; warp it north-up first (gdalwarp)",
-                    s->path);
+        return lcac_tg_fail(
+            err, err_size, "%s: the raster is rotated; warp it north-up first (gdalwarp)", s->path);
     if (!(s->gt[1] > 0.0 && isfinite(s->gt[1])) || !(s->gt[5] != 0.0 && isfinite(s->gt[5])))
-        return lcac_tg_fail(err, err_size, "%s: bad pixel size %g x %g in the geotransform", s->path,
-                    s->gt[1], s->gt[5]);
+        return lcac_tg_fail(err, err_size, "%s: bad pixel size %g x %g in the geotransform",
+                            s->path, s->gt[1], s->gt[5]);
     OGRSpatialReferenceH srs = GDALGetSpatialRef(s->ds);
     if (srs && OSRIsGeographic(srs))
         return lcac_tg_fail(err, err_size,
-                    "%s: the DEM is in geographic coordinates (degrees); reproject it to a "
-                    "projected CRS in metres or feet first (gdalwarp -t_srs EPSG:326NN)",
-                    s->path);
+                            "%s: the DEM is in geographic coordinates (degrees); reproject it to a "
+                            "projected CRS in metres or feet first (gdalwarp -t_srs EPSG:326NN)",
+                            s->path);
     info->crs_unit_m = (srs && OSRIsProjected(srs)) ? OSRGetLinearUnits(srs, NULL) : 0.0;
     return 0;
 }
@@ -147,7 +147,8 @@ static int src_read_line(dem_src *s, int k, int j, char *err, size_t err_size)
     CPLErrorReset();
     if (GDALRasterIO(s->band, GF_Read, 0, j, s->w, 1, s->line[k], s->w, 1, GDT_Float64, 0, 0) !=
         CE_None)
-        return lcac_tg_fail(err, err_size, "%s: reading raster line %d: %s", s->path, j, gdal_msg());
+        return lcac_tg_fail(err, err_size, "%s: reading raster line %d: %s", s->path, j,
+                            gdal_msg());
     for (int i = 0; i < s->w; i++) {
         const double v = s->line[k][i];
         const int nd = isnan(v) || (s->has_nodata && v == s->nodata);
@@ -233,12 +234,12 @@ typedef struct dem_job {
 static int nodata_error(const dem_job *j, int r, int c, axis_pos x, axis_pos y, int bad, char *err,
                         size_t err_size)
 {
-    return lcac_tg_fail(err, err_size,
-                "%s: nodata at pixel (%d, %d) under vertex row %d column %d (N %.1f E %.1f ft); "
-                "give a fill altitude (lcac-terrain --nodata-alt FT)",
-                j->src->path, (bad & 1) ? x.i1 : x.i0, (bad & 2) ? y.i1 : y.i0, r, c,
-                j->db->origin_north_ft + r * j->db->cell_ft,
-                j->db->origin_east_ft + c * j->db->cell_ft);
+    return lcac_tg_fail(
+        err, err_size,
+        "%s: nodata at pixel (%d, %d) under vertex row %d column %d (N %.1f E %.1f ft); "
+        "give a fill altitude (lcac-terrain --nodata-alt FT)",
+        j->src->path, (bad & 1) ? x.i1 : x.i0, (bad & 2) ? y.i1 : y.i0, r, c,
+        j->db->origin_north_ft + r * j->db->cell_ft, j->db->origin_east_ft + c * j->db->cell_ft);
 }
 
 /* The raster line coordinate of vertex row r. */
@@ -266,10 +267,11 @@ static int fill_row(dem_job *j, int r, char *err, size_t err_size)
             v = j->o->nodata_alt_ft;
             j->info->nodata_filled++;
         } else if (!(fabs(v) <= LCAC_TERRAIN_MAX_ABS_ALT_FT)) {
-            return lcac_tg_fail(err, err_size,
-                        "%s: height %g ft near pixel (%d, %d) is not an altitude (beyond +-%g ft; "
-                        "are the units right?)",
-                        s->path, v, x.i0, y.i0, LCAC_TERRAIN_MAX_ABS_ALT_FT);
+            return lcac_tg_fail(
+                err, err_size,
+                "%s: height %g ft near pixel (%d, %d) is not an altitude (beyond +-%g ft; "
+                "are the units right?)",
+                s->path, v, x.i0, y.i0, LCAC_TERRAIN_MAX_ABS_ALT_FT);
         }
         alt[c] = v;
     }
@@ -308,8 +310,8 @@ static int dem_grid(dem_job *j, int *rows, int *cols, char *err, size_t err_size
     const double nr = floor(north_ft / cell + 1e-9) + 1.0, nc = floor(east_ft / cell + 1e-9) + 1.0;
     if (nr < 2.0 || nc < 2.0)
         return lcac_tg_fail(err, err_size,
-                    "%s: the DEM covers %.1f x %.1f ft (N x E): less than one %g ft cell", s->path,
-                    north_ft, east_ft, cell);
+                            "%s: the DEM covers %.1f x %.1f ft (N x E): less than one %g ft cell",
+                            s->path, north_ft, east_ft, cell);
     if (nr > LCAC_TERRAIN_MAX_SIDE || nc > LCAC_TERRAIN_MAX_SIDE)
         return lcac_tg_fail(
             err, err_size,
@@ -331,10 +333,10 @@ static int check_options(const char *path, const lcac_dem_options *o, char *err,
     if (!(fabs(o->origin_north_ft) <= LCAC_TERRAIN_MAX_ABS_ORIGIN_FT) ||
         !(fabs(o->origin_east_ft) <= LCAC_TERRAIN_MAX_ABS_ORIGIN_FT))
         return lcac_tg_fail(err, err_size, "%s: the origin must be within +-%g ft", path,
-                    LCAC_TERRAIN_MAX_ABS_ORIGIN_FT);
+                            LCAC_TERRAIN_MAX_ABS_ORIGIN_FT);
     if (o->fill_nodata && !(fabs(o->nodata_alt_ft) <= LCAC_TERRAIN_MAX_ABS_ALT_FT))
         return lcac_tg_fail(err, err_size, "%s: the nodata altitude must be within +-%g ft", path,
-                    LCAC_TERRAIN_MAX_ABS_ALT_FT);
+                            LCAC_TERRAIN_MAX_ABS_ALT_FT);
     return 0;
 }
 
@@ -356,7 +358,7 @@ static int build(dem_job *j, const lcac_terrain_types *types, char *err, size_t 
     const int type = j->o->type_name ? lcac_terrain_types_find(types, j->o->type_name) : 0;
     if (type < 0)
         return lcac_tg_fail(err, err_size, "%s: no terrain type '%s' in the type table", s->path,
-                    j->o->type_name);
+                            j->o->type_name);
     if (src_georef(s, j->info, err, err_size) != 0 || dem_grid(j, &rows, &cols, err, err_size) != 0)
         return -1;
     s->v_unit_ft = j->o->v_unit_ft;
@@ -365,7 +367,8 @@ static int build(dem_job *j, const lcac_terrain_types *types, char *err, size_t 
     if (!s->line[0] || !s->line[1] ||
         lcac_terrain_alloc(j->db, rows, cols, LCAC_TERRAIN_CELL_FT, j->o->origin_north_ft,
                            j->o->origin_east_ft) != 0)
-        return lcac_tg_fail(err, err_size, "%s: out of memory for %d x %d vertices", s->path, rows, cols);
+        return lcac_tg_fail(err, err_size, "%s: out of memory for %d x %d vertices", s->path, rows,
+                            cols);
     j->db->types = *types;
     memset(j->db->tri_type, type, (size_t)(rows - 1) * (size_t)(cols - 1) * 2);
     if (fill_rows(j, err, err_size) != 0)
@@ -504,7 +507,7 @@ static int make_demo(const char *path, char *err, size_t err_size)
     int rc = ds ? 0 : lcac_tg_fail(err, err_size, "%s: cannot create: %s", path, gdal_msg());
     if (rc == 0 && demo_georef(ds) != 0)
         rc = lcac_tg_fail(err, err_size, "%s: cannot set the georeferencing (EPSG:32618): %s", path,
-                  gdal_msg());
+                          gdal_msg());
     if (rc == 0 && demo_write(ds, z) != 0)
         rc = lcac_tg_fail(err, err_size, "%s: writing: %s", path, gdal_msg());
     if (ds && close_checked(ds) != 0 && rc == 0)

@@ -161,9 +161,10 @@ static int choose_scale(const lcac_terrain_db *db, const lcac_picture_options *o
         s = s > PICTURE_MAX_SCALE ? PICTURE_MAX_SCALE : s;
     }
     if (s < 1 || (long)s * cells > max_px)
-        return lcac_tg_fail(err, err_size,
-                    "the picture of %d cells at %d px per cell is larger than %d px on a side",
-                    cells, s < 1 ? 1 : s, max_px);
+        return lcac_tg_fail(
+            err, err_size,
+            "the picture of %d cells at %d px per cell is larger than %d px on a side", cells,
+            s < 1 ? 1 : s, max_px);
     return s;
 }
 
@@ -205,7 +206,8 @@ static int write_png(const char *path, const canvas *cv, char *err, size_t err_s
             rc = lcac_tg_fail(err, err_size, "%s: drawing: %s", path, CPLGetLastErrorMsg());
     GDALDatasetH out = rc == 0 ? GDALCreateCopy(png, path, ds, FALSE, NULL, NULL, NULL) : NULL;
     if (rc == 0 && !out)
-        rc = lcac_tg_fail(err, err_size, "%s: cannot write the PNG: %s", path, CPLGetLastErrorMsg());
+        rc =
+            lcac_tg_fail(err, err_size, "%s: cannot write the PNG: %s", path, CPLGetLastErrorMsg());
     if (out) {
         CPLErrorReset();
         GDALClose(out);

@@ -37,8 +37,9 @@ static int find_type(const lcac_terrain_types *types, const char *terrain, const
 {
     const int t = lcac_terrain_types_find(types, name);
     if (t < 0)
-        lcac_tg_fail(err, err_size, "procedural terrain '%s': no terrain type '%s' in the type table",
-             terrain, name);
+        lcac_tg_fail(err, err_size,
+                     "procedural terrain '%s': no terrain type '%s' in the type table", terrain,
+                     name);
     return t;
 }
 
@@ -90,10 +91,12 @@ static int analytic_of(const char *name, const lcac_procedural_params *p,
     t->wave_heading_rad = p->heading_deg * pi / 180.0;
     if (!isfinite(p->base_alt_ft) || !isfinite(p->grade_north) || !isfinite(p->grade_east) ||
         !isfinite(p->amplitude_ft) || !isfinite(p->heading_deg))
-        return lcac_tg_fail(err, err_size, "procedural terrain '%s': parameters must be finite", name);
+        return lcac_tg_fail(err, err_size, "procedural terrain '%s': parameters must be finite",
+                            name);
     if (kind == LCAC_TERRAIN_UNDULATION && !(p->wavelength_ft > 0.0 && isfinite(p->wavelength_ft)))
-        return lcac_tg_fail(err, err_size, "procedural terrain '%s': wavelength %g ft must be positive",
-                    name, p->wavelength_ft);
+        return lcac_tg_fail(err, err_size,
+                            "procedural terrain '%s': wavelength %g ft must be positive", name,
+                            p->wavelength_ft);
     return 0;
 }
 
@@ -240,7 +243,8 @@ static int build_named(const char *name, const lcac_procedural_params *p,
     if (strcmp(name, "beach") == 0)
         return build_beach(types, db, err, err_size);
     return lcac_tg_fail(err, err_size,
-                "no procedural terrain '%s' (there are flat, slope, undulation, beach)", name);
+                        "no procedural terrain '%s' (there are flat, slope, undulation, beach)",
+                        name);
 }
 
 /* Contract in terrain_gen.h. */

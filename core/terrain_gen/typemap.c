@@ -164,8 +164,9 @@ static int parse_number(const line_ctx *x, const char *s, double *v)
     errno = 0;
     *v = strtod(s, &end);
     if (end == s || *end != '\0' || isnan(*v))
-        return lcac_tg_fail(x->err, x->err_size, "%s:%d: expected a number (ft, or -inf/inf), got '%s'",
-                    x->name, x->line, s);
+        return lcac_tg_fail(x->err, x->err_size,
+                            "%s:%d: expected a number (ft, or -inf/inf), got '%s'", x->name,
+                            x->line, s);
     return 0;
 }
 
@@ -174,8 +175,8 @@ static int check_ranges(const line_ctx *x, const rule_spec *sp, const rule *u)
 {
     for (int k = 0; k + 1 < sp->n_numbers; k += 2)
         if (u->v[k] > u->v[k + 1])
-            return lcac_tg_fail(x->err, x->err_size, "%s:%d: '%s': the range %g .. %g is empty", x->name,
-                        x->line, sp->usage, u->v[k], u->v[k + 1]);
+            return lcac_tg_fail(x->err, x->err_size, "%s:%d: '%s': the range %g .. %g is empty",
+                                x->name, x->line, sp->usage, u->v[k], u->v[k + 1]);
     return 0;
 }
 
@@ -187,11 +188,13 @@ static int parse_rule(const line_ctx *x, char **tok, int n, rule *u)
         if (strcmp(tok[0], rule_specs[k].word) == 0)
             sp = &rule_specs[k];
     if (!sp)
-        return lcac_tg_fail(x->err, x->err_size,
-                    "%s:%d: unknown rule '%s' (rules: default, north, east, box, below, above)",
-                    x->name, x->line, tok[0]);
+        return lcac_tg_fail(
+            x->err, x->err_size,
+            "%s:%d: unknown rule '%s' (rules: default, north, east, box, below, above)", x->name,
+            x->line, tok[0]);
     if (n != sp->n_numbers + 2)
-        return lcac_tg_fail(x->err, x->err_size, "%s:%d: expected '%s'", x->name, x->line, sp->usage);
+        return lcac_tg_fail(x->err, x->err_size, "%s:%d: expected '%s'", x->name, x->line,
+                            sp->usage);
     u->kind = sp->kind;
     for (int k = 0; k < sp->n_numbers; k++)
         if (parse_number(x, tok[1 + k], &u->v[k]) != 0)
@@ -200,8 +203,8 @@ static int parse_rule(const line_ctx *x, char **tok, int n, rule *u)
     if (u->type < 0) {
         char names[512];
         type_names(x->types, names, sizeof names);
-        return lcac_tg_fail(x->err, x->err_size, "%s:%d: no terrain type '%s' (the table has %s)", x->name,
-                    x->line, tok[n - 1], names);
+        return lcac_tg_fail(x->err, x->err_size, "%s:%d: no terrain type '%s' (the table has %s)",
+                            x->name, x->line, tok[n - 1], names);
     }
     return check_ranges(x, sp, u);
 }
@@ -230,8 +233,8 @@ static int parse_line(line_ctx *x, char *line, int *seen_header, rule_list *l)
         return 0;
     if (!*seen_header) {
         if (n != 1 || strcmp(tok[0], "bands") != 0)
-            return lcac_tg_fail(x->err, x->err_size, "%s:%d: expected 'bands' as the first line", x->name,
-                        x->line);
+            return lcac_tg_fail(x->err, x->err_size, "%s:%d: expected 'bands' as the first line",
+                                x->name, x->line);
         *seen_header = 1;
         return 0;
     }
@@ -260,7 +263,7 @@ static int parse_text(line_ctx *x, const char *text, size_t len, rule_list *l)
         buf[j - i] = '\0';
         if (memchr(buf, '\0', j - i))
             return lcac_tg_fail(x->err, x->err_size, "%s:%d: a NUL byte: not a text file", x->name,
-                        x->line);
+                                x->line);
         if (parse_line(x, buf, &seen_header, l) != 0)
             return -1;
         i = j + 1;
@@ -302,8 +305,9 @@ static int image_value(const char *path, const lcac_terrain_types *types, double
     if (!(v == floor(v) && v >= 0.0 && v < types->n_types)) {
         char names[512];
         type_names(types, names, sizeof names);
-        return lcac_tg_fail(err, err_size, "%s: pixel (%d, %d) holds %g: not a type index (0 .. %d: %s)",
-                    path, i, j, v, types->n_types - 1, names);
+        return lcac_tg_fail(err, err_size,
+                            "%s: pixel (%d, %d) holds %g: not a type index (0 .. %d: %s)", path, i,
+                            j, v, types->n_types - 1, names);
     }
     *out = (int16_t)v;
     return 0;
@@ -324,7 +328,7 @@ static int image_lines(const char *path, GDALRasterBandH band, const lcac_terrai
             CE_None) {
             const char *m = CPLGetLastErrorMsg();
             rc = lcac_tg_fail(err, err_size, "%s: reading raster line %d: %s", path, j,
-                      m[0] ? m : "GDAL gave no reason");
+                              m[0] ? m : "GDAL gave no reason");
         }
         for (int i = 0; i < im->w && rc == 0; i++)
             rc = image_value(path, types, line[i], has_nd, nd, i, j, &im->px[(size_t)j * im->w + i],
@@ -342,8 +346,9 @@ static int image_read(const char *path, const lcac_terrain_types *types, type_im
                                  NULL, NULL, NULL);
     if (!ds) {
         const char *m = CPLGetLastErrorMsg();
-        return lcac_tg_fail(err, err_size, "%s: neither a 'bands' rule list nor a raster GDAL reads: %s",
-                    path, m[0] ? m : "GDAL gave no reason");
+        return lcac_tg_fail(err, err_size,
+                            "%s: neither a 'bands' rule list nor a raster GDAL reads: %s", path,
+                            m[0] ? m : "GDAL gave no reason");
     }
     int rc = 0;
     im->w = GDALGetRasterXSize(ds);
@@ -351,8 +356,8 @@ static int image_read(const char *path, const lcac_terrain_types *types, type_im
     if (GDALGetRasterCount(ds) < 1)
         rc = lcac_tg_fail(err, err_size, "%s: the raster has no band", path);
     else if ((long long)im->w * im->h > TYPEMAP_MAX_PIXELS)
-        rc = lcac_tg_fail(err, err_size, "%s: %d x %d pixels: more than a type map may have (%ld)", path,
-                  im->w, im->h, TYPEMAP_MAX_PIXELS);
+        rc = lcac_tg_fail(err, err_size, "%s: %d x %d pixels: more than a type map may have (%ld)",
+                          path, im->w, im->h, TYPEMAP_MAX_PIXELS);
     else if (!(im->px = malloc(sizeof(int16_t) * (size_t)im->w * (size_t)im->h)))
         rc = lcac_tg_fail(err, err_size, "%s: out of memory", path);
     else
@@ -393,7 +398,8 @@ static int apply_image(const char *path, const lcac_ne_box *cover, lcac_terrain_
                        size_t err_size)
 {
     if (!(cover->north_ft > cover->south_ft && cover->east_ft > cover->west_ft))
-        return lcac_tg_fail(err, err_size, "%s: the type map must cover a non-empty rectangle", path);
+        return lcac_tg_fail(err, err_size, "%s: the type map must cover a non-empty rectangle",
+                            path);
     type_image im = {0, 0, NULL};
     GDALAllRegister();
     CPLPushErrorHandler(CPLQuietErrorHandler);
@@ -413,7 +419,8 @@ static int read_head(const char *path, size_t max, char **text, size_t *len, cha
 {
     FILE *f = fopen(path, "rb");
     if (!f)
-        return lcac_tg_fail(err, err_size, "%s: cannot read the type map: %s", path, strerror(errno));
+        return lcac_tg_fail(err, err_size, "%s: cannot read the type map: %s", path,
+                            strerror(errno));
     char *buf = malloc(max + 1);
     const size_t n = buf ? fread(buf, 1, max, f) : 0;
     const int bad = ferror(f);
@@ -422,7 +429,7 @@ static int read_head(const char *path, size_t max, char **text, size_t *len, cha
     if (!buf || bad) {
         free(buf);
         return lcac_tg_fail(err, err_size, "%s: cannot read the type map%s", path,
-                    buf ? "" : ": out of memory");
+                            buf ? "" : ": out of memory");
     }
     buf[n] = '\0';
     *text = buf;
@@ -462,9 +469,10 @@ int lcac_typemap_apply(const char *path, const lcac_ne_box *cover, lcac_terrain_
         return apply_image(path, cover, db, err, err_size);
     if (read_head(path, TYPEMAP_MAX_TEXT, &text, &len, err, err_size) != 0)
         return -1;
-    int rc = len > TYPEMAP_MAX_TEXT ? lcac_tg_fail(err, err_size, "%s: a rule list larger than %ld bytes",
-                                           path, TYPEMAP_MAX_TEXT)
-                                    : lcac_typemap_parse_bands(path, text, len, db, err, err_size);
+    int rc = len > TYPEMAP_MAX_TEXT
+                 ? lcac_tg_fail(err, err_size, "%s: a rule list larger than %ld bytes", path,
+                                TYPEMAP_MAX_TEXT)
+                 : lcac_typemap_parse_bands(path, text, len, db, err, err_size);
     free(text);
     return rc;
 }

@@ -14,27 +14,9 @@
 #include "lcac/cushion.h"
 #include "lcac/propulsion.h"
 #include "lcac/weight.h"
+#include "bench_stats.h"
 #include "load.h"
 #include "sim.h"
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 static void bench_overland_step(const lcac_craft_params *p)
 {
@@ -64,15 +46,15 @@ static void bench_overland_step(const lcac_craft_params *p)
     enum { BATCHES = 101, STEPS = 2000 };
     double per_step[BATCHES];
     for (int b = 0; b < BATCHES; b++) {
-        const double t0 = now_s();
+        const double t0 = bench_now_s();
         for (int s = 0; s < STEPS; s++) {
             in.state.pos_ned_ft[0] += 1.0; /* the craft moves: new geometry each step */
             lcac_cushion_step(p, &mem, &in, &out);
         }
-        per_step[b] = (now_s() - t0) / STEPS;
+        per_step[b] = (bench_now_s() - t0) / STEPS;
     }
     printf("overland step (25 points, 3 features): median %.3f us over %d batches of %d\n",
-           median(per_step, BATCHES) * 1e6, BATCHES, STEPS);
+           bench_median(per_step, BATCHES) * 1e6, BATCHES, STEPS);
 }
 
 static int bench_sim(const lcac_craft_params *p, const lcac_terrain_types *types)
@@ -94,7 +76,7 @@ static int bench_sim(const lcac_craft_params *p, const lcac_terrain_types *types
             return 1;
         }
         FILE *sink = fopen("/dev/null", "w");
-        const double t0 = now_s();
+        const double t0 = bench_now_s();
         for (long long i = 0; i < frames; i++) {
             if (lcac_sim_frame(&sim, &rec, err, sizeof err) != 0) {
                 fprintf(stderr, "bench_core: %s\n", err);
@@ -102,7 +84,7 @@ static int bench_sim(const lcac_craft_params *p, const lcac_terrain_types *types
             }
             lcac_csv_row(sink, &rec);
         }
-        const double elapsed = now_s() - t0;
+        const double elapsed = bench_now_s() - t0;
         fclose(sink);
         lcac_sim_destroy(&sim);
         per_frame[r] = elapsed / frames;
@@ -110,7 +92,7 @@ static int bench_sim(const lcac_craft_params *p, const lcac_terrain_types *types
     }
     printf("lcac-sim frame on 'run' (with CSV row): median %.2f us; real-time factor median %.0f "
            "(%lld frames, %d runs)\n",
-           median(per_frame, RUNS) * 1e6, median(rtf, RUNS), frames, RUNS);
+           bench_median(per_frame, RUNS) * 1e6, bench_median(rtf, RUNS), frames, RUNS);
     lcac_scenario_free(&sc);
     return 0;
 }

@@ -20,29 +20,11 @@
 #include "lcac/media.h"
 #include "lcac/terrain.h"
 #include "lcac/visual.h"
+#include "bench_stats.h"
 #include "load.h"
 #include "terrain_gen.h"
 
 #define KNOT_FPS 1.6878098571
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 /* A 10 km x 10 km rolling database (801 x 801 vertices at 41 ft). */
 static int big_terrain(const lcac_terrain_types *types, lcac_terrain_db *db)
@@ -71,30 +53,31 @@ static void bench_queries(const lcac_terrain_db *db)
     double t_query[BATCHES], t_visual[BATCHES], sink = 0.0;
     unsigned seed = 12345;
     for (int b = 0; b < BATCHES; b++) {
-        double t0 = now_s();
+        double t0 = bench_now_s();
         for (int i = 0; i < N; i++) {
             seed = seed * 1664525u + 1013904223u;
             const double n = (seed >> 8) % 32000 + 0.37, e = (seed >> 4) % 32000 + 0.61;
             sink += lcac_terrain_alt_ft(db, n, e);
         }
-        t_query[b] = (now_s() - t0) / N;
+        t_query[b] = (bench_now_s() - t0) / N;
         lcac_craft_state s;
         memset(&s, 0, sizeof s);
         lcac_state_set_euler(&s, 0.0, 0.01, 0.4);
         lcac_visual_points v;
         lcac_visual_points_init(&v);
         const double gc[3] = {0.0, 0.0, 6.0};
-        t0 = now_s();
+        t0 = bench_now_s();
         for (int i = 0; i < N / 10; i++) {
             s.pos_ned_ft[0] = 5000.0 + 0.8 * i;
             s.pos_ned_ft[1] = 5000.0 + 0.3 * i;
             lcac_visual_frame(&v, 3 * (i + 1), &s, gc, ground_alt, db);
         }
-        t_visual[b] = (now_s() - t0) / (N / 10);
+        t_visual[b] = (bench_now_s() - t0) / (N / 10);
         sink += v.alt_ft[0];
     }
-    printf("elevation query (10 km x 10 km): median %.1f ns\n", median(t_query, BATCHES) * 1e9);
-    printf("visual frame (5 points): median %.1f ns\n", median(t_visual, BATCHES) * 1e9);
+    printf("elevation query (10 km x 10 km): median %.1f ns\n",
+           bench_median(t_query, BATCHES) * 1e9);
+    printf("visual frame (5 points): median %.1f ns\n", bench_median(t_visual, BATCHES) * 1e9);
     if (sink == 1.2345)
         printf("\n");
 }
@@ -126,7 +109,7 @@ static void bench_features(void)
     size_t examined_total = 0, found_total = 0;
     lcac_feature out[LCAC_MAX_FEATURES_PER_STEP];
     for (int b = 0; b < BATCHES; b++) {
-        const double t0 = now_s();
+        const double t0 = bench_now_s();
         for (int q = 0; q < QUERIES; q++) {
             size_t examined = 0;
             const double n = 500.0 + (q * 37 % 300) * 100.0, e = 500.0 + (q * 91 % 300) * 100.0;
@@ -134,11 +117,11 @@ static void bench_features(void)
                                                  LCAC_MAX_FEATURES_PER_STEP, &examined);
             examined_total += examined;
         }
-        per_query[b] = (now_s() - t0) / QUERIES;
+        per_query[b] = (bench_now_s() - t0) / QUERIES;
     }
     printf("influence query (100,000 features, radius %.0f ft): median %.2f us, "
            "%.1f candidates examined and %.1f found per query\n",
-           LCAC_INFLUENCE_RADIUS_FT, median(per_query, BATCHES) * 1e6,
+           LCAC_INFLUENCE_RADIUS_FT, bench_median(per_query, BATCHES) * 1e6,
            (double)examined_total / (BATCHES * QUERIES), (double)found_total / (BATCHES * QUERIES));
     lcac_feature_db_free(&db);
 }
@@ -162,9 +145,9 @@ static void bench_load(const lcac_terrain_db *db)
     char err[512];
     for (int r = 0; r < RUNS; r++) {
         lcac_terrain_db loaded;
-        const double t0 = now_s();
+        const double t0 = bench_now_s();
         const int rc = lcac_terrain_load(path, &loaded, err, sizeof err);
-        t[r] = now_s() - t0;
+        t[r] = bench_now_s() - t0;
         if (rc != 0) {
             fprintf(stderr, "bench_terrain: %s\n", err);
             break;
@@ -172,7 +155,7 @@ static void bench_load(const lcac_terrain_db *db)
         lcac_terrain_free(&loaded);
     }
     printf("database load (10 km x 10 km, 801 x 801 vertices): median %.0f ms\n",
-           median(t, RUNS) * 1e3);
+           bench_median(t, RUNS) * 1e3);
     unlink(path);
 }
 

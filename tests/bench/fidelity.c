@@ -18,15 +18,9 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_stats.h"
 #include "load.h"
 #include "sim.h"
-
-static double now_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
-}
 
 const char *fidelity_quantity_name(enum fidelity_quantity q)
 {
@@ -80,9 +74,9 @@ static double replay_us(const lcac_sim *sim, const lcac_cushion_memory *mem,
     for (int k = 0; k < 3; k++) {
         lcac_cushion_memory m = *mem;
         lcac_cushion_output out;
-        const double t0 = now_us();
+        const double t0 = (bench_now_s() * 1e6);
         const int rc = lcac_cushion_step_solver(sim->craft, &sim->solver, &m, in, &out);
-        const double t = now_us() - t0;
+        const double t = (bench_now_s() * 1e6) - t0;
         if (rc != LCAC_OK || memcmp(out.p_psf, rec->overland.p_psf, sizeof out.p_psf) != 0 ||
             out.p_bag_psf != rec->overland.p_bag_psf)
             return -1.0;
@@ -210,12 +204,6 @@ void fidelity_local_stats(const fidelity_run *r, int q, double *max, double *rms
     *rms = r->frames > 0 ? sqrt(sum2 / r->frames) : 0.0;
 }
 
-static int cmp_double(const void *x, const void *y)
-{
-    const double a = *(const double *)x, b = *(const double *)y;
-    return (a > b) - (a < b);
-}
-
 double fidelity_median_step_us(const fidelity_run *r)
 {
     if (r->step_us == NULL || r->frames == 0)
@@ -224,9 +212,7 @@ double fidelity_median_step_us(const fidelity_run *r)
     if (v == NULL)
         return 0.0;
     memcpy(v, r->step_us, (size_t)r->frames * sizeof *v);
-    qsort(v, (size_t)r->frames, sizeof *v, cmp_double);
-    const long n = r->frames;
-    const double m = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    const double m = bench_median(v, (size_t)r->frames);
     free(v);
     return m;
 }
