@@ -20,6 +20,16 @@
  *              OverlandForces(T), PropulsionForces(T) (exact ticks)
  *   publishes  CraftState(0) = the initial state, then CraftState(T + 5)
  *              for T < the last frame (forces_owned_primary)
+ *
+ * Real time: state(T + 5) is computed in frame T but published at the
+ * release of T + 5 (emit_state), not at the end of frame T's chain: the
+ * state of a time does not go out before that time, and overland,
+ * released at T + 5 too, computes forces(T + 5) as soon as state(T + 5)
+ * and fan flow(T + 5) arrive, so a frame's chain runs right after its
+ * release (state -> forces well under 1 ms, tests/bench/bench_realtime.sh)
+ * instead of straddling two releases.  The values are those of lockstep,
+ * which publishes at once (no release to wait for).  A FREEZE at F shows
+ * the held state(F) while frozen (motion_frozen).
  */
 #include "motion.h"
 
@@ -65,6 +75,8 @@ typedef struct motion_fed {
     lcac_craft_state initial; /* the initial conditions' state: state(0), and state(R) of a reset */
     lcac_craft_state *current; /* the state of the frame being run (run_frames') */
     double release_s;  /* when the current frame was released (monotonic s) */
+    lcac_craft_state held;  /* real time: state(held_tick), out at held_tick's release */
+    long long held_tick;    /* -1: none held */
 } motion_fed;
 
 /* ---- range checks of the inputs (fed_input refuses and counts) ----------- */
@@ -232,6 +244,38 @@ static int publish_state(motion_fed *m, const lcac_craft_state *s, long long tic
     return 0;
 }
 
+/* Motion's output state(tick), computed in the frame before tick: in
+ * lockstep published now, in real time held for tick's release
+ * (publish_held), so that it does not go out before its time. */
+static int emit_state(motion_fed *m, const lcac_craft_state *s, long long tick, char *err,
+                      size_t err_size)
+{
+    if (m->o->mode != LCAC_FED_REALTIME)
+        return publish_state(m, s, tick, err, err_size);
+    m->held = *s;
+    m->held_tick = tick;
+    return 0;
+}
+
+/* Real time, at the release of tick (or frozen at it): the held state(tick) out. */
+static int publish_held(motion_fed *m, long long tick, char *err, size_t err_size)
+{
+    if (m->held_tick != tick)
+        return 0;
+    m->held_tick = -1;
+    return publish_state(m, &m->held, tick, err, err_size);
+}
+
+/* Frozen before releasing tick: the state at the freeze is the one shown
+ * while frozen (the test of a freeze expects it, and so does a display). */
+static void motion_frozen(void *ctx, long long tick)
+{
+    motion_fed *m = ctx;
+    char err[256];
+    if (publish_held(m, tick, err, sizeof err) != 0)
+        lcac_fed_log(m->fed, "frozen at tick %lld: %s", tick, err);
+}
+
 /* ---- the frames ------------------------------------------------------------ */
 
 /* One step T -> T + 5 from state(T) (*s), published and left in *s. */
@@ -262,7 +306,7 @@ static int step(motion_fed *m, long long T, lcac_craft_state *s, char *err, size
         return -1;
     }
     *s = next;
-    return publish_state(m, s, T + LCAC_FRAME_TICKS, err, err_size);
+    return emit_state(m, s, T + LCAC_FRAME_TICKS, err, err_size);
 }
 
 /* 1: the loop should end here (stop, refusal: rc in *rc), 0: go on. */
@@ -308,9 +352,11 @@ static int run_frames(motion_fed *m, lcac_craft_state *s, char *err, size_t err_
     m->current = s;
     lcac_fed_run_set_hooks(&m->run, &motion_hooks, m);
     for (long long T = 0;; T += LCAC_FRAME_TICKS) {
-        if (lcac_fed_run_gate(&m->run, T, NULL, NULL) == LCAC_FED_END)
+        if (lcac_fed_run_gate(&m->run, T, motion_frozen, m) == LCAC_FED_END)
             return 0;
         release(m, T);
+        if (publish_held(m, T, err, err_size) != 0)
+            return -1;
         if (T == 0 && publish_state(m, s, 0, err, err_size) != 0)
             return -1;
         const long long next = T + LCAC_FRAME_TICKS;
@@ -319,14 +365,14 @@ static int run_frames(motion_fed *m, lcac_craft_state *s, char *err, size_t err_
         if (saved) { /* a RESTORE at next: state(next) is the saved state */
             const int got = lcac_fed_save_get(saved, s, sizeof *s);
             fclose(saved);
-            if (got != 0 || publish_state(m, s, next, err, err_size) != 0) {
+            if (got != 0 || emit_state(m, s, next, err, err_size) != 0) {
                 snprintf(err, err_size, "RESTORE at tick %lld: the saved state of tick %lld "
                          "could not be read or published", next, from);
                 return -1;
             }
         } else if (lcac_fed_run_reset_at(&m->run, next)) {
             *s = m->initial;
-            if (publish_state(m, s, next, err, err_size) != 0)
+            if (emit_state(m, s, next, err, err_size) != 0)
                 return -1;
         } else if (next < m->run.end && step(m, T, s, err, err_size) != 0) {
             return lcac_fed_should_stop(m->fed) ? 0 : -1;
@@ -398,6 +444,7 @@ int lcac_motion_federate_with(const lcac_fed_options *o, const lcac_fed_standby_
         return -1;
     }
     m->o = o;
+    m->held_tick = -1;
     m->writer_profile = sb->standby ? "lcac::forces_owned_standby" : "lcac::forces_owned_primary";
     m->fed = lcac_fed_join(o, err, err_size);
     if (!m->fed) {

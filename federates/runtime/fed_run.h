@@ -53,6 +53,16 @@
  * staged along a frame's critical path (scenario -> propulsion -> overland
  * -> motion, federates/README.md) so that a step's budget ends after the
  * budgets of the steps it waits for.  Fractions of the step's period.
+ *
+ * Motion publishes state(T), computed in frame T - 5, at T's release
+ * (motion.c), so the whole chain of frame T - state(T) -> propulsion,
+ * media, visual -> overland -> forces(T) -> motion - normally runs within
+ * about a millisecond of the release, far inside every budget: the
+ * budgets are what a step waits at most when a peer is late (a stalled
+ * process, a loaded host), not the frame's latency, and they keep their
+ * staging.  Media and visual now wait for the state of their own frame,
+ * which arrives just after their release; 0.3 of a period covers the
+ * release error of both.
  */
 #define LCAC_FED_BUDGET_SCENARIO 0.20
 #define LCAC_FED_BUDGET_MEDIA 0.30
