@@ -11,6 +11,7 @@ add_library(lcac_fedrt STATIC
   runtime/fed_args.c
   runtime/fed_fom.c
   runtime/fed_run.c
+  runtime/fed_rt.c
   runtime/fed_standby.c)
 target_include_directories(lcac_fedrt PUBLIC runtime)
 target_compile_definitions(lcac_fedrt PRIVATE _POSIX_C_SOURCE=200809L

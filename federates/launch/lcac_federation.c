@@ -52,6 +52,7 @@
 #include "load.h"
 #include "sim.h"
 #include "fed_input.h"
+#include "fed_rt.h"
 
 extern char **environ;
 
@@ -80,6 +81,8 @@ typedef struct options {
     int external_pilot; /* --pilot external: the scenario federate publishes no PilotControls */
     const char *solver; /* --solver: the overland federate's pressure solution; NULL default */
     int standby[2];     /* --standby overland,motion: a hot standby beside the primary */
+    const char *rt_priority; /* --rt-priority N: passed on (not to the recorder); NULL none */
+    const char *spin_us;     /* --spin-us US: passed on likewise; NULL none */
 } options;
 
 typedef struct child {
@@ -100,6 +103,7 @@ static void usage(FILE *f)
             "                       [--stagger S] [--hosting processes|threads]\n"
             "                       [--pilot scenario|external] [--solver realtime|reference]\n"
             "                       [--standby overland|motion|overland,motion]\n"
+            "                       [--rt-priority N] [--spin-us US]\n"
             "\n"
             "Runs the whole LCAC federation (scenario, weight, visual, media, propulsion,\n"
             "overland, motion, recorder) as processes on loopback and leaves in DIR the\n"
@@ -122,6 +126,11 @@ static void usage(FILE *f)
             "  --standby ROLES   also start a hot standby of overland and/or motion\n"
             "                    (overland-standby, motion-standby) that takes over the\n"
             "                    outputs if the primary is lost (processes hosting only)\n"
+            "  --rt-priority N   every federate but the recorder at SCHED_FIFO priority N\n"
+            "                    (1..98), memory locked (needs root or CAP_SYS_NICE; threads\n"
+            "                    hosting: the recorder's thread too)\n"
+            "  --spin-us US      real time: each federate spins the last US microseconds\n"
+            "                    (0..1000) before a release instead of sleeping them\n"
             "  --help            this text\n"
             "The scenario's instructor timeline (FREEZE with a hold, RESET) is applied by\n"
             "every federate at the same tick; lcac-instructor sends the same commands to a\n"
@@ -141,11 +150,12 @@ static int parse_args(int argc, char **argv, options *o)
         {"timeout", required_argument, NULL, 't'},  {"help", no_argument, NULL, 'h'},
         {"stagger", required_argument, NULL, 'g'},  {"hosting", required_argument, NULL, 'H'},
         {"pilot", required_argument, NULL, 'p'},    {"solver", required_argument, NULL, 'S'},
-        {"standby", required_argument, NULL, 'B'},
+        {"standby", required_argument, NULL, 'B'},  {"rt-priority", required_argument, NULL, 'P'},
+        {"spin-us", required_argument, NULL, 'W'},
         {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (options){"beach", "lcac-federation-out", "lockstep", (int)(120 + pid % 111), "", 0,
-                   600.0, 0.0, 0, 0, NULL, {0, 0}};
+                   600.0, 0.0, 0, 0, NULL, {0, 0}, NULL, NULL};
     snprintf(o->exercise, sizeof o->exercise, "lcac-%ld", pid);
     int ch;
     while ((ch = getopt_long(argc, argv, "s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
@@ -194,6 +204,26 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             break;
+        case 'P': {
+            long v = strtol(optarg, &end, 10);
+            if (end == optarg || *end != '\0' || v < 1 || v > LCAC_FED_RT_PRIORITY_MAX) {
+                fprintf(stderr, "lcac-federation: --rt-priority: an integer 1..%d, got '%s'\n",
+                        LCAC_FED_RT_PRIORITY_MAX, optarg);
+                return -1;
+            }
+            o->rt_priority = optarg;
+            break;
+        }
+        case 'W': {
+            long v = strtol(optarg, &end, 10);
+            if (end == optarg || *end != '\0' || v < 0 || v > LCAC_FED_SPIN_US_MAX) {
+                fprintf(stderr, "lcac-federation: --spin-us: an integer 0..%d, got '%s'\n",
+                        LCAC_FED_SPIN_US_MAX, optarg);
+                return -1;
+            }
+            o->spin_us = optarg;
+            break;
+        }
         case 's': o->scenario = optarg; break;
         case 'o': o->out = optarg; break;
         case 'r': o->reverse = 1; break;
@@ -355,6 +385,16 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
         argv[n++] = "--solver";
         argv[n++] = (char *)o->solver;
     }
+    /* the recorder is off the critical path: its SQLite work stays below
+     * the federates' (in one lcac-host its thread shares their setting) */
+    if (o->rt_priority && (host_roles || strcmp(c->role, "recorder") != 0)) {
+        argv[n++] = "--rt-priority";
+        argv[n++] = (char *)o->rt_priority;
+    }
+    if (o->spin_us && (host_roles || strcmp(c->role, "recorder") != 0)) {
+        argv[n++] = "--spin-us";
+        argv[n++] = (char *)o->spin_us;
+    }
     if (host_roles || strcmp(c->role, "recorder") == 0) {
         argv[n++] = "--db";
         argv[n++] = db;
@@ -487,8 +527,10 @@ static void write_summary(const options *o, long long frames, child *kids, int n
     }
     double last[40] = {0}, pmax[4];
     const long long rows = csv_facts(csv, last, pmax);
-    fprintf(f, "scenario %s, mode %s, domain %d, exercise %s, order %s\n", o->scenario, o->mode,
-            o->domain, o->exercise, o->reverse ? "reversed" : "as listed");
+    fprintf(f, "scenario %s, mode %s, domain %d, exercise %s, order %s, rt-priority %s, "
+            "spin-us %s\n", o->scenario, o->mode, o->domain, o->exercise,
+            o->reverse ? "reversed" : "as listed", o->rt_priority ? o->rt_priority : "none",
+            o->spin_us ? o->spin_us : "0");
     fprintf(f, "frames: %lld expected, %lld in trajectory.csv; wall time %.2f s\n", frames,
             rows < 0 ? 0 : rows, wall_s);
     if (rows > 0) {

@@ -73,6 +73,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_rt.h"
 #include "fom.h"
 
 #define FED_MAX_PEERS 64           /* peers tracked; more are logged once and ignored */
@@ -271,9 +272,14 @@ static void print_usage(FILE *out, const char *prog, const char *role, const cha
             "  -t, --timeout SECONDS   lockstep: give up waiting for an input after this (default: 30)\n"
             "  -S, --save-dir DIR      where the instructor's SAVE writes and RESTORE reads\n"
             "                          (default: lcac-saves)\n"
+            "      --rt-priority N     SCHED_FIFO at priority N (1..%d) and memory locked\n"
+            "                          (needs root or CAP_SYS_NICE; default: ordinary)\n"
+            "      --spin-us US        real time: spin the last US microseconds (0..%d) before\n"
+            "                          each release instead of sleeping them (default: 0)\n"
             "  -q, --quiet             no log on stderr\n"
             "  -h, --help              this help\n",
-            prog, role, role, lcac_qos_default_path());
+            prog, role, role, lcac_qos_default_path(), LCAC_FED_RT_PRIORITY_MAX,
+            LCAC_FED_SPIN_US_MAX);
     if (extra_usage && extra_usage[0]) {
         fprintf(out, "\n%s", extra_usage);
         if (extra_usage[strlen(extra_usage) - 1] != '\n')
@@ -290,6 +296,10 @@ static void usage_error(const char *prog, const char *fmt, ...)
     va_end(ap);
     fprintf(stderr, "%s: %s (try --help)\n", prog, msg);
 }
+
+/* getopt values of the long options that have no short one */
+#define OPT_RT_PRIORITY 1000
+#define OPT_SPIN_US 1001
 
 static int parse_long(const char *s, long lo, long hi, long *out)
 {
@@ -392,7 +402,9 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
         {"mode", required_argument, NULL, 'm'},   {"qos", required_argument, NULL, 'Q'},
         {"scenario", required_argument, NULL, 's'}, {"timeout", required_argument, NULL, 't'},
         {"quiet", no_argument, NULL, 'q'},        {"help", no_argument, NULL, 'h'},
-        {"save-dir", required_argument, NULL, 'S'}, {NULL, 0, NULL, 0}};
+        {"save-dir", required_argument, NULL, 'S'},
+        {"rt-priority", required_argument, NULL, OPT_RT_PRIORITY},
+        {"spin-us", required_argument, NULL, OPT_SPIN_US},        {NULL, 0, NULL, 0}};
     const char *prog = (argc > 0 && argv && argv[0]) ? argv[0] : "lcac-federate";
     if (!o)
         return -1;
@@ -501,6 +513,22 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
             o->timeout_s = t;
             break;
         }
+        case OPT_RT_PRIORITY:
+            if (parse_long(optarg, 1, LCAC_FED_RT_PRIORITY_MAX, &v) != 0) {
+                usage_error(prog, "%s: the priority must be an integer 1..%d, got '%s'", label,
+                            LCAC_FED_RT_PRIORITY_MAX, optarg);
+                return -1;
+            }
+            o->rt_priority = (int)v;
+            break;
+        case OPT_SPIN_US:
+            if (parse_long(optarg, 0, LCAC_FED_SPIN_US_MAX, &v) != 0) {
+                usage_error(prog, "%s: the spin must be an integer 0..%d microseconds, got '%s'",
+                            label, LCAC_FED_SPIN_US_MAX, optarg);
+                return -1;
+            }
+            o->spin_us = (int)v;
+            break;
         case 'q':
             o->quiet = 1;
             break;
@@ -696,6 +724,14 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
     }
     f->opts = *o;
     f->fom_hash = lcac_fom_hash();
+    char rt_warning[200] = "";
+    /* before the participant: Cyclone's threads, made with it, inherit
+     * the scheduling (fed_rt.h) */
+    if (o->rt_priority > 0 &&
+        lcac_fed_rt_apply(o->rt_priority, err, err_size, rt_warning, sizeof rt_warning) != 0) {
+        fed_free(f);
+        return NULL;
+    }
     if (join_entities(f, err, err_size) != 0) {
         fed_free(f);
         return NULL;
@@ -718,6 +754,9 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
                  ", %s)",
                  o->exercise, o->domain_id, f->fom_hash, o->terrain_hash,
                  o->mode == LCAC_FED_REALTIME ? "real time" : "lockstep");
+    if (o->rt_priority > 0)
+        lcac_fed_log(f, "SCHED_FIFO priority %d%s%s", o->rt_priority, rt_warning[0] ? "; " : "",
+                     rt_warning);
     return f;
 }
 
@@ -1322,13 +1361,24 @@ void lcac_fed_release_tick(lcac_fed *f, long long tick)
     struct timespec ts = {(time_t)(scheduled / FED_NS_PER_S), (long)(scheduled % FED_NS_PER_S)};
     if (scheduled < 0)
         ts.tv_sec = 0, ts.tv_nsec = 0;
+    /* with a spin, sleep to US before the release and spin the rest: the
+     * timer's wake-up latency (tens of us, ms on a loaded host without
+     * SCHED_FIFO) falls inside the spin instead of after the release */
+    const int64_t wake = scheduled - (int64_t)f->opts.spin_us * 1000;
+    if (wake > 0) {
+        ts.tv_sec = (time_t)(wake / FED_NS_PER_S);
+        ts.tv_nsec = (long)(wake % FED_NS_PER_S);
+    }
     int rc;
     while ((rc = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL)) == EINTR)
         if (lcac_fed_should_stop(f))
             return;
     if (rc != 0)
         lcac_fed_log(f, "clock_nanosleep: %s", strerror(rc));
-    const int64_t now = mono_ns();
+    int64_t now = mono_ns();
+    /* bounded: the spin ends at the release, at most spin_us after the wake */
+    for (long k = 0; f->opts.spin_us > 0 && now < scheduled && k < 100000000L; k++)
+        now = mono_ns();
     const int64_t e = now > scheduled ? now - scheduled : scheduled - now;
     f->error_ns[f->frames % FED_STATS_FRAMES] = e;
     if (f->frames == 0)

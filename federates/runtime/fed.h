@@ -46,11 +46,14 @@ typedef struct lcac_fed_options {
     uint64_t terrain_hash;              /* set by federates that load a terrain database; 0 none */
     char save_dir[256];                 /* where SAVE writes and RESTORE reads; default lcac-saves */
     int quiet;
+    int rt_priority;                    /* 0: ordinary scheduling; 1..98: SCHED_FIFO (fed_rt.h) */
+    int spin_us;                        /* real time: spin this long before a release; default 0 */
 } lcac_fed_options;
 
 /*
  * Parse the common options (--name, --domain, --exercise, --craft, --mode
- * lockstep|realtime, --qos, --scenario, --timeout, --quiet, --help) into o
+ * lockstep|realtime, --qos, --scenario, --timeout, --rt-priority,
+ * --spin-us, --quiet, --help) into o
  * for a federate of role; extra_usage is printed after the common help.
  * Returns 0 to run, 1 when --help was given (usage printed to stdout), -1
  * for a usage error (message on stderr naming the option).
@@ -192,7 +195,8 @@ void lcac_fed_log(const lcac_fed *f, const char *fmt, ...);
 /*
  * Real time: sleep until the absolute CLOCK_MONOTONIC time of tick (the
  * federation's epoch + tick / 150 s), recording the period error for the
- * statistics.  Lockstep: returns at once.
+ * statistics; with --spin-us US the sleep ends US early and the rest is
+ * spun on the clock.  Lockstep: returns at once.
  */
 void lcac_fed_release_tick(lcac_fed *f, long long tick);
 

@@ -3,8 +3,17 @@
 # missed deadlines and latencies (issue 6, "Benchmarks").
 #
 # Runs the scenario (beach: 60 s, 1800 frames) with --mode realtime REPEAT
-# times and prints a table per run and the medians.  A benchmark, not a
-# test: it prints figures and exits 0 unless a run could not be made at all.
+# times in each configuration, interleaved so that a change in the shared
+# machine's load falls on all of them, and prints a table per run and the
+# medians side by side.  The configurations (--configs, default all three):
+#   plain    ordinary scheduling (what a federate does by default)
+#   rt       lcac-federation --rt-priority P (SCHED_FIFO, memory locked;
+#            every federate but the recorder, federates/runtime/fed_rt.h)
+#   rt-spin  --rt-priority P --spin-us U: the last U us before each release
+#            spun instead of slept
+# A benchmark, not a test: it prints figures and exits 0 unless a run could
+# not be made at all (rt needs root or CAP_SYS_NICE: its runs fail, and say
+# so, without).
 #
 # The figures:
 #   release error  per federate, from summary.txt (its status): |release -
@@ -16,48 +25,60 @@
 #                |ts(T+5) - ts(T) - 1/30 s| of CraftState (motion) and
 #                |ts(t+3) - ts(t) - 1/50 s| of TerrainPoints (visual), p50/
 #                p99/max: the jitter an outside subscriber sees.
-#   state->forces  OverlandForces(T).ts - CraftState(T).ts over every T, p50/p99.
-#                CraftState(T) is published by motion at the end of frame
-#                T-5's chain, and overland computes forces(T) after frame T's
-#                release, so this is about one period by the schedule's
-#                design (federates/README.md), not a transport delay.
+#   state->forces  OverlandForces(T).ts - CraftState(T).ts over every T,
+#                p50/p99.  Motion computes state(T) in frame T-5 and
+#                publishes it at T's release (federates/motion/motion.c),
+#                and overland, released at T too, computes forces(T) as
+#                soon as state(T) and fan flow(T) are in: CraftState(T) ->
+#                propulsion -> FanFlow(T) -> overland, 2 hops + 2 steps.
+#                (Before, motion published state(T) at the end of frame
+#                T-5's chain and overland waited for T's release: 32.8 ms.)
 #   release->forces  OverlandForces(T).ts - schedule(T), schedule(T) = START's
 #                wall time + T/150 s (the FederationControl START sample in the
 #                recording): how long after its release frame T's forces are
-#                out (scenario -> propulsion -> overland, 2 hops + 3 steps).
-#   state->state  CraftState(T+5).ts - CraftState(T).ts, p50/p99: the whole
-#                frame's chain from one state to the next (about one period
-#                in real time); release->state = CraftState(T+5).ts -
-#                schedule(T): the chain within frame T (scenario ->
-#                propulsion -> overland -> motion, 3 hops + 4 steps).
+#                out (the wake-up, then state -> forces).
+#   state->state  CraftState(T+5).ts - CraftState(T).ts, p50/p99: one period
+#                plus the change in motion's publication lag;
+#                release->state = CraftState(T).ts - schedule(T): motion's
+#                wake-up and publication after the release.
 # release-> figures are left out ("-") if the recording holds a command other
 # than START (a FREEZE or RESET moves the schedule).
 #
 # Usage: bash tests/bench/bench_realtime.sh [--scenario S] [--repeat N]
-#          [--hosting processes|threads] [--out DIR]
+#          [--hosting processes|threads] [--out DIR] [--configs "plain rt rt-spin"]
+#          [--rt-priority P] [--spin-us U]
+# P defaults to 50, U to 100.
 # The federation is $LCAC_BUILD/federates/lcac-federation (default build/).
 # Each run is bounded by the launcher's --timeout (the scenario's length
-# + 60 s) and by timeout(1); beach: about 65 s a run.
-# Domains 96..99 (96+i), partitions bench-rt-PID-i, loopback only.
+# + 60 s) and by timeout(1); beach: about 65 s a run, so the default
+# (3 configurations x 3 repeats) takes about 10 minutes.
+# Domain 125 (the runs in turn), partitions bench-rt-PID-i, loopback only.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 . "$here/bench_lib.sh"
 
-usage() { sed -n '/^# Usage:/,/^# Domains/p' "$0" | sed 's/^# \{0,1\}//'; }
-scenario=beach repeat=3 out= hosting=processes
+usage() { sed -n '/^# Usage:/,/^# Domain/p' "$0" | sed 's/^# \{0,1\}//'; }
+scenario=beach repeat=3 out= hosting=processes configs="plain rt rt-spin" prio=50 spin=100
 while [ $# -gt 0 ]; do
   case $1 in
     --scenario) scenario=${2:?--scenario needs a name}; shift 2 ;;
     --repeat) repeat=${2:?--repeat needs a count}; shift 2 ;;
     --hosting) hosting=${2:?--hosting needs processes or threads}; shift 2 ;;
     --out) out=${2:?--out needs a folder}; shift 2 ;;
+    --configs) configs=${2:?--configs needs names}; shift 2 ;;
+    --rt-priority) prio=${2:?--rt-priority needs a priority}; shift 2 ;;
+    --spin-us) spin=${2:?--spin-us needs microseconds}; shift 2 ;;
     --help|-h) usage; exit 0 ;;
     *) echo "bench_realtime: unknown option '$1' (--help)" >&2; exit 2 ;;
   esac
 done
 case $repeat in ''|*[!0-9]*) echo "bench_realtime: --repeat '$repeat' is not a count" >&2; exit 2 ;; esac
-[ "$repeat" -ge 1 ] && [ "$repeat" -le 3 ] || { echo "bench_realtime: --repeat must be 1..3 (domains 97..99)" >&2; exit 2; }
+[ "$repeat" -ge 1 ] && [ "$repeat" -le 3 ] || { echo "bench_realtime: --repeat must be 1..3" >&2; exit 2; }
+for c in $configs; do
+  case $c in plain|rt|rt-spin) ;; *) echo "bench_realtime: configuration '$c': plain, rt or rt-spin" >&2; exit 2 ;; esac
+done
+case $prio$spin in ''|*[!0-9]*) echo "bench_realtime: --rt-priority and --spin-us take whole numbers" >&2; exit 2 ;; esac
 case $hosting in processes|threads) ;; *) echo "bench_realtime: --hosting '$hosting': processes or threads" >&2; exit 2 ;; esac
 fed=$(bench_find_fed "$root") || exit 1
 for tool in sqlite3 timeout; do
@@ -70,33 +91,42 @@ export CYCLONEDDS_URI="file://$root/deploy/cyclonedds/loopback.xml"
 # plus start-up and the recorder's end, generously
 bound=180
 
+domain=125
 roles="scenario visual media propulsion overland motion"
 # query DB SQL: the latencies in us, one a line, through bench_pct
 q() { sqlite3 "$1" "$2" | bench_pct; }
 
 : >"$out/fed.txt"; : >"$out/lat.txt"
-echo "bench_realtime: $scenario in real time, $hosting, $repeat runs; $(nproc) cores; results in $out"
+echo "bench_realtime: $scenario in real time, $hosting, $repeat runs of each of: $configs" \
+  "(rt-priority $prio, spin $spin us); $(nproc) cores; results in $out"
 for i in $(seq 1 "$repeat"); do
-  dir="$out/run-$i" load=$(bench_load)
+for cfg in $configs; do
+  case $cfg in
+    plain) extra=() ;;
+    rt) extra=(--rt-priority "$prio") ;;
+    rt-spin) extra=(--rt-priority "$prio" --spin-us "$spin") ;;
+  esac
+  run=$cfg-$i dir="$out/$cfg-$i" load=$(bench_load)
   timeout $((bound + 30)) "$fed" --scenario "$scenario" --mode realtime --hosting "$hosting" --out "$dir" \
-    --domain $((96 + i)) --exercise "bench-rt-$$-$i" --timeout $bound >"$out/run-$i.log" 2>&1
+    --domain $domain --exercise "bench-rt-$$-$cfg-$i" --timeout $bound "${extra[@]}" >"$out/$run.log" 2>&1
   rc=$?
   sum="$dir/summary.txt" db="$dir/recording.sqlite"
   if [ ! -s "$sum" ] || ! sqlite3 "$db" "SELECT 1 FROM lcac_CraftState LIMIT 1" >/dev/null 2>&1; then
-    echo "bench_realtime: run $i left no summary or recording (exit $rc): $out/run-$i.log" >&2
-    tail -3 "$out/run-$i.log" >&2
+    echo "bench_realtime: run $run left no summary or recording (exit $rc): $out/$run.log" >&2
+    tail -3 "$out/$run.log" >&2
+    grep -h "SCHED_FIFO refused" "$dir"/logs/*.log 2>/dev/null | head -1 >&2
     continue
   fi
-  [ $rc = 0 ] || echo "bench_realtime: run $i: the launcher exited $rc ($out/run-$i.log); figures from what it left" >&2
+  [ $rc = 0 ] || echo "bench_realtime: run $run: the launcher exited $rc ($out/$run.log); figures from what it left" >&2
   # "  ROLE exit 0   last tick N, late inputs N, missed deadlines N, ..." and
   # "  ROLE mean period P ms (F Hz), error p50 A p99 B max C ms"
   for r in $roles; do
-    awk -v r="$r" -v i="$i" -v l="$load" '
+    awk -v r="$r" -v i="$run" -v l="$load" '
       $1 == r && /late inputs/ { for (k = 1; k <= NF; k++) { if ($k == "inputs") late = $(k + 1); if ($k == "deadlines") miss = $(k + 1) }
                                  sub(/,/, "", late); sub(/,/, "", miss) }
       $1 == r && /mean period/ { for (k = 1; k <= NF; k++) { if ($k == "period") per = $(k + 1); if ($k == "p50") a = $(k + 1)
                                  if ($k == "p99") b = $(k + 1); if ($k == "max") c = $(k + 1) } }
-      END { printf "%d %s %s %s %s %s %s %s %s\n", i, r, per, a, b, c, late, miss, l }' "$sum" >>"$out/fed.txt"
+      END { printf "%s %s %s %s %s %s %s %s %s\n", i, r, per, a, b, c, late, miss, l }' "$sum" >>"$out/fed.txt"
   done
   ncmd=$(sqlite3 "$db" "SELECT count(*) FROM lcac_FederationControl")
   t0=$(sqlite3 "$db" "SELECT wall_time_ns FROM lcac_FederationControl ORDER BY source_ts_ns LIMIT 1")
@@ -113,44 +143,72 @@ for i in $(seq 1 "$repeat"); do
   if [ -n "$t0" ]; then
     # schedule(T) = t0 + T * 1e9 / 150 ns, exactly: T * 20000000 / 3
     r2f=$(q "$db" "SELECT (source_ts_ns - ($t0 + tick * 20000000 / 3)) / 1000.0 FROM lcac_OverlandForces")
-    r2s=$(q "$db" "SELECT (source_ts_ns - ($t0 + (tick - 5) * 20000000 / 3)) / 1000.0 FROM $cs WHERE tick >= 5")
+    r2s=$(q "$db" "SELECT (source_ts_ns - ($t0 + tick * 20000000 / 3)) / 1000.0 FROM $cs")
   else
     r2f="- - - 0" r2s="- - - 0"
   fi
   frames=$(sqlite3 "$db" "SELECT count(*) FROM $cs")
-  echo "$i $frames $per30 $per50 $s2f $r2f $s2s $r2s $load $rc" >>"$out/lat.txt"
+  echo "$run $frames $per30 $per50 $s2f $r2f $s2s $r2s $load $rc" >>"$out/lat.txt"
+done
 done
 
 [ -s "$out/lat.txt" ] || { echo "bench_realtime: no run completed"; exit 1; }
 echo
 echo "each federate's frame releases (summary.txt; |release - schedule| in ms; load = 1-min load average at the run's start):"
-printf "%3s %-10s %11s %8s %8s %8s %6s %7s %5s\n" run federate "period ms" "err p50" "err p99" "err max" late missed load
-awk '{ printf "%3s %-10s %11s %8s %8s %8s %6s %7s %5s\n", $1, $2, $3, $4, $5, $6, $7, $8, $9 }' "$out/fed.txt"
+printf "%-9s %-10s %11s %8s %8s %8s %6s %7s %5s\n" run federate "period ms" "err p50" "err p99" "err max" late missed load
+awk '{ printf "%-9s %-10s %11s %8s %8s %8s %6s %7s %5s\n", $1, $2, $3, $4, $5, $6, $7, $8, $9 }' "$out/fed.txt"
 echo
 echo "from the recording (us): period error |interval - period| of CraftState (30 Hz) and TerrainPoints (50 Hz); latencies"
-printf "%3s %6s | %-22s | %-22s | %-13s | %-13s | %-13s | %-13s | %5s %s\n" run frames "30 Hz p50 p99 max" "50 Hz p50 p99 max" \
+printf "%-9s %6s | %-22s | %-22s | %-13s | %-13s | %-13s | %-13s | %5s %s\n" run frames "30 Hz p50 p99 max" "50 Hz p50 p99 max" \
   "state->forces" "release->forc" "state->state" "release->stat" load exit
 awk 'function f(x) { return x == "-" ? "-" : sprintf("%.0f", x) }
-     { printf "%3s %6s | %6s %7s %7s | %6s %7s %7s | %6s %6s | %6s %6s | %6s %6s | %6s %6s | %5s %s\n",
+     { printf "%-9s %6s | %6s %7s %7s | %6s %7s %7s | %6s %6s | %6s %6s | %6s %6s | %6s %6s | %5s %s\n",
        $1, $2, f($3), f($4), f($5), f($7), f($8), f($9), f($11), f($12), f($15), f($16), f($19), f($20),
        f($23), f($24), $27, $28 }' "$out/lat.txt"
 
-med() { awk -v c="$1" '{ print $c }' "$out/lat.txt" | bench_median |
-        awk '{ print ($1 == "-") ? "-" : sprintf("%.0f", $1) }'; }
-fmed() { awk -v r="$1" -v c="$2" '$2 == r { print $c }' "$out/fed.txt" | bench_median; }
+# medians over the runs of one configuration: med CFG COLUMN (lat.txt),
+# fmed CFG FEDERATE COLUMN (fed.txt); runs are named CFG-I
+med() { awk -v g="$1" -v c="$2" '{ k = $1; sub(/-[0-9]+$/, "", k) } k == g { print $c }' "$out/lat.txt" |
+        bench_median | awk '{ print ($1 == "-") ? "-" : sprintf("%.0f", $1) }'; }
+fmed() { awk -v g="$1" -v r="$2" -v c="$3" '{ k = $1; sub(/-[0-9]+$/, "", k) } k == g && $2 == r { print $c }' \
+           "$out/fed.txt" | bench_median; }
+# row LABEL KIND COLS...: one figure, "p50/p99/max" per configuration
+row() {
+  local label=$1 kind=$2 cfg cell; shift 2
+  printf "  %-36s" "$label"
+  for cfg in $configs; do
+    cell=""
+    for c in "$@"; do
+      if [ "$kind" = lat ]; then cell="$cell/$(med "$cfg" "$c")"; else cell="$cell/$(fmed "$cfg" "$kind" "$c")"; fi
+    done
+    printf " %24s" "${cell#/}"
+  done
+  echo
+}
 echo
 echo "medians over the runs (targets: p99 period error < 1 ms, no missed deadline, p99 state->forces < 1 ms):"
-printf "  %-34s %10s %10s %10s\n" figure p50 p99 max
+printf "  %-36s" "figure"
+for cfg in $configs; do printf " %24s" "$cfg"; done
+echo
 for r in $roles; do
-  printf "  %-34s %10s %10s %10s  late %s, missed deadlines %s\n" "$r release error (ms)" "$(fmed $r 4)" "$(fmed $r 5)" \
-    "$(fmed $r 6)" "$(fmed $r 7)" "$(fmed $r 8)"
+  row "$r release err p50/p99/max ms" "$r" 4 5 6
 done
-printf "  %-34s %10s %10s %10s\n" "CraftState 30 Hz period error (us)" "$(med 3)" "$(med 4)" "$(med 5)"
-printf "  %-34s %10s %10s %10s\n" "TerrainPoints 50 Hz period err (us)" "$(med 7)" "$(med 8)" "$(med 9)"
-printf "  %-34s %10s %10s\n" "state(T) -> forces(T) (us)" "$(med 11)" "$(med 12)"
-printf "  %-34s %10s %10s\n" "release(T) -> forces(T) (us)" "$(med 15)" "$(med 16)"
-printf "  %-34s %10s %10s\n" "state(T) -> state(T+5) (us)" "$(med 19)" "$(med 20)"
-printf "  %-34s %10s %10s\n" "release(T) -> state(T+5) (us)" "$(med 23)" "$(med 24)"
-printf "  %-34s %10s\n" "load (1-min average)" "$(awk '{ print $27 }' "$out/lat.txt" | bench_median)"
-missed=$(awk '{ s += $8 } END { print s + 0 }' "$out/fed.txt")
-echo "  missed deadlines, all federates, all runs: $missed"
+for r in $roles; do
+  row "$r late inputs, missed deadlines" "$r" 7 8
+done
+row "CraftState 30 Hz period err p50/p99/max us" lat 3 4 5
+row "TerrainPoints 50 Hz period err us" lat 7 8 9
+row "state(T) -> forces(T) p50/p99 us" lat 11 12
+row "release(T) -> forces(T) p50/p99 us" lat 15 16
+row "state(T) -> state(T+5) p50/p99 us" lat 19 20
+row "release(T) -> state(T) p50/p99 us" lat 23 24
+printf "  %-36s" "load (1-min average), median"
+for cfg in $configs; do
+  printf " %24s" "$(awk -v g="$cfg" '{ k = $1; sub(/-[0-9]+$/, "", k) } k == g { print $27 }' "$out/lat.txt" | bench_median)"
+done
+echo
+printf "  %-36s" "missed deadlines, all runs"
+for cfg in $configs; do
+  printf " %24s" "$(awk -v g="$cfg" '{ k = $1; sub(/-[0-9]+$/, "", k) } k == g { s += $8 } END { print s + 0 }' "$out/fed.txt")"
+done
+echo

@@ -19,9 +19,11 @@
  *  - join errors (QoS file, exercise name, domain id) are reported;
  *  - every command-line option and every usage error;
  *  - the real-time release never runs ahead of the schedule, is counted
- *    in the statistics, and lockstep does not record or sleep.
+ *    in the statistics, and lockstep does not record or sleep;
+ *  - --rt-priority puts the joining thread (only) at SCHED_FIFO, or the
+ *    join says SCHED_FIFO was refused; a spun release is never early.
  *
- * Each DDS test has its own domain id (93 to 101) and exercise names with
+ * Each DDS test has its own domain id (93 to 101; 125 the SCHED_FIFO one) and exercise names with
  * the process id in them; every wait is bounded in time (5 s, 15 s for a
  * lease to expire across processes) and in count.  The federates that
  * run as separate processes are this program itself started with "child"
@@ -35,6 +37,8 @@
 #include <cmocka.h>
 
 #include <errno.h>
+#include <pthread.h>
+#include <sched.h>
 #include <inttypes.h>
 #include <signal.h>
 #include <spawn.h>
@@ -819,6 +823,70 @@ static void release_follows_the_schedule(void **state)
     lcac_fed_resign(ls);
 }
 
+/* --rt-priority and --spin-us (fed_rt.h), in a thread of its own so that
+ * SCHED_FIFO stays off the test's main thread: the joining thread runs at
+ * SCHED_FIFO 10 (or the join says it was refused), and a spun release is
+ * still never early. */
+typedef struct rt_case {
+    const char *ex;
+    int joined, policy, priority, early;
+    char err[512];
+} rt_case;
+
+static void *rt_thread(void *arg)
+{
+    rt_case *c = arg;
+    lcac_fed_options o;
+    options(&o, "visual", "vi-fifo", 125, c->ex);
+    o.mode = LCAC_FED_REALTIME;
+    o.rt_priority = 10;
+    o.spin_us = 300;
+    lcac_fed *f = lcac_fed_join(&o, c->err, sizeof c->err);
+    if (!f)
+        return NULL;
+    c->joined = 1;
+    struct sched_param sp;
+    pthread_getschedparam(pthread_self(), &c->policy, &sp);
+    c->priority = sp.sched_priority;
+    const int64_t epoch = now_ns() + 20000000;
+    lcac_fed_set_epoch_ns(f, epoch);
+    for (long long tick = 0; tick < 15; tick++) {
+        lcac_fed_release_tick(f, tick);
+        if (now_ns() < epoch + tick * 1000000000 / 150)
+            c->early++;
+    }
+    lcac_fed_period_stats st;
+    lcac_fed_period_stats_get(f, &st);
+    print_message("15 ticks at SCHED_FIFO 10 with a 300 us spin: error p50 %.1f us max %.1f us\n",
+                  st.p50_error_s * 1e6, st.max_error_s * 1e6);
+    lcac_fed_resign(f);
+    return NULL;
+}
+
+static void rt_priority_applies_to_the_thread(void **state)
+{
+    (void)state;
+    char ex[LCAC_FED_NAME_LEN];
+    exercise_name(ex, sizeof ex, "fifo");
+    rt_case c = {.ex = ex};
+    pthread_t t;
+    assert_int_equal(pthread_create(&t, NULL, rt_thread, &c), 0);
+    pthread_join(t, NULL);
+    if (!c.joined) { /* not permitted here: the message says why */
+        assert_contains(c.err, "SCHED_FIFO refused");
+        print_message("SCHED_FIFO not permitted here: %s\n", c.err);
+        return;
+    }
+    assert_int_equal(c.policy, SCHED_FIFO);
+    assert_int_equal(c.priority, 10);
+    assert_int_equal(c.early, 0);
+    /* the main thread kept its ordinary scheduling */
+    int policy;
+    struct sched_param sp;
+    pthread_getschedparam(pthread_self(), &policy, &sp);
+    assert_int_equal(policy, SCHED_OTHER);
+}
+
 /* ---- command line --------------------------------------------------------- */
 
 /* Runs lcac_fed_parse_args with fd 1 and 2 captured into out and errtext. */
@@ -885,7 +953,17 @@ static void parse_defaults_and_every_option(void **state)
     assert_true(o.timeout_s == 30.0);
     assert_true(o.terrain_hash == 0);
     assert_int_equal(o.quiet, 0);
+    assert_int_equal(o.rt_priority, 0); /* ordinary scheduling unless asked */
+    assert_int_equal(o.spin_us, 0);
     assert_string_equal(errtext, "");
+
+    /* the real-time scheduling options (fed_rt.h), at their limits */
+    assert_int_equal(PARSE(&o, "--rt-priority", "98", "--spin-us", "1000"), 0);
+    assert_int_equal(o.rt_priority, 98);
+    assert_int_equal(o.spin_us, 1000);
+    assert_int_equal(PARSE(&o, "--rt-priority=1", "--spin-us=0"), 0);
+    assert_int_equal(o.rt_priority, 1);
+    assert_int_equal(o.spin_us, 0);
 
     /* every long option */
     assert_int_equal(PARSE(&o, "--name", "vis-2", "--domain", "17", "--exercise", "drill",
@@ -993,6 +1071,11 @@ static void parse_errors_name_the_option(void **state)
         {"--exercise", long_name, "--exercise"},
         {"--qos", "", "--qos"},
         {"--qos", long_path, "--qos"},
+        {"--rt-priority", "0", "--rt-priority: the priority must be an integer 1..98, got '0'"},
+        {"--rt-priority", "99", "--rt-priority"},
+        {"--rt-priority", "fifo", "--rt-priority"},
+        {"--spin-us", "-1", "--spin-us: the spin must be an integer 0..1000 microseconds"},
+        {"--spin-us", "1001", "--spin-us"},
         {"--scenario", "", "--scenario"},
         {"--scenario", long_path, "--scenario"},
         {"stray", NULL, "unexpected argument 'stray'"},
@@ -1088,6 +1171,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(killed_process_lost_terminated_resigns),
         cmocka_unit_test(control_in_serial_order_and_stop),
         cmocka_unit_test(release_follows_the_schedule),
+        cmocka_unit_test(rt_priority_applies_to_the_thread),
     };
     int failed = cmocka_run_group_tests(tests, NULL, NULL);
     /* tear Cyclone down, so a leak checker sees only what we left */

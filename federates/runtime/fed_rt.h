@@ -1,0 +1,33 @@
+/*
+ * fed_rt.h - opt-in real-time scheduling of a federate's thread
+ * (--rt-priority N, --spin-us US; issue 6, "Benchmarks").
+ *
+ * On a shared, loaded host a frame's release is late by however long the
+ * kernel keeps the woken thread off a core (ms under a load of 7 on 2
+ * cores), and so is every sample's delivery.  SCHED_FIFO puts the
+ * federate's thread ahead of every ordinary task; applied before the DDS
+ * participant is created, Cyclone's receive and event threads, created
+ * then with the default (inherited) scheduling, run at the same priority,
+ * so delivery is not held back either.  mlockall keeps page faults out of
+ * the frame.  A spin of the last US microseconds before a release
+ * (lcac_fed_release_tick) leaves out the timer's wake-up latency, at the
+ * price of that much CPU per release.
+ */
+#ifndef LCAC_FED_RT_H
+#define LCAC_FED_RT_H
+
+#include <stddef.h>
+
+#define LCAC_FED_RT_PRIORITY_MAX 98 /* 99 is left to the kernel's own threads */
+#define LCAC_FED_SPIN_US_MAX 1000
+
+/*
+ * The calling thread to SCHED_FIFO at priority (1..LCAC_FED_RT_PRIORITY_MAX)
+ * and the process's memory locked.  0; or -1 with a message in err when
+ * SCHED_FIFO is refused (not root, no CAP_SYS_NICE, RLIMIT_RTPRIO too low).
+ * A refused mlockall is not fatal: *warning gets a message (else "").
+ */
+int lcac_fed_rt_apply(int priority, char *err, size_t err_size, char *warning,
+                      size_t warning_size);
+
+#endif
