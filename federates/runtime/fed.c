@@ -826,17 +826,11 @@ void lcac_fed_set_state(lcac_fed *f, lcac_fom_FederateState state, long long tic
 {
     if (!f)
         return;
-    const int changed = state != f->status.state;
-    if (changed)
+    if (state != f->status.state)
         lcac_fed_log(f, "%s at tick %lld", state_name(state), tick);
     f->status.state = state;
     f->status.tick = tick;
-    /* on change + heartbeat (BRIEF.md's table), not every frame: a status
-     * sample per frame per federate was 7 of a lockstep frame's 16 samples
-     * and most of its deliveries (9 readers each), each a wake-up on the
-     * frame's critical path; the tick rides on the next heartbeat */
-    if (changed || mono_ns() - f->last_status_ns >= f->heartbeat_ns)
-        write_status(f);
+    write_status(f);
 }
 
 void lcac_fed_set_counters(lcac_fed *f, long long late_inputs, long long missed_deadlines,

@@ -87,9 +87,7 @@ dds_entity_t lcac_fed_topic(lcac_fed *f, const dds_topic_descriptor_t *desc, con
 dds_entity_t lcac_fed_writer(lcac_fed *f, dds_entity_t topic, const char *profile);
 dds_entity_t lcac_fed_reader(lcac_fed *f, dds_entity_t topic, const char *profile);
 
-/* This federate's status (state and the last completed tick): published
- * at once when the state changes, else with the next heartbeat (at least
- * once a second, lcac_fed_poll_peers), so a frame's tick is not a sample. */
+/* Publish this federate's status (state and the last completed tick). */
 void lcac_fed_set_state(lcac_fed *f, lcac_fom_FederateState state, long long tick);
 
 /* The counters carried by the status (late inputs, missed deadlines,

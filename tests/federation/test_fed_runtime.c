@@ -398,16 +398,6 @@ static void status_sample_carries_identity_and_counters(void **state)
     assert_int_equal(s.missed_deadlines, 7);
     assert_int_equal(s.state, lcac_fom_RUNNING);
 
-    /* a frame's tick without a state change is no sample of its own (a
-     * sample per frame per federate was most of a frame's deliveries):
-     * ticks 43..50 set at once go out as one, the newest, with the
-     * heartbeat, which the previous sample has just reset */
-    lcac_fed_set_counters(a, 6, 7, 9);
-    for (long long t = 43; t <= 50; t++)
-        lcac_fed_set_state(a, lcac_fom_RUNNING, t);
-    assert_true(wait_status(a, rd, 9, &s, WAIT_S));
-    assert_int_equal(s.tick, 50);
-
     assert_int_equal(dds_delete(pp), DDS_RETCODE_OK);
     lcac_fed_resign(a);
 }
