@@ -27,6 +27,7 @@
 
 #include "fed_fom.h"
 #include "fed_input.h"
+#include "fed_rejoin.h"
 #include "fed_run.h"
 #include "fom.h"
 #include "ground.h"
@@ -262,21 +263,67 @@ static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_t
 
 static const lcac_fed_run_hooks media_hooks = {save_state, restore_state};
 
+/* The readers of media's outputs and what each needs next (fed_rejoin.h):
+ * overland's frame T reads media(T - 5), the recorder's row T media(T). */
+static const lcac_fed_rejoin_reader media_readers[] = {{"overland", 0}, {"recorder", LCAC_FRAME_TICKS}};
+
+/* --rejoin: the place in the run, and the one memory of the previous
+ * incarnation, the collision volumes reached at frame S - 5, rebuilt by
+ * stepping state(S - 5) again (media is a pure function of the state). */
+static int rejoin(media_fed *v, lcac_fed_run *run, long long *first, char *err, size_t err_size)
+{
+    long long S = 0;
+    if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
+                              media_readers, sizeof media_readers / sizeof media_readers[0],
+                              v->opt.timeout_s, &S, err, err_size) != 0)
+        return -1;
+    v->n_reached = 0; /* as at the run's first frame */
+    if (S > run->origin) {
+        const long long prev = S - LCAC_FRAME_TICKS;
+        const lcac_fom_CraftState *m = lcac_fed_input_wait(&v->state_in, prev, v->opt.timeout_s);
+        if (!m) {
+            snprintf(err, err_size, "rejoin at tick %lld: state(%lld) not in motion's history "
+                     "within %.1f s", S, prev, v->opt.timeout_s);
+            return -1;
+        }
+        lcac_craft_state s;
+        lcac_fed_state_from_fom(m, &s);
+        if (lcac_media_step(&v->ground.terrain, &v->ground.features, &s, v->gc_offset_body_ft,
+                            prev, &v->sample) != 0) {
+            snprintf(err, err_size, "rejoin: tick %lld: too many features", prev);
+            return -1;
+        }
+        memcpy(v->reached, v->sample.collisions, v->sample.n_collisions * sizeof v->reached[0]);
+        v->n_reached = v->sample.n_collisions;
+    }
+    lcac_fed_set_state(v->fed, lcac_fom_RUNNING, S - LCAC_FRAME_TICKS);
+    lcac_fed_log(v->fed, "rejoined at tick %lld: %zu collision volume(s) reached at tick %lld "
+                 "rebuilt from its state", S, v->n_reached, S - LCAC_FRAME_TICKS);
+    *first = S;
+    return 0;
+}
+
 static int run(media_fed *v, char *err, size_t err_size)
 {
-    lcac_fed_set_state(v->fed, lcac_fom_READY, 0);
-    if (lcac_fed_wait_all_joined(v->fed, v->opt.timeout_s, err, err_size) != 0 ||
-        wait_weight(v, err, err_size) != 0)
-        return -1;
     lcac_fed_run run;
-    if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
-                           v->opt.timeout_s, err, err_size) != 0)
-        return lcac_fed_should_stop(v->fed) ? 0 : -1;
-    lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
+    long long first = 0;
+    if (v->opt.rejoin) {
+        if (wait_weight(v, err, err_size) != 0 || rejoin(v, &run, &first, err, err_size) != 0)
+            return lcac_fed_should_stop(v->fed) ? 0 : -1;
+    } else {
+        lcac_fed_set_state(v->fed, lcac_fom_READY, 0);
+        if (lcac_fed_wait_all_joined(v->fed, v->opt.timeout_s, err, err_size) != 0 ||
+            wait_weight(v, err, err_size) != 0)
+            return -1;
+        if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
+                               v->opt.timeout_s, err, err_size) != 0)
+            return lcac_fed_should_stop(v->fed) ? 0 : -1;
+        lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
+    }
     lcac_fed_run_set_hooks(&run, &media_hooks, v);
     /* the frames to the run's end (fed_run.h); a reset forgets the
      * collision volumes reached, as at frame 0 */
-    for (long long T = 0;; T += LCAC_FRAME_TICKS) {
+    for (long long T = first;; T += LCAC_FRAME_TICKS) {
         const enum lcac_fed_gate g = lcac_fed_run_gate(&run, T, NULL, NULL);
         if (g == LCAC_FED_END)
             break;

@@ -73,6 +73,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_rejoin.h"
 #include "fom.h"
 
 #define FED_MAX_PEERS 64           /* peers tracked; more are logged once and ignored */
@@ -98,6 +99,7 @@ typedef struct fed_peer {
     dds_instance_handle_t writer;    /* publication handle of its last sample */
     int alive;                       /* its writer is alive */
     int lost;                        /* gone without resigning */
+    int returned;                    /* back after a loss, not yet RUNNING again (fed_rejoin.h) */
     int mismatch_logged;             /* the hash message was logged for this presence */
 } fed_peer;
 
@@ -271,6 +273,8 @@ static void print_usage(FILE *out, const char *prog, const char *role, const cha
             "  -t, --timeout SECONDS   lockstep: give up waiting for an input after this (default: 30)\n"
             "  -S, --save-dir DIR      where the instructor's SAVE writes and RESTORE reads\n"
             "                          (default: lcac-saves)\n"
+            "  -R, --rejoin            restarted in the middle of a lockstep run: skip START's\n"
+            "                          handshake and catch up from the peers (media only)\n"
             "  -q, --quiet             no log on stderr\n"
             "  -h, --help              this help\n",
             prog, role, role, lcac_qos_default_path());
@@ -392,7 +396,8 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
         {"mode", required_argument, NULL, 'm'},   {"qos", required_argument, NULL, 'Q'},
         {"scenario", required_argument, NULL, 's'}, {"timeout", required_argument, NULL, 't'},
         {"quiet", no_argument, NULL, 'q'},        {"help", no_argument, NULL, 'h'},
-        {"save-dir", required_argument, NULL, 'S'}, {NULL, 0, NULL, 0}};
+        {"save-dir", required_argument, NULL, 'S'}, {"rejoin", no_argument, NULL, 'R'},
+        {NULL, 0, NULL, 0}};
     const char *prog = (argc > 0 && argv && argv[0]) ? argv[0] : "lcac-federate";
     if (!o)
         return -1;
@@ -414,7 +419,7 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
     for (;;) {
         longindex = -1;
         int at = optind ? optind : 1; /* where the option about to be parsed starts */
-        c = getopt_long(argc, argv, "+:n:d:e:c:m:Q:s:t:S:qh", longopts, &longindex);
+        c = getopt_long(argc, argv, "+:n:d:e:c:m:Q:s:t:S:Rqh", longopts, &longindex);
         if (c == -1)
             break;
         const char *optname = longindex >= 0 ? longopts[longindex].name : NULL;
@@ -501,6 +506,9 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
             o->timeout_s = t;
             break;
         }
+        case 'R':
+            o->rejoin = 1;
+            break;
         case 'q':
             o->quiet = 1;
             break;
@@ -516,6 +524,11 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
     }
     if (optind < argc) {
         usage_error(prog, "unexpected argument '%s'", argv[optind]);
+        return -1;
+    }
+    char why[300];
+    if (o->rejoin && lcac_fed_rejoin_refused(o, why, sizeof why)) {
+        usage_error(prog, "--rejoin: %s", why);
         return -1;
     }
     return 0;
@@ -863,6 +876,16 @@ static void peer_update(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds
     }
     int was_alive = p->alive, was_lost = p->lost;
     lcac_fom_FederateState old_state = p->state;
+    if (!is_new && was_alive && p->writer != 0 && si->publication_handle != p->writer &&
+        !state_is_leaving(old_state)) {
+        /* another writer of this name: the federate was restarted, and the
+         * new status reached this reader before the old writer's lapse did
+         * (a history of one keeps the last; the liveliness status names the
+         * last writer that changed, the new one) */
+        peer_gone(f, p, "lost liveliness (restarted: its status has a new writer)");
+        was_alive = 0;
+        was_lost = 1;
+    }
     memcpy(p->role, s->role, sizeof p->role);
     p->role[sizeof p->role - 1] = '\0';
     p->state = s->state;
@@ -873,6 +896,8 @@ static void peer_update(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds
     p->writer = si->publication_handle;
     p->alive = 1;
     p->lost = 0;
+    if (!was_alive && was_lost)
+        p->returned = 1;
 
     if (is_new)
         lcac_fed_log(f, "'%s' (%s) joined, %s", p->name, p->role, state_name(p->state));
@@ -887,6 +912,11 @@ static void peer_update(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds
             lcac_fed_log(f, "'%s' (%s) refused itself and leaves", p->name, p->role);
         else
             lcac_fed_log(f, "'%s' (%s) is %s", p->name, p->role, state_name(p->state));
+    }
+    if (p->returned && p->state == lcac_fom_RUNNING) {
+        /* back in step after a loss (fed_rejoin.h): its last frame done */
+        p->returned = 0;
+        lcac_fed_log(f, "'%s' (%s) rejoined the run at tick %lld", p->name, p->role, p->tick);
     }
 }
 
@@ -1042,6 +1072,19 @@ long long lcac_fed_peer_tick(const lcac_fed *f, const char *name)
         if (strcmp(f->peers[i].name, name) == 0)
             return f->peers[i].tick;
     return -1;
+}
+
+int lcac_fed_peer_at(const lcac_fed *f, size_t i, lcac_fed_peer_view *out)
+{
+    if (!f || !out || i >= f->npeers)
+        return -1;
+    const fed_peer *p = &f->peers[i];
+    out->name = p->name;
+    out->role = p->role;
+    out->state = (int)p->state;
+    out->tick = p->tick;
+    out->alive = p->alive;
+    return 0;
 }
 
 static int role_ready(const lcac_fed *f, const char *role)

@@ -45,6 +45,7 @@ typedef struct lcac_fed_options {
     double timeout_s;                   /* lockstep: give up waiting for an input after this; default 30 */
     uint64_t terrain_hash;              /* set by federates that load a terrain database; 0 none */
     char save_dir[256];                 /* where SAVE writes and RESTORE reads; default lcac-saves */
+    int rejoin;                         /* --rejoin: restarted mid-run, catch up (fed_rejoin.h) */
     int quiet;
 } lcac_fed_options;
 
@@ -115,6 +116,18 @@ int lcac_fed_peer_state(const lcac_fed *f, const char *name, int *alive);
 
 /* The tick in the peer's last status (-1 when never seen). */
 long long lcac_fed_peer_tick(const lcac_fed *f, const char *name);
+
+/* What this federate knows of its i-th peer (in the order first seen), for
+ * a look over all of them (fed_rejoin.c): 0 with *out filled (the strings
+ * point into the federate's table, valid until the next poll), or -1 when
+ * there is no i-th peer. */
+typedef struct lcac_fed_peer_view {
+    const char *name, *role;
+    int state;      /* an lcac_fom_FederateState */
+    long long tick; /* of its last status */
+    int alive;
+} lcac_fed_peer_view;
+int lcac_fed_peer_at(const lcac_fed *f, size_t i, lcac_fed_peer_view *out);
 
 /* Synchronisation point: wait until every role in roles[0..n) has a
  * federate READY or RUNNING (polling peers), at most timeout_s.  0, or -1

@@ -40,3 +40,11 @@ add_test(NAME deploy_interop_pair
 set_tests_properties(deploy_interop_pair PROPERTIES LABELS deploy TIMEOUT 300 RUN_SERIAL ON)
 endif()
 # ---- end: another vendor's DDS ----
+
+# ---- issue 5, faults: a killed media federate restarted with --rejoin catches
+# up (test_rejoin.sh, federates/runtime/fed_rejoin.h); domains 121 and 122.
+add_test(NAME deploy_rejoin
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_rejoin.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim> $<TARGET_FILE_DIR:lcac-media>)
+set_tests_properties(deploy_rejoin PROPERTIES LABELS deploy TIMEOUT 420 RUN_SERIAL ON)
+# ---- end: rejoin ----

@@ -1,0 +1,188 @@
+/*
+ * fed_rejoin.c - a restarted federate's place in the run (fed_rejoin.h).
+ */
+#include "fed_rejoin.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "fed_input.h"
+#include "fom.h"
+#include "sim.h"
+
+#define REJOIN_POLL_NS 10000000L /* 10 ms between looks at the peers */
+
+int lcac_fed_rejoin_refused(const lcac_fed_options *o, char *why, size_t why_size)
+{
+    if (o->mode == LCAC_FED_REALTIME) {
+        snprintf(why, why_size, "lockstep only: in real time the others went on without this "
+                                "federate's frames, which no restart gives back");
+        return 1;
+    }
+    if (strcmp(o->role, "media") == 0)
+        return 0;
+    /* what each other role holds that neither its inputs nor its own
+     * durable outputs give back (federates/README.md, "Rejoin") */
+    static const struct {
+        const char *role, *loss;
+    } refused[] = {
+        {"visual", "its measured points and their ages are not rebuilt yet"},
+        {"propulsion", "its fan lags are not rebuilt yet"},
+        {"overland", "its pressures and terrain-pumping memory are in no published sample; "
+                     "run a hot standby (--standby) instead"},
+        {"motion", "the integrator's state is in no published sample; run a hot standby instead"},
+        {"scenario", "the instructor's timeline and the pilot's commands are not rebuilt"},
+        {"weight", "nothing to catch up: restart it plainly, its one sample is static"},
+        {"recorder", "the recording of the frames missed is not rebuilt"},
+    };
+    for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++)
+        if (strcmp(o->role, refused[i].role) == 0) {
+            snprintf(why, why_size, "the %s federate cannot rejoin without loss: %s", o->role,
+                     refused[i].loss);
+            return 1;
+        }
+    snprintf(why, why_size, "role '%s' cannot rejoin", o->role);
+    return 1;
+}
+
+/* Drop pending command i (r->pending is kept in serial order). */
+static void drop(lcac_fed_run *r, int i)
+{
+    r->npending--;
+    memmove(&r->pending[i], &r->pending[i + 1], (size_t)(r->npending - i) * sizeof r->pending[0]);
+}
+
+/* Take what the control reader holds into r->pending (START repeats dropped),
+ * for LCAC_FED_REJOIN_SETTLE_S, polling the peers meanwhile (heartbeat). */
+static int take_controls(lcac_fed_run *r, lcac_fed *f, char *err, size_t err_size)
+{
+    const double until = lcac_fed_monotonic_s() + LCAC_FED_REJOIN_SETTLE_S;
+    const long polls = (long)(LCAC_FED_REJOIN_SETTLE_S * 1e9 / REJOIN_POLL_NS) + 1;
+    for (long k = 0; k < polls && lcac_fed_monotonic_s() < until; k++) {
+        lcac_fom_FederationControl c;
+        while (lcac_fed_next_control(f, &c)) {
+            if (c.command == lcac_fom_START)
+                continue;
+            if (r->npending == LCAC_FED_RUN_PENDING) {
+                snprintf(err, err_size, "more than %d commands in the control history",
+                         LCAC_FED_RUN_PENDING);
+                return -1;
+            }
+            r->pending[r->npending++] = c;
+        }
+        if (lcac_fed_should_stop(f)) {
+            snprintf(err, err_size, "stopped while rejoining");
+            return -1;
+        }
+        char ignored[256];
+        (void)lcac_fed_poll_peers(f, ignored, sizeof ignored);
+        const struct timespec pause = {0, REJOIN_POLL_NS};
+        nanosleep(&pause, NULL);
+    }
+    return 0;
+}
+
+/* The commands of ticks before S did their work in the previous
+ * incarnation; what they changed of the run's course (origin, end, the
+ * counts in the status) is applied again, and they are dropped. */
+static void replay_past(lcac_fed_run *r, long long S)
+{
+    for (int i = 0; i < r->npending;) {
+        const lcac_fom_FederationControl c = r->pending[i];
+        if (c.tick >= S) {
+            i++;
+            continue;
+        }
+        char name[LCAC_FED_NAME_LEN];
+        long long s_tick, s_origin;
+        if (c.command == lcac_fom_RESET) {
+            r->origin = c.tick;
+            r->end = c.tick + r->run_ticks;
+            r->resets++;
+        } else if (c.command == lcac_fom_RESTORE &&
+                   lcac_fed_parse_restore(c.argument, name, sizeof name, &s_tick, &s_origin) == 0) {
+            r->origin = c.tick - (s_tick - s_origin);
+            r->end = r->origin + r->run_ticks;
+        } else if (c.command == lcac_fom_FREEZE) {
+            r->freezes++;
+        }
+        lcac_fed_log(r->fed, "rejoin: %s of tick %lld (serial %d) is past: replayed for the run's "
+                     "course (origin %lld, end %lld)", lcac_fed_command_name(c.command),
+                     (long long)c.tick, (int)c.serial, r->origin, r->end);
+        drop(r, i);
+    }
+    lcac_fed_note_commands(r->fed, r->freezes, r->resets);
+}
+
+/* The smallest tick any live reader of readers[0..n) needs next, or -1
+ * while a role has no live reader in a state that says where it is;
+ * who names the reader that needs it. */
+static long long smallest_need(const lcac_fed *f, const lcac_fed_rejoin_reader *readers, size_t n,
+                               char *who, size_t who_size, char *missing, size_t missing_size)
+{
+    long long S = -1;
+    missing[0] = '\0';
+    for (size_t k = 0; k < n; k++) {
+        int seen = 0;
+        lcac_fed_peer_view p;
+        for (size_t i = 0; lcac_fed_peer_at(f, i, &p) == 0; i++) {
+            if (!p.alive || strcmp(p.role, readers[k].role) != 0 ||
+                (p.state != lcac_fom_READY && p.state != lcac_fom_RUNNING &&
+                 p.state != lcac_fom_FROZEN))
+                continue;
+            /* FROZEN names the tick it stopped before, not the last done */
+            const long long done = p.state == lcac_fom_FROZEN ? p.tick - LCAC_FRAME_TICKS : p.tick;
+            long long need = done + readers[k].lag;
+            need = need < 0 ? 0 : need / LCAC_FRAME_TICKS * LCAC_FRAME_TICKS;
+            if (S < 0 || need < S) {
+                S = need;
+                snprintf(who, who_size, "'%s' (%s, tick %lld)", p.name, p.role, p.tick);
+            }
+            seen = 1;
+        }
+        if (!seen) {
+            snprintf(missing, missing_size, "%s", readers[k].role);
+            return -1;
+        }
+    }
+    return S;
+}
+
+int lcac_fed_rejoin_start(lcac_fed_run *r, lcac_fed *f, long long run_ticks,
+                          const lcac_fed_rejoin_reader *readers, size_t n, double timeout_s,
+                          long long *tick, char *err, size_t err_size)
+{
+    const double t0 = lcac_fed_monotonic_s();
+    if (lcac_fed_run_start(r, f, run_ticks, timeout_s, err, err_size) != 0)
+        return -1;
+    if (take_controls(r, f, err, err_size) != 0)
+        return -1;
+    char who[128] = "", missing[64] = "";
+    long long S = -1;
+    const long polls = (long)(timeout_s * 1e9 / REJOIN_POLL_NS) + 1;
+    for (long k = 0; k < polls; k++) {
+        char perr[256];
+        if (lcac_fed_poll_peers(f, perr, sizeof perr) != 0) {
+            snprintf(err, err_size, "%s", perr);
+            return -1;
+        }
+        S = smallest_need(f, readers, n, who, sizeof who, missing, sizeof missing);
+        if (S >= 0 || lcac_fed_should_stop(f) || lcac_fed_monotonic_s() - t0 > timeout_s)
+            break;
+        const struct timespec pause = {0, REJOIN_POLL_NS};
+        nanosleep(&pause, NULL);
+    }
+    if (S < 0) {
+        snprintf(err, err_size, "rejoin: no live %s federate seen within %.1f s: nothing says "
+                 "where the run is", missing, timeout_s);
+        return -1;
+    }
+    replay_past(r, S);
+    if (S < r->origin)
+        S = r->origin;
+    *tick = S;
+    lcac_fed_log(f, "rejoin: the run is at tick %lld: %s needs this federate's output of tick "
+                 "%lld first (run from %lld to %lld)", S, who, S, r->origin, r->end);
+    return 0;
+}
