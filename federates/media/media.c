@@ -265,18 +265,30 @@ static const lcac_fed_run_hooks media_hooks = {save_state, restore_state};
 
 /* The readers of media's outputs and what each needs next (fed_rejoin.h):
  * overland's frame T reads media(T - 5), the recorder's row T media(T). */
-static const lcac_fed_rejoin_reader media_readers[] = {{"overland", 0}, {"recorder", LCAC_FRAME_TICKS}};
+static long long overland_needs(long long done)
+{
+    return done;
+}
+
+static long long recorder_needs(long long done)
+{
+    return done + LCAC_FRAME_TICKS;
+}
+
+static const lcac_fed_rejoin_reader media_readers[] = {{"overland", overland_needs},
+                                                       {"recorder", recorder_needs}};
 
 /* --rejoin: the place in the run, and the one memory of the previous
  * incarnation, the collision volumes reached at frame S - 5, rebuilt by
  * stepping state(S - 5) again (media is a pure function of the state). */
 static int rejoin(media_fed *v, lcac_fed_run *run, long long *first, char *err, size_t err_size)
 {
-    long long S = 0;
+    lcac_fed_rejoin_place place;
     if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
                               media_readers, sizeof media_readers / sizeof media_readers[0],
-                              v->opt.timeout_s, &S, err, err_size) != 0)
+                              v->opt.timeout_s, &place, err, err_size) != 0)
         return -1;
+    const long long S = place.tick;
     v->n_reached = 0; /* as at the run's first frame */
     if (S > run->origin) {
         const long long prev = S - LCAC_FRAME_TICKS;

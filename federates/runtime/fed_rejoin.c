@@ -20,18 +20,20 @@ int lcac_fed_rejoin_refused(const lcac_fed_options *o, char *why, size_t why_siz
                                 "federate's frames, which no restart gives back");
         return 1;
     }
-    if (strcmp(o->role, "media") == 0)
+    if (strcmp(o->role, "media") == 0 || strcmp(o->role, "visual") == 0)
         return 0;
-    /* what each other role holds that neither its inputs nor its own
-     * durable outputs give back (federates/README.md, "Rejoin") */
+    /* what each other role holds that its inputs do not give back: a
+     * transient-local sample lives in its writer, so the killed process's
+     * own outputs are gone with it (federates/README.md, "Rejoin") */
     static const struct {
         const char *role, *loss;
     } refused[] = {
-        {"visual", "its measured points and their ages are not rebuilt yet"},
-        {"propulsion", "its fan lags are not rebuilt yet"},
-        {"overland", "its pressures and terrain-pumping memory are in no published sample; "
+        {"propulsion", "its fan speed (the lag toward the lift throttle since the run began) is "
+                       "carried only by its own FanFlow samples, whose history died with it"},
+        {"overland", "its pressures and terrain-pumping memory are in no sample anyone keeps; "
                      "run a hot standby (--standby) instead"},
-        {"motion", "the integrator's state is in no published sample; run a hot standby instead"},
+        {"motion", "its state is carried only by its own CraftState samples, whose history died "
+                   "with it; run a hot standby (--standby) instead"},
         {"scenario", "the instructor's timeline and the pilot's commands are not rebuilt"},
         {"weight", "nothing to catch up: restart it plainly, its one sample is static"},
         {"recorder", "the recording of the frames missed is not rebuilt"},
@@ -86,8 +88,10 @@ static int take_controls(lcac_fed_run *r, lcac_fed *f, char *err, size_t err_siz
 /* The commands of ticks before S did their work in the previous
  * incarnation; what they changed of the run's course (origin, end, the
  * counts in the status) is applied again, and they are dropped. */
-static void replay_past(lcac_fed_run *r, long long S)
+static void replay_past(lcac_fed_run *r, long long S, lcac_fed_rejoin_place *place)
 {
+    place->fresh = 0;
+    place->fresh_is_restore = 0;
     for (int i = 0; i < r->npending;) {
         const lcac_fom_FederationControl c = r->pending[i];
         if (c.tick >= S) {
@@ -100,10 +104,14 @@ static void replay_past(lcac_fed_run *r, long long S)
             r->origin = c.tick;
             r->end = c.tick + r->run_ticks;
             r->resets++;
+            place->fresh = c.tick;
+            place->fresh_is_restore = 0;
         } else if (c.command == lcac_fom_RESTORE &&
                    lcac_fed_parse_restore(c.argument, name, sizeof name, &s_tick, &s_origin) == 0) {
             r->origin = c.tick - (s_tick - s_origin);
             r->end = r->origin + r->run_ticks;
+            place->fresh = c.tick;
+            place->fresh_is_restore = 1;
         } else if (c.command == lcac_fom_FREEZE) {
             r->freezes++;
         }
@@ -133,8 +141,8 @@ static long long smallest_need(const lcac_fed *f, const lcac_fed_rejoin_reader *
                 continue;
             /* FROZEN names the tick it stopped before, not the last done */
             const long long done = p.state == lcac_fom_FROZEN ? p.tick - LCAC_FRAME_TICKS : p.tick;
-            long long need = done + readers[k].lag;
-            need = need < 0 ? 0 : need / LCAC_FRAME_TICKS * LCAC_FRAME_TICKS;
+            long long need = readers[k].next_need(done);
+            need = need < 0 ? 0 : need;
             if (S < 0 || need < S) {
                 S = need;
                 snprintf(who, who_size, "'%s' (%s, tick %lld)", p.name, p.role, p.tick);
@@ -151,7 +159,7 @@ static long long smallest_need(const lcac_fed *f, const lcac_fed_rejoin_reader *
 
 int lcac_fed_rejoin_start(lcac_fed_run *r, lcac_fed *f, long long run_ticks,
                           const lcac_fed_rejoin_reader *readers, size_t n, double timeout_s,
-                          long long *tick, char *err, size_t err_size)
+                          lcac_fed_rejoin_place *place, char *err, size_t err_size)
 {
     const double t0 = lcac_fed_monotonic_s();
     if (lcac_fed_run_start(r, f, run_ticks, timeout_s, err, err_size) != 0)
@@ -178,10 +186,10 @@ int lcac_fed_rejoin_start(lcac_fed_run *r, lcac_fed *f, long long run_ticks,
                  "where the run is", missing, timeout_s);
         return -1;
     }
-    replay_past(r, S);
+    replay_past(r, S, place);
     if (S < r->origin)
         S = r->origin;
-    *tick = S;
+    place->tick = S;
     lcac_fed_log(f, "rejoin: the run is at tick %lld: %s needs this federate's output of tick "
                  "%lld first (run from %lld to %lld)", S, who, S, r->origin, r->end);
     return 0;

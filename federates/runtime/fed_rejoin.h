@@ -16,9 +16,9 @@
  *   its place  from the status topic (transient local, keep last 1: each
  *              live peer's last status reaches the new reader).  A reader
  *              of this federate's outputs whose status tick is K (its last
- *              frame done) next needs this federate's output of tick
- *              K + lag (the lag given per reader role); the rejoin tick S is
- *              the smallest of these, on the frame grid.  Needs only grow,
+ *              frame done) next needs a known tick of this federate's
+ *              output (a function of K given per reader role); the rejoin
+ *              tick S is the smallest of these.  Needs only grow,
  *              so a status read late gives an S too small, never too large:
  *              the outputs of S and after that a reader holds already are
  *              published again, bit for bit the same, and a reader files a
@@ -38,7 +38,11 @@
  * Which federates can: media, whose frame is a pure function of state(T)
  * and the terrain, and whose one piece of memory (the collision volumes
  * reached at the previous frame, for the change events) is rebuilt by
- * stepping state(S - 5) again.  The others are refused at the command line
+ * stepping state(S - 5) again; visual, whose memory (the 15 points and when
+ * each was measured) is what its last three frames measured, each point
+ * refreshed every third frame: rebuilt by running the frames S - 9, S - 6
+ * and S - 3 again from their states (from the run's fresh start when that
+ * is nearer).  The others are refused at the command line
  * (lcac_fed_rejoin_refused) with what they would lose.  Real time is
  * refused too: the others do not wait there, so the frames missed while
  * the federate was dead were replaced by older samples and no rejoin could
@@ -52,15 +56,26 @@
 #include "fed.h"
 #include "fed_run.h"
 
-/* A reader of this federate's outputs, by role: having done frame K (the
- * tick of its status) it next needs this federate's output of tick
- * K + lag.  overland reads media(T - 5) for its frame T: after frame K it
- * needs media(K), lag 0; the recorder's status is the last frame whose CSV
- * row it holds: it needs media(K + 5), lag 5. */
+/* A reader of this federate's outputs, by role, and the tick of this
+ * federate's output it needs next once it has done frame `done` (the tick
+ * of its status; FROZEN's tick less a frame).  overland reads media(T - 5)
+ * for its frame T: after frame K it needs media(K); the recorder's status
+ * is the last frame whose CSV row it holds: it needs media(K + 5). */
 typedef struct lcac_fed_rejoin_reader {
     const char *role;
-    long long lag;
+    long long (*next_need)(long long done);
 } lcac_fed_rejoin_reader;
+
+/* Where the restarted federate is: tick, the first tick it computes (on its
+ * own grid, at or after the run's origin); fresh, the tick of the last
+ * RESET or RESTORE before it (0 when none), where the run's memory began
+ * afresh, and fresh_is_restore 1 when that was a RESTORE (the memory then
+ * came from a save). */
+typedef struct lcac_fed_rejoin_place {
+    long long tick;
+    long long fresh;
+    int fresh_is_restore;
+} lcac_fed_rejoin_place;
 
 /* How long the restarted federate takes controls after START before it
  * trusts that it holds the commands of the past (the burst of the control
@@ -76,13 +91,12 @@ int lcac_fed_rejoin_refused(const lcac_fed_options *o, char *why, size_t why_siz
  * In place of lcac_fed_run_start for a federate started with --rejoin:
  * takes START and the commands of the past from the control topic's
  * history, waits (at most timeout_s) until a live peer of every role in
- * readers[0..n) is seen RUNNING or FROZEN, and puts the rejoin tick in
- * *tick: the first frame the federate computes, at or after the run's
- * origin (commands of earlier ticks applied to r's origin and end).
+ * readers[0..n) is seen READY, RUNNING or FROZEN, and fills *place (commands
+ * of earlier ticks applied to r's origin and end).
  * 0, or -1 with a message (no START, a reader role not seen, a stop).
  */
 int lcac_fed_rejoin_start(lcac_fed_run *r, lcac_fed *f, long long run_ticks,
                           const lcac_fed_rejoin_reader *readers, size_t n, double timeout_s,
-                          long long *tick, char *err, size_t err_size);
+                          lcac_fed_rejoin_place *place, char *err, size_t err_size);
 
 #endif

@@ -24,6 +24,7 @@
 
 #include "fed_fom.h"
 #include "fed_input.h"
+#include "fed_rejoin.h"
 #include "fed_run.h"
 #include "fom.h"
 #include "ground.h"
@@ -177,22 +178,97 @@ static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_t
 
 static const lcac_fed_run_hooks visual_hooks = {save_state, restore_state};
 
+/* overland's frame T reads the points of tick ((T - 1) / 3) * 3 (T = 0:
+ * tick 0): done K (its status says 0 before its frame 0 as after), it
+ * needs the points of ((K + 4) / 3) * 3 next.  The recorder's rows are
+ * not made of points: its status says nothing of them. */
+static long long overland_needs(long long done)
+{
+    return done <= 0 ? 0 : (done + LCAC_FRAME_TICKS - 1) / LCAC_VISUAL_TICKS * LCAC_VISUAL_TICKS;
+}
+
+static const lcac_fed_rejoin_reader visual_readers[] = {{"overland", overland_needs}};
+
+/* The points as the previous incarnation held them before visual tick S:
+ * each point was last measured in one of the three frames before S (a row
+ * a frame, every third frame), or at the run's fresh start when that is
+ * nearer, so running those frames again from their states (motion's
+ * history) gives them bit for bit; nothing is published. */
+static int rebuild_points(visual_fed *v, const lcac_fed_rejoin_place *p, char *err,
+                          size_t err_size)
+{
+    lcac_visual_points_init(&v->points);
+    long long t = p->tick - LCAC_VISUAL_ROWS * LCAC_VISUAL_TICKS;
+    if (t <= p->fresh) {
+        if (p->fresh_is_restore && p->fresh < p->tick) {
+            snprintf(err, err_size, "rejoin at tick %lld: the points measured before the RESTORE "
+                     "at tick %lld are in its save, not rebuilt", p->tick, p->fresh);
+            return -1;
+        }
+        t = p->fresh;
+    }
+    for (; t < p->tick; t += LCAC_VISUAL_TICKS) {
+        const long long T = t / LCAC_FRAME_TICKS * LCAC_FRAME_TICKS;
+        const lcac_fom_CraftState *m = lcac_fed_input_wait(&v->state_in, T, v->opt.timeout_s);
+        if (!m) {
+            snprintf(err, err_size, "rejoin at tick %lld: state(%lld) not in motion's history "
+                     "within %.1f s", p->tick, T, v->opt.timeout_s);
+            return -1;
+        }
+        lcac_craft_state s;
+        lcac_fed_state_from_fom(m, &s);
+        if (t == p->fresh)
+            lcac_visual_frame_all(&v->points, t, &s, v->gc_offset_body_ft, lcac_ground_alt_ft,
+                                  &v->ground);
+        else
+            lcac_visual_frame(&v->points, t, &s, v->gc_offset_body_ft, lcac_ground_alt_ft,
+                              &v->ground);
+    }
+    return 0;
+}
+
+/* --rejoin: the place in the run (fed_rejoin.h) and the points rebuilt. */
+static int rejoin(visual_fed *v, lcac_fed_run *run, long long *first, char *err, size_t err_size)
+{
+    lcac_fed_rejoin_place place;
+    if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
+                              visual_readers, sizeof visual_readers / sizeof visual_readers[0],
+                              v->opt.timeout_s, &place, err, err_size) != 0)
+        return -1;
+    if (rebuild_points(v, &place, err, err_size) != 0)
+        return -1;
+    lcac_fed_set_state(v->fed, lcac_fom_RUNNING, place.tick - LCAC_VISUAL_TICKS);
+    lcac_fed_log(v->fed, "rejoined at tick %lld: the 15 points rebuilt from the frames since tick "
+                 "%lld", place.tick,
+                 place.tick - LCAC_VISUAL_ROWS * LCAC_VISUAL_TICKS > place.fresh
+                     ? place.tick - LCAC_VISUAL_ROWS * LCAC_VISUAL_TICKS
+                     : place.fresh);
+    *first = place.tick;
+    return 0;
+}
+
 static int run(visual_fed *v, char *err, size_t err_size)
 {
-    lcac_fed_set_state(v->fed, lcac_fom_READY, 0);
-    if (lcac_fed_wait_all_joined(v->fed, v->opt.timeout_s, err, err_size) != 0 ||
-        wait_weight(v, err, err_size) != 0)
-        return -1;
     lcac_fed_run run;
-    if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
-                           v->opt.timeout_s, err, err_size) != 0)
-        return lcac_fed_should_stop(v->fed) ? 0 : -1;
-    lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
+    long long first = 0;
+    if (v->opt.rejoin) {
+        if (wait_weight(v, err, err_size) != 0 || rejoin(v, &run, &first, err, err_size) != 0)
+            return lcac_fed_should_stop(v->fed) ? 0 : -1;
+    } else {
+        lcac_fed_set_state(v->fed, lcac_fom_READY, 0);
+        if (lcac_fed_wait_all_joined(v->fed, v->opt.timeout_s, err, err_size) != 0 ||
+            wait_weight(v, err, err_size) != 0)
+            return -1;
+        if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
+                               v->opt.timeout_s, err, err_size) != 0)
+            return lcac_fed_should_stop(v->fed) ? 0 : -1;
+        lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
+        lcac_visual_points_init(&v->points);
+    }
     lcac_fed_run_set_hooks(&run, &visual_hooks, v);
-    lcac_visual_points_init(&v->points);
     /* visual ticks t = 0, 3, 6, ... below the run's end (fed_run.h): a
      * reset's tick is one of them, and starts the points afresh */
-    for (long long t = 0;; t += LCAC_VISUAL_TICKS) {
+    for (long long t = first;; t += LCAC_VISUAL_TICKS) {
         const enum lcac_fed_gate g = lcac_fed_run_gate(&run, t, NULL, NULL);
         if (g == LCAC_FED_END)
             break;

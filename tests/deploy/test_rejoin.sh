@@ -3,13 +3,14 @@
 # (issue 5, "Faults"; federates/runtime/fed_rejoin.h).  A lockstep beach
 # run through lcac-federation; once the run is past tick 600 the media
 # federate is killed with SIGKILL, and about a second later started again,
-# with the launcher's own command line and environment plus --rejoin.
+# with the launcher's own command line and environment plus --rejoin; then
+# the same with Cyclone's participant lease at 2 s, and for visual.
 # Oracles:
-#   - the run completes within its bound, the restarted media exits 0, and
+#   - the run completes within its bound, the restarted federate exits 0, and
 #     the CSV equals lcac-sim's byte for byte (the undisturbed run's);
-#   - overland and the recorder report media's loss of liveliness and its
+#   - overland and the recorder report the loss of liveliness and the
 #     return ("rejoined the run at tick N");
-#   - the restarted media's log says where it rejoined, at a tick past the
+#   - the restarted federate's log says where it rejoined, at a tick past the
 #     kill's and inside the run;
 #   - the collision events recorded are the undisturbed run's, none repeated
 #     and none lost: the scenario is beach with two collision volumes on the
@@ -41,7 +42,7 @@ timed sim "$sim" --scenario "$scenario" --out "$work/beach.csv" --quiet || fail 
 events() { sqlite3 "$1" "SELECT tick, volume, reached FROM lcac_CollisionEvent ORDER BY rowid"; }
 
 # ---- refusals: only a lossless rejoin is accepted ----------------------------------
-for role in visual propulsion overland motion scenario weight recorder; do
+for role in propulsion overland motion scenario weight recorder; do
   "$bin/lcac-$role" --rejoin --domain 122 --exercise "rejoin-$$-r" > "$work/refuse-$role.out" 2>&1
   rc=$?
   if [ $rc -eq 2 ] && grep -q -- "--rejoin: the $role federate cannot rejoin without loss: " "$work/refuse-$role.out"; then
@@ -71,39 +72,45 @@ events "$work/calm/recording.sqlite" > "$work/calm.events"
   && pass "undisturbed: collision events $(tr '\n' ' ' < "$work/calm.events")" \
   || fail "undisturbed: the hangar is not reached at frame 0: $(tr '\n' ' ' < "$work/calm.events")"
 
-# ---- media killed past tick 600 and restarted with --rejoin ---------------------------
-# kill_run N LABEL [URI]: beach in exercise rejoin-$$-N (with the Cyclone
-# configuration URI if given), media killed once the run is past tick 600
-# and started again a second later; the oracles; the run's time in kill_s
+# ---- a federate killed past tick 600 and restarted with --rejoin ----------------------
+# kill_run ROLE N LABEL [URI]: the scenario in exercise rejoin-$$-N (with the
+# Cyclone configuration URI if given), ROLE killed once the run is past tick
+# 600 and started again a second later; the oracles; the run's time in kill_s
 kill_run() {
-  local n=$1 label=$2 ex="rejoin-$$-$1" dir="$work/kill-$1" media="" restarted="" k=0
-  local t0 args exe uri killed_at="" run
+  local role=$1; shift
+  local n=$1 label=$2 ex="rejoin-$$-$1" dir="$work/kill-$1" pid="" restarted="" k=0
+  local t0 args exe uri killed_at="" run t_kill="" t_start="" t_back=""
   t0=$(date +%s.%N)
   CYCLONEDDS_URI=${3:-$CYCLONEDDS_URI} "$fed" --scenario "$scenario" --out "$dir" --timeout 120 \
     --domain $domain --exercise "$ex" > "$work/kill-$n.out" 2>&1 &
   run=$!
   for ((k = 0; k < 3000; k++)); do # at most 30 s: the recorder past tick 600
     if grep -qE "\(tick ([6-9][0-9]{2}|[1-9][0-9]{3,})\)" "$work/kill-$n.out" 2>/dev/null; then
-      media=$(pgrep -f "lcac-media .*--exercise $ex( |$)" | head -1)
+      pid=$(pgrep -f "lcac-$role .*--exercise $ex( |$)" | head -1)
       break
     fi
     sleep 0.01
   done
-  if [ -n "$media" ]; then
-    # the launcher's command line and environment for media, read before the kill
-    mapfile -d '' -t args < "/proc/$media/cmdline"
-    exe=$(readlink "/proc/$media/exe")
-    uri=$(tr '\0' '\n' < "/proc/$media/environ" | sed -n 's/^CYCLONEDDS_URI=//p')
+  if [ -n "$pid" ]; then
+    # the launcher's command line and environment for ROLE, read before the kill
+    mapfile -d '' -t args < "/proc/$pid/cmdline"
+    exe=$(readlink "/proc/$pid/exe")
+    uri=$(tr '\0' '\n' < "/proc/$pid/environ" | sed -n 's/^CYCLONEDDS_URI=//p')
     killed_at=$(grep -oE "\(tick [0-9]+\)" "$work/kill-$n.out" | tail -1 | tr -dc 0-9)
-    kill -KILL "$media" && pass "$label: media (pid $media) killed with SIGKILL, the recorder at tick $killed_at"
+    kill -KILL "$pid" && pass "$label: $role (pid $pid) killed with SIGKILL, the recorder at tick $killed_at"
+    t_kill=$(date +%s.%N)
     sleep 1
-    CYCLONEDDS_URI=$uri "$exe" "${args[@]:1}" --rejoin > "$dir/logs/media-rejoin.log" 2>&1 &
+    t_start=$(date +%s.%N)
+    CYCLONEDDS_URI=$uri "$exe" "${args[@]:1}" --rejoin > "$dir/logs/$role-rejoin.log" 2>&1 &
     restarted=$!
   else
-    fail "$label: no media process found past tick 600"
+    fail "$label: no $role process found past tick 600"
   fi
   for ((k = 0; k < 1800; k++)); do # the run's own bound is 120 s; ours 180 s
     kill -0 $run 2>/dev/null || break
+    if [ -z "$t_back" ] && grep -q "rejoined at tick" "$dir/logs/$role-rejoin.log" 2>/dev/null; then
+      t_back=$(date +%s.%N)
+    fi
     sleep 0.1
   done
   if kill -0 $run 2>/dev/null; then
@@ -111,18 +118,22 @@ kill_run() {
   fi
   wait $run
   kill_s=$(echo "$(date +%s.%N) - $t0" | bc)
+  if [ -n "$t_back" ]; then
+    printf 'time %s: dead %.2f s, restart to rejoined %.2f s (to 0.1 s), the run %.2f s\n' "$label" \
+      "$(echo "$t_start - $t_kill" | bc)" "$(echo "$t_back - $t_start" | bc)" "$kill_s"
+  fi
   if [ -n "$restarted" ]; then
     for ((k = 0; k < 100; k++)); do kill -0 $restarted 2>/dev/null || break; sleep 0.1; done
     if kill -0 $restarted 2>/dev/null; then
-      fail "$label: the restarted media still runs after the run"; kill -TERM $restarted
+      fail "$label: the restarted $role still runs after the run"; kill -TERM $restarted
     fi
-    wait $restarted && pass "$label: the restarted media exit 0" \
-      || fail "$label: the restarted media failed: $(tail -3 "$dir/logs/media-rejoin.log")"
+    wait $restarted && pass "$label: the restarted $role exit 0" \
+      || fail "$label: the restarted $role failed: $(tail -3 "$dir/logs/$role-rejoin.log")"
   fi
-  grep -qE "^  media +killed by signal 9" "$dir/summary.txt" \
-    && pass "$label: the summary shows the first media killed by signal 9" || fail "$label: the summary does not show media killed"
+  grep -qE "^  $role +killed by signal 9" "$dir/summary.txt" \
+    && pass "$label: the summary shows the first $role killed by signal 9" || fail "$label: the summary does not show $role killed"
   local others
-  others=$(grep -E "^  [a-z-]+ +(exit [1-9]|killed|still)" "$dir/summary.txt" | grep -v "^  media ")
+  others=$(grep -E "^  [a-z-]+ +(exit [1-9]|killed|still)" "$dir/summary.txt" | grep -v "^  $role ")
   [ -z "$others" ] && pass "$label: every other federate exit 0" || fail "$label: others failed: $others"
   check "$label: after the kill and the rejoin, the CSV equals lcac-sim's byte for byte" \
     cmp -s "$work/beach.csv" "$dir/trajectory.csv"
@@ -130,27 +141,31 @@ kill_run() {
   check "$label: the collision events equal the undisturbed run's (none repeated, none lost)" \
     cmp -s "$work/calm.events" "$work/kill-$n.events"
   local at r
-  at=$(grep -h "rejoined at tick" "$dir/logs/media-rejoin.log" | head -1)
+  at=$(grep -h "rejoined at tick" "$dir/logs/$role-rejoin.log" | head -1)
   r=$(echo "$at" | sed -nE 's/.*rejoined at tick ([0-9]+).*/\1/p')
   if [ -n "$r" ] && [ -n "$killed_at" ] && [ "$r" -ge "$killed_at" ] && [ "$r" -lt 9000 ]; then
-    pass "$label: the restarted media says where: ${at#*] }"
+    pass "$label: the restarted $role says where: ${at#*] }"
   else
-    fail "$label: the restarted media's log does not say where it rejoined (recorder at ${killed_at:-?} at the kill): $(tail -3 "$dir/logs/media-rejoin.log")"
+    fail "$label: the restarted $role's log does not say where it rejoined (recorder at ${killed_at:-?} at the kill): $(tail -3 "$dir/logs/$role-rejoin.log")"
   fi
   local who back
   for who in overland recorder; do
-    grep -q "'media' (media) lost liveliness" "$dir/logs/$who.log" \
-      && pass "$label: $who reported media's loss of liveliness" || fail "$label: $who did not report media's loss"
-    back=$(grep -h "'media' (media) rejoined the run at tick" "$dir/logs/$who.log" | head -1)
-    [ -n "$back" ] && pass "$label: $who reported media's return: ${back#*] }" || fail "$label: $who did not report media's return"
+    grep -q "'$role' ($role) lost liveliness" "$dir/logs/$who.log" \
+      && pass "$label: $who reported $role's loss of liveliness" || fail "$label: $who did not report $role's loss"
+    back=$(grep -h "'$role' ($role) rejoined the run at tick" "$dir/logs/$who.log" | head -1)
+    [ -n "$back" ] && pass "$label: $who reported $role's return: ${back#*] }" || fail "$label: $who did not report $role's return"
   done
 }
-kill_run 2 "default lease"
+kill_run media 2 "media, default lease"
 default_s=$kill_s
 # Cyclone's participant lease (10 s by default) keeps the dead media's
 # readers matched: motion's last wait for acknowledgements waits for them.
 # With a lease of 2 s what is left is the restart itself.
-kill_run 3 "lease 2 s" "${CYCLONEDDS_URI%</Discovery>*}<LeaseDuration>2s</LeaseDuration></Discovery>${CYCLONEDDS_URI##*</Discovery>}"
+short_lease="${CYCLONEDDS_URI%</Discovery>*}<LeaseDuration>2s</LeaseDuration></Discovery>${CYCLONEDDS_URI##*</Discovery>}"
+kill_run media 3 "media, lease 2 s" "$short_lease"
+lease_s=$kill_s
+kill_run visual 4 "visual, lease 2 s" "$short_lease"
 printf 'time undisturbed %6.2f s; with the kill and the rejoin %6.2f s (cost %.2f s), with a 2 s participant lease %6.2f s (cost %.2f s)\n' \
-  "$calm_s" "$default_s" "$(echo "$default_s - $calm_s" | bc)" "$kill_s" "$(echo "$kill_s - $calm_s" | bc)"
+  "$calm_s" "$default_s" "$(echo "$default_s - $calm_s" | bc)" "$lease_s" "$(echo "$lease_s - $calm_s" | bc)"
+printf 'time with visual killed and rejoined, 2 s lease, %6.2f s (cost %.2f s)\n' "$kill_s" "$(echo "$kill_s - $calm_s" | bc)"
 lib_finish
