@@ -19,6 +19,9 @@
 #     volume is reached and the restarted media must rebuild that memory;
 #   - the federates that cannot rejoin without loss refuse --rejoin with a
 #     message naming what they would lose, and so does media in real time;
+#   - after a FREEZE and a RESET (tests/federation/data/freeze_reset.yaml),
+#     the restarted federate replays those commands for the run's origin and
+#     end, and the CSV equals the undisturbed federation run's;
 #   - the run's time with and without the kill is printed (the restart's cost).
 #     bash tests/deploy/test_rejoin.sh LCAC_FEDERATION LCAC_SIM BIN_DIR
 set -uo pipefail
@@ -135,15 +138,15 @@ kill_run() {
   local others
   others=$(grep -E "^  [a-z-]+ +(exit [1-9]|killed|still)" "$dir/summary.txt" | grep -v "^  $role ")
   [ -z "$others" ] && pass "$label: every other federate exit 0" || fail "$label: others failed: $others"
-  check "$label: after the kill and the rejoin, the CSV equals lcac-sim's byte for byte" \
-    cmp -s "$work/beach.csv" "$dir/trajectory.csv"
+  check "$label: after the kill and the rejoin, the CSV equals $want_name byte for byte" \
+    cmp -s "$want_csv" "$dir/trajectory.csv"
   events "$dir/recording.sqlite" > "$work/kill-$n.events"
   check "$label: the collision events equal the undisturbed run's (none repeated, none lost)" \
-    cmp -s "$work/calm.events" "$work/kill-$n.events"
+    cmp -s "$want_events" "$work/kill-$n.events"
   local at r
   at=$(grep -h "rejoined at tick" "$dir/logs/$role-rejoin.log" | head -1)
   r=$(echo "$at" | sed -nE 's/.*rejoined at tick ([0-9]+).*/\1/p')
-  if [ -n "$r" ] && [ -n "$killed_at" ] && [ "$r" -ge "$killed_at" ] && [ "$r" -lt 9000 ]; then
+  if [ -n "$r" ] && [ -n "$killed_at" ] && [ "$r" -ge "$killed_at" ] && [ "$r" -lt "$run_end" ]; then
     pass "$label: the restarted $role says where: ${at#*] }"
   else
     fail "$label: the restarted $role's log does not say where it rejoined (recorder at ${killed_at:-?} at the kill): $(tail -3 "$dir/logs/$role-rejoin.log")"
@@ -156,6 +159,7 @@ kill_run() {
     [ -n "$back" ] && pass "$label: $who reported $role's return: ${back#*] }" || fail "$label: $who did not report $role's return"
   done
 }
+want_csv="$work/beach.csv" want_events="$work/calm.events" want_name="lcac-sim's" run_end=9000
 kill_run media 2 "media, default lease"
 default_s=$kill_s
 # Cyclone's participant lease (10 s by default) keeps the dead media's
@@ -165,7 +169,31 @@ short_lease="${CYCLONEDDS_URI%</Discovery>*}<LeaseDuration>2s</LeaseDuration></D
 kill_run media 3 "media, lease 2 s" "$short_lease"
 lease_s=$kill_s
 kill_run visual 4 "visual, lease 2 s" "$short_lease"
+visual_s=$kill_s
+
+# ---- after a FREEZE and a RESET: the past commands replayed ------------------------
+# tests/federation/data/freeze_reset.yaml, 20 s long instead of 4: it
+# freezes at tick 225 and resets at 450, so a run of 3450 ticks; killed
+# past 600, the restarted federate must take the run's origin (450) and end
+# (3450) from the commands of the past.
+scenario="$work/freeze_reset_20s.yaml"
+sed 's/^duration_s: 4$/duration_s: 20/' "$(dirname "$0")/../federation/data/freeze_reset.yaml" > "$scenario"
+if "$fed" --scenario "$scenario" --out "$work/calm-fr" --timeout 120 --domain $domain \
+     --exercise "rejoin-$$-5" > "$work/calm-fr.out" 2>&1; then
+  pass "freeze_reset undisturbed: the run completed"
+else
+  fail "freeze_reset undisturbed: the run failed"; tail -4 "$work/calm-fr.out"
+fi
+want_csv="$work/calm-fr/trajectory.csv" want_events="$work/calm-fr.events"
+want_name="the undisturbed run's" run_end=3450
+events "$work/calm-fr/recording.sqlite" > "$want_events"
+kill_run media 6 "media after a reset" "$short_lease"
+grep -q "rejoin: RESET of tick 450 (serial [0-9]*) is past: replayed for the run's course (origin 450, end 3450)" \
+  "$work/kill-6/logs/media-rejoin.log" && pass "media after a reset: the RESET of tick 450 replayed: origin 450, end 3450" \
+  || fail "media after a reset: the RESET not replayed: $(grep rejoin: "$work/kill-6/logs/media-rejoin.log" | head -3)"
+kill_run visual 7 "visual after a reset" "$short_lease"
+
 printf 'time undisturbed %6.2f s; with the kill and the rejoin %6.2f s (cost %.2f s), with a 2 s participant lease %6.2f s (cost %.2f s)\n' \
   "$calm_s" "$default_s" "$(echo "$default_s - $calm_s" | bc)" "$lease_s" "$(echo "$lease_s - $calm_s" | bc)"
-printf 'time with visual killed and rejoined, 2 s lease, %6.2f s (cost %.2f s)\n' "$kill_s" "$(echo "$kill_s - $calm_s" | bc)"
+printf 'time with visual killed and rejoined, 2 s lease, %6.2f s (cost %.2f s)\n' "$visual_s" "$(echo "$visual_s - $calm_s" | bc)"
 lib_finish
