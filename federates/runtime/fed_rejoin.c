@@ -35,7 +35,7 @@ int lcac_fed_rejoin_refused(const lcac_fed_options *o, char *why, size_t why_siz
         {"motion", "its state is carried only by its own CraftState samples, whose history died "
                    "with it; run a hot standby (--standby) instead"},
         {"scenario", "the instructor's timeline and the pilot's commands are not rebuilt"},
-        {"weight", "nothing to catch up: restart it plainly, its one sample is static"},
+        {"weight", "its one sample is static data, which its readers hold already"},
         {"recorder", "the recording of the frames missed is not rebuilt"},
     };
     for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++)

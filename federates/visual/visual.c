@@ -199,14 +199,14 @@ static int rebuild_points(visual_fed *v, const lcac_fed_rejoin_place *p, char *e
 {
     lcac_visual_points_init(&v->points);
     long long t = p->tick - LCAC_VISUAL_ROWS * LCAC_VISUAL_TICKS;
-    if (t <= p->fresh) {
-        if (p->fresh_is_restore && p->fresh < p->tick) {
-            snprintf(err, err_size, "rejoin at tick %lld: the points measured before the RESTORE "
-                     "at tick %lld are in its save, not rebuilt", p->tick, p->fresh);
-            return -1;
-        }
-        t = p->fresh;
+    if (t < p->fresh && p->fresh_is_restore) {
+        /* a point measured before the RESTORE's first three frames came from its save */
+        snprintf(err, err_size, "rejoin at tick %lld: the points measured before the RESTORE "
+                 "at tick %lld are in its save, not rebuilt", p->tick, p->fresh);
+        return -1;
     }
+    if (t < p->fresh)
+        t = p->fresh; /* every row measured afresh there (a RESET, or the start) */
     for (; t < p->tick; t += LCAC_VISUAL_TICKS) {
         const long long T = t / LCAC_FRAME_TICKS * LCAC_FRAME_TICKS;
         const lcac_fom_CraftState *m = lcac_fed_input_wait(&v->state_in, T, v->opt.timeout_s);

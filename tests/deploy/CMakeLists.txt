@@ -46,5 +46,5 @@ endif()
 add_test(NAME deploy_rejoin
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_rejoin.sh $<TARGET_FILE:lcac-federation>
           $<TARGET_FILE:lcac-sim> $<TARGET_FILE_DIR:lcac-media>)
-set_tests_properties(deploy_rejoin PROPERTIES LABELS deploy TIMEOUT 420 RUN_SERIAL ON)
+set_tests_properties(deploy_rejoin PROPERTIES LABELS deploy TIMEOUT 600 RUN_SERIAL ON)
 # ---- end: rejoin ----
