@@ -36,7 +36,8 @@
     profile                 topics
     state_30hz              TerrainMedia, FanFlow, PropulsionForces, PilotControls
     points_50hz             TerrainPoints
-    forces_owned_*          CraftState (motion), OverlandForces, BagPressure (overland)
+    forces_owned_*          CraftState (motion), OverlandForces, BagPressure (overland);
+                            _takeover: a hot standby's writers once it took over
     static_data             WeightBalance, InitialConditions
     control                 FederationControl, CollisionEvent
     status                  FederateStatus
@@ -250,6 +251,25 @@
     <qos_profile name="forces_owned_standby" base_name="lcac::forces_owned">
       <datawriter_qos>
         <ownership_strength><value>10</value></ownership_strength>
+      </datawriter_qos>
+    </qos_profile>
+
+    <!--
+      forces_owned_takeover: a hot standby's second writer of each owned
+      topic (federates/runtime/fed_standby.h), stronger than the primary.
+      Created and matched when the standby starts, silent until it takes
+      over: its first sample outranks the primary's at once (raising the
+      first writer's strength with dds_set_qos goes through discovery, and a
+      sample written right after it could still be dropped).  When a primary
+      that was only slow goes on, the standby hands ownership back by
+      unregistering its instance: autodispose off, so that is no dispose.
+    -->
+    <qos_profile name="forces_owned_takeover" base_name="lcac::forces_owned">
+      <datawriter_qos>
+        <ownership_strength><value>30</value></ownership_strength>
+        <writer_data_lifecycle>
+          <autodispose_unregistered_instances>false</autodispose_unregistered_instances>
+        </writer_data_lifecycle>
       </datawriter_qos>
     </qos_profile>
 

@@ -103,6 +103,10 @@ static int check_overland(const void *sample, char *why, size_t why_size)
         snprintf(why, why_size, "tick %lld is not a frame", (long long)f->tick);
         return -1;
     }
+    if (f->status > 0) { /* 0 computed, < 0 a refusal (which stops the run): > 0 is neither */
+        snprintf(why, why_size, "tick %lld: status %d", (long long)f->tick, (int)f->status);
+        return -1;
+    }
     return 0;
 }
 
@@ -206,12 +210,9 @@ static int make_endpoints(motion_fed *m, char *err, size_t err_size)
                                            err_size);
     if (m->state_writer < 0)
         return -1;
-    if (lcac_fed_standby_add_writer(&m->sb, m->state_writer, sizeof(lcac_fom_CraftState),
-                                    offsetof(lcac_fom_CraftState, tick)) != 0) {
-        snprintf(err, err_size, "out of memory");
-        return -1;
-    }
-    return 0;
+    return lcac_fed_standby_add_writer(&m->sb, m->state_writer, m->writer_profile,
+                                       sizeof(lcac_fom_CraftState),
+                                       offsetof(lcac_fom_CraftState, tick), err, err_size);
 }
 
 /* Every role motion reads from, and every role reading CraftState: the
@@ -313,6 +314,9 @@ static int run_frames(motion_fed *m, lcac_craft_state *s, char *err, size_t err_
         release(m, T);
         if (T == 0 && publish_state(m, s, 0, err, err_size) != 0)
             return -1;
+        if (T > 0) /* a standby in real time: the primary's state(T) by 0.1 of frame T */
+            lcac_fed_standby_check(&m->sb, T, m->release_s + LCAC_FED_STANDBY_DEADLINE_MOTION *
+                                                  LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S);
         const long long next = T + LCAC_FRAME_TICKS;
         long long from = -1;
         FILE *saved = lcac_fed_run_restore_at(&m->run, next, &from);

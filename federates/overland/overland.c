@@ -140,7 +140,8 @@ static int check_media(const void *sample, char *why, size_t why_size)
         return -1;
     for (int i = 0; i < LCAC_SKIRT_SEGMENTS; i++)
         if (!isfinite(m->friction_coef[i]) || m->friction_coef[i] < 0.0 ||
-            m->friction_coef[i] > OVERLAND_MAX_FRICTION || m->terrain_type[i] < -1) {
+            m->friction_coef[i] > OVERLAND_MAX_FRICTION || m->terrain_type[i] < -1 ||
+            m->terrain_type[i] >= LCAC_MAX_TERRAIN_TYPES) { /* -1: off the terrain */
             snprintf(why, why_size, "tick %lld: segment %d friction %g, type %d",
                      (long long)m->tick, i,
                      m->friction_coef[i], (int)m->terrain_type[i]);
@@ -484,6 +485,9 @@ static int run_frames(overland_fed *ov, char *err, size_t err_size)
         release(ov, T);
         if (step(ov, T, err, err_size) != 0)
             return lcac_fed_should_stop(ov->fed) ? 0 : -1;
+        /* a standby in real time: the primary's forces(T) by 0.7 of the frame, or take over */
+        lcac_fed_standby_check(&ov->sb, T, ov->release_s + LCAC_FED_STANDBY_DEADLINE_OVERLAND *
+                                               LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S);
         lcac_fed_set_state(ov->fed, lcac_fom_RUNNING, T);
         report_counters(ov, 0);
         if (lcac_fed_poll_peers(ov->fed, err, err_size) != 0) {
@@ -521,13 +525,13 @@ static int run(overland_fed *ov, char *err, size_t err_size)
                                           err_size);
     if (ov->bag_writer < 0)
         return -1;
-    if (lcac_fed_standby_add_writer(&ov->sb, ov->forces_writer, sizeof(lcac_fom_OverlandForces),
-                                    offsetof(lcac_fom_OverlandForces, tick)) != 0 ||
-        lcac_fed_standby_add_writer(&ov->sb, ov->bag_writer, sizeof(lcac_fom_BagPressure),
-                                    offsetof(lcac_fom_BagPressure, tick)) != 0) {
-        snprintf(err, err_size, "out of memory");
+    if (lcac_fed_standby_add_writer(&ov->sb, ov->forces_writer, ov->writer_profile,
+                                    sizeof(lcac_fom_OverlandForces),
+                                    offsetof(lcac_fom_OverlandForces, tick), err, err_size) != 0 ||
+        lcac_fed_standby_add_writer(&ov->sb, ov->bag_writer, ov->writer_profile,
+                                    sizeof(lcac_fom_BagPressure),
+                                    offsetof(lcac_fom_BagPressure, tick), err, err_size) != 0)
         return -1;
-    }
     lcac_fed_set_state(ov->fed, lcac_fom_READY, 0);
     if (lcac_fed_wait_all_joined(ov->fed, ov->o->timeout_s, err, err_size) != 0 ||
         /* each writer matched with its reader (motion's forces reader,

@@ -126,6 +126,8 @@ struct lcac_fed {
     int32_t last_serial;             /* the last serial returned */
     int stop;                        /* a STOP command was seen */
     long long control_rejected;      /* control samples refused (control_ok) */
+    long long status_rejected;       /* peers' status samples refused (lcac_fed_status_check) */
+    unsigned status_reasons_logged;  /* a bit per reason: each logged once */
     lcac_fom_FederationControl request[FED_CONTROL_QUEUE]; /* requests (serial < 0), in arrival order */
     size_t nrequest;
     int32_t seen_request[FED_CONTROL_QUEUE]; /* serials of requests already queued (a ring) */
@@ -801,7 +803,12 @@ void lcac_fed_set_counters(lcac_fed *f, long long late_inputs, long long missed_
         return;
     f->status.late_inputs = late_inputs;
     f->status.missed_deadlines = missed_deadlines;
-    f->status.rejected_samples = rejected_samples + f->control_rejected;
+    f->status.rejected_samples = rejected_samples + f->control_rejected + f->status_rejected;
+}
+
+long long lcac_fed_status_rejected(const lcac_fed *f)
+{
+    return f ? f->status_rejected : 0;
 }
 
 /* ---- peers ---------------------------------------------------------------- */
@@ -941,6 +948,69 @@ static int check_hashes(lcac_fed *f, char *err, size_t err_size)
     return result;
 }
 
+/* The reasons lcac_fed_status_check gives, in the order of its checks
+ * (their index is the bit of status_reasons_logged). */
+static const char *const status_reasons[] = {
+    "federate name not terminated", "empty federate name", "role not terminated",
+    "empty role", "state outside the enum", "tick below -1", "a counter below 0",
+    "first late tick below -1", "a period figure not finite or below 0",
+};
+
+int lcac_fed_status_check(const lcac_fom_FederateStatus *s, const char **why)
+{
+    const double periods[] = {s->mean_period_s, s->period_p50_error_s, s->period_p99_error_s,
+                              s->period_max_error_s};
+    const long long counters[] = {s->late_inputs, s->missed_deadlines, s->rejected_samples,
+                                  s->freezes, s->resets};
+    int bad = -1;
+    if (!memchr(s->federate, '\0', sizeof s->federate))
+        bad = 0;
+    else if (s->federate[0] == '\0')
+        bad = 1;
+    else if (!memchr(s->role, '\0', sizeof s->role))
+        bad = 2;
+    else if (s->role[0] == '\0')
+        bad = 3;
+    else if ((int)s->state < (int)lcac_fom_JOINING || (int)s->state > (int)lcac_fom_REFUSED)
+        bad = 4;
+    else if (s->tick < -1)
+        bad = 5;
+    else if (s->first_late_tick < -1)
+        bad = 7;
+    for (size_t i = 0; bad < 0 && i < sizeof counters / sizeof counters[0]; i++)
+        if (counters[i] < 0)
+            bad = 6;
+    for (size_t i = 0; bad < 0 && i < sizeof periods / sizeof periods[0]; i++)
+        if (!isfinite(periods[i]) || periods[i] < 0.0)
+            bad = 8;
+    if (why)
+        *why = bad < 0 ? NULL : status_reasons[bad];
+    return bad < 0 ? 0 : -1;
+}
+
+/* A status sample is data like any other (the hashes are taken as they
+ * are: comparing them is their check): refused, counted, each reason
+ * logged once. */
+static int status_ok(lcac_fed *f, const lcac_fom_FederateStatus *s)
+{
+    const char *why = NULL;
+    if (lcac_fed_status_check(s, &why) == 0)
+        return 1;
+    f->status_rejected++;
+    f->status.rejected_samples++; /* until the next lcac_fed_set_counters sums it in */
+    unsigned bit = 0;
+    while (bit < sizeof status_reasons / sizeof status_reasons[0] && status_reasons[bit] != why)
+        bit++;
+    if (!(f->status_reasons_logged & (1u << bit))) {
+        f->status_reasons_logged |= 1u << bit;
+        const int named = memchr(s->federate, '\0', sizeof s->federate) != NULL;
+        lcac_fed_log(f, "%s: sample refused: %s (federate '%s', state %d, tick %lld)",
+                     LCAC_TOPIC_FEDERATE_STATUS, why, named ? s->federate : "?", (int)s->state,
+                     (long long)s->tick);
+    }
+    return 0;
+}
+
 static void take_status(lcac_fed *f)
 {
     for (size_t i = 0; i < FED_TAKE_BATCH; i++)
@@ -956,6 +1026,8 @@ static void take_status(lcac_fed *f)
             const dds_sample_info_t *si = &f->infos[i];
             fed_peer *p = NULL;
             if (si->valid_data) {
+                if (!status_ok(f, s))
+                    continue; /* nothing of it is used, not even its name */
                 if (strcmp(s->federate, f->opts.name) == 0)
                     continue; /* our own status */
                 peer_update(f, s, si);

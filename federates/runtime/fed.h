@@ -116,6 +116,17 @@ int lcac_fed_peer_state(const lcac_fed *f, const char *name, int *alive);
 /* The tick in the peer's last status (-1 when never seen). */
 long long lcac_fed_peer_tick(const lcac_fed *f, const char *name);
 
+/* The range check every peer's status passes before any field is used:
+ * both strings terminated and not empty, the state in the enum, tick and
+ * first late tick >= -1, the counters >= 0, the period figures finite and
+ * >= 0 (the hashes are compared, not range-checked).  0, or -1 with the
+ * reason in *why (a static string). */
+int lcac_fed_status_check(const lcac_fom_FederateStatus *s, const char **why);
+
+/* Peers' status samples refused so far (also in this federate's
+ * rejected_samples). */
+long long lcac_fed_status_rejected(const lcac_fed *f);
+
 /* Synchronisation point: wait until every role in roles[0..n) has a
  * federate READY or RUNNING (polling peers), at most timeout_s.  0, or -1
  * with a message listing the roles still missing (or, when a peer is

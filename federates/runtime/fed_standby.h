@@ -5,16 +5,52 @@
  * A standby federate runs beside the primary of its role, reads the same
  * inputs and computes the same frames (bit for bit in lockstep), and
  * writes its outputs with the weaker ownership strength
- * (lcac::forces_owned_standby).  Readers drop its samples while the primary
- * is the owner.  When the primary is lost (its status writer's liveliness,
- * 0.5 s), ownership passes to the standby once the primary's writers'
- * lease has run out too (1 s); the samples the standby wrote meanwhile
- * were dropped.  So the standby keeps its last LCAC_FED_STANDBY_FRAMES
- * outputs of each writer and, once the primary is lost, republishes those
- * after the last frame it knows was delivered (the federate says which:
- * overland knows state(T) came, so forces(T - 5) was delivered) every
- * LCAC_FED_STANDBY_RETRY_S until delivery moves on: then it is the owner.
- * A reader that gets a tick twice keeps one (the values are the same).
+ * (lcac::forces_owned_standby, 10 against the primary's 20).  Readers drop
+ * its samples while the primary is the owner.  Left to DDS, ownership
+ * passes to the standby only once the primary's writers' lease (1 s) has
+ * run out: in real time the forces were gone for a second after a kill.
+ *
+ * How it takes over at once.  The standby watches the primary's output:
+ * for every writer it keeps, a reader of the same topic (the same owned
+ * profile, so it sees what every other reader sees: the primary's
+ * samples), and it keeps its own last LCAC_FED_STANDBY_FRAMES outputs.
+ * When it decides the primary is gone it raises its writers' ownership
+ * strength above every matched writer's (dds_set_qos: OWNERSHIP_STRENGTH
+ * is changeable, and Cyclone 0.10 sends the new value with the writer's
+ * discovery data, which the remote readers apply to the next sample -
+ * checked with a three-process experiment: the sample written just after
+ * dds_set_qos was taken, from the standby, 0.5 ms later), then
+ * republishes what it computed after the last tick it saw from the
+ * primary on each writer.  It decides:
+ *   - in real time, per frame (lcac_fed_standby_check): its own output of
+ *     a tick is written and the primary's of that tick has not come by a
+ *     deadline the federate gives, staged before the readers' budgets
+ *     (overland: 0.7 of its frame, motion's budget ends at 0.8; motion:
+ *     0.1 into the next frame, before media's 0.3 and overland's 0.6).
+ *     A short explicit lease (MANUAL_BY_TOPIC, asserted every frame) was
+ *     the other way: it flips ownership on every late frame of a loaded
+ *     host, and the standby still has to learn when the lease ran out to
+ *     republish the frames dropped meanwhile; the watch knows that at once;
+ *   - in both modes, when the primary's status loses liveliness (0.5 s),
+ *     polled every 50 ms while it waits (lcac_fed_standby_idle).
+ * In lockstep it republishes every LCAC_FED_STANDBY_RETRY_S until
+ * delivery moves on (the federate says what was delivered: overland knows
+ * state(T) came, so forces(T - 5) was used); in real time it republishes
+ * once more at the next check: a remote reader that applied the new
+ * strength after the first republished sample (discovery and data travel
+ * apart) gets it then.  A reader that gets a tick twice keeps one.
+ *
+ * A primary that was only slow, not dead: the standby takes over all the
+ * same (logged, counted in takeovers) and keeps ownership; the primary's
+ * later samples of the same ticks carry the same values (lockstep) or the
+ * same computation on its own inputs (real time), and readers keep one
+ * sample per tick, so nothing wrong is used.
+ *
+ * Measured (tests/deploy/test_standby_realtime.sh, hover in real time,
+ * SIGKILL of the primary overland at 10 s on the loaded 2-core machine):
+ * the largest interval between consecutive OverlandForces ticks' first
+ * writes around the kill 1011 ms before this takeover, see
+ * federates/README.md "Hot standby" for the figure after.
  *
  * Only for samples without sequences or strings (copied byte for byte).
  */
@@ -28,25 +64,48 @@
 #define LCAC_FED_STANDBY_FRAMES 64
 #define LCAC_FED_STANDBY_WRITERS 2
 #define LCAC_FED_STANDBY_RETRY_S 0.3
+/* A tick seen from the primary beyond this standby's newest by more than
+ * this is no tick of the run (a rogue's): ignored (ticks: 64 frames). */
+#define LCAC_FED_STANDBY_HORIZON (LCAC_FED_STANDBY_FRAMES * 5LL)
+/* The writers a standby writes with once it has taken over (strength 30). */
+#define LCAC_FED_STANDBY_TAKEOVER_PROFILE "lcac::forces_owned_takeover"
+/* Real time: where in its frame a standby gives up waiting for the
+ * primary's output (fractions of a 30 Hz frame after its own release):
+ * overland's forces(T) by 0.7 of frame T (motion waits to 0.8), motion's
+ * state(T) by 0.1 of frame T (media waits to 0.3, overland to 0.6). */
+#define LCAC_FED_STANDBY_DEADLINE_OVERLAND 0.70
+#define LCAC_FED_STANDBY_DEADLINE_MOTION 0.25
 
 typedef struct lcac_fed_standby_writer {
     dds_entity_t writer;
+    dds_entity_t watch;                       /* a reader of the writer's topic */
+    dds_entity_t takeover;                    /* the same topic, LCAC_FED_STANDBY_TAKEOVER_PROFILE */
+    dds_instance_handle_t self;               /* the writer's handle (its own samples) */
+    long long seen;                           /* newest tick seen from another writer; -1 */
+    long long newest;                         /* newest tick written here; 0 before */
     size_t sample_size, tick_offset;
     unsigned char *ring;                      /* LCAC_FED_STANDBY_FRAMES samples */
+    unsigned char *scratch;                   /* one sample, to take into */
     long long tick[LCAC_FED_STANDBY_FRAMES];  /* -1 empty */
+    long long from;                           /* republished after this tick; -1 */
 } lcac_fed_standby_writer;
 
 typedef struct lcac_fed_standby {
     lcac_fed *fed;
     int is_standby;                 /* 0: the primary (the rest is idle) */
+    int realtime;                   /* --mode realtime */
     char primary[LCAC_FED_NAME_LEN];
     lcac_fed_standby_writer w[LCAC_FED_STANDBY_WRITERS];
     int nw;
-    long long delivered;            /* the last tick known delivered; -1 none */
+    dds_entity_t waitset;           /* wakes a check when a watch holds samples */
+    long long delivered;            /* lockstep: the last tick known used; -1 none */
     long long delivered_at_republish;
     double republished_s;           /* when last republished; < 0 never */
-    int owner;                      /* delivery moved on after a republish */
+    int owner;                      /* taken over: writes with the takeover writers */
+    int confirmed;                  /* lockstep: delivery moved on; real time: republished twice */
+    long long takeover_tick;        /* the tick the check found missing; -1: by liveliness */
     long long republished;          /* samples republished */
+    long long takeovers, handbacks; /* real time: a slow primary gets its outputs back */
     double peers_polled_s;          /* the peers' table refreshed (monotonic s) */
 } lcac_fed_standby;
 
@@ -72,19 +131,28 @@ void lcac_fed_standby_init(lcac_fed_standby *sb, lcac_fed *f, int is_standby,
                            const char *primary_name);
 void lcac_fed_standby_fini(lcac_fed_standby *sb);
 
-/* Keep the samples written by writer (their tick at tick_offset): 0, or
- * -1 (out of memory, too many writers). */
-int lcac_fed_standby_add_writer(lcac_fed_standby *sb, dds_entity_t writer, size_t sample_size,
-                                size_t tick_offset);
+/* Keep the samples written by writer (their tick at tick_offset) and
+ * watch its topic with a reader of profile (the writer's own owned
+ * profile): 0, or -1 with a message in err (out of memory, too many
+ * writers, the reader). */
+int lcac_fed_standby_add_writer(lcac_fed_standby *sb, dds_entity_t writer, const char *profile,
+                                size_t sample_size, size_t tick_offset, char *err,
+                                size_t err_size);
 
 /* Write sample with writer and keep it: the dds_write return code. */
 dds_return_t lcac_fed_standby_write(lcac_fed_standby *sb, dds_entity_t writer, const void *sample);
 
-/* The federate learnt that its output of tick was delivered. */
+/* Lockstep: the federate learnt that its output of tick was used (in real
+ * time a step goes on with an older input, so only the watch counts). */
 void lcac_fed_standby_delivered(lcac_fed_standby *sb, long long tick);
 
+/* Real time, once this standby's output of tick is written: wait until
+ * every watched writer's primary sample of tick came, or deadline_s
+ * (CLOCK_MONOTONIC s); if one has not, take over.  Lockstep: nothing. */
+void lcac_fed_standby_check(lcac_fed_standby *sb, long long tick, double deadline_s);
+
 /* Called every frame and while waiting (lcac_fed_set_idle): when the
- * primary is lost, republish until delivery moves on. */
+ * primary is lost, take over; in lockstep republish until delivery moves on. */
 void lcac_fed_standby_idle(void *sb);
 
 #endif

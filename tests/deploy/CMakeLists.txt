@@ -40,3 +40,11 @@ add_test(NAME deploy_interop_pair
 set_tests_properties(deploy_interop_pair PROPERTIES LABELS deploy TIMEOUT 300 RUN_SERIAL ON)
 endif()
 # ---- end: another vendor's DDS ----
+
+# ---- issue 5, faults: a hot standby's takeover in real time within two frames
+# (fed_standby.h): the primary overland, then the primary motion, killed with
+# SIGKILL mid-hover; the frames whose consumer went on without their output
+# counted from the recording.  Domain 123 (124: test_fed_runtime's status checks).
+add_test(NAME deploy_standby_realtime
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_standby_realtime.sh $<TARGET_FILE:lcac-federation>)
+set_tests_properties(deploy_standby_realtime PROPERTIES LABELS deploy TIMEOUT 300 RUN_SERIAL ON)

@@ -21,7 +21,10 @@
  *  - the real-time release never runs ahead of the schedule, is counted
  *    in the statistics, and lockstep does not record or sleep.
  *
- * Each DDS test has its own domain id (93 to 101) and exercise names with
+ *  - every field of a peer's status is range-checked: a bad one is refused
+ *    and counted, nothing of it used;
+ *
+ * Each DDS test has its own domain id (93 to 101, 124) and exercise names with
  * the process id in them; every wait is bounded in time (5 s, 15 s for a
  * lease to expire across processes) and in count.  The federates that
  * run as separate processes are this program itself started with "child"
@@ -36,6 +39,7 @@
 
 #include <errno.h>
 #include <inttypes.h>
+#include <math.h>
 #include <signal.h>
 #include <spawn.h>
 #include <stdio.h>
@@ -437,6 +441,135 @@ static void other_object_model_refused(void **state)
             nap();
     }
     assert_true(ok);
+    raw_close(&r);
+    lcac_fed_resign(a);
+}
+
+/* ---- status samples range-checked (issue 5) ------------------------------- */
+
+/* A plausible status, every field in range. */
+static void good_status(lcac_fom_FederateStatus *s, const char *name)
+{
+    raw_status(s, name, "media", lcac_fom_RUNNING, lcac_fom_hash(), 0);
+    s->tick = 45;
+    s->first_late_tick = -1;
+    s->mean_period_s = 1.0 / 30;
+    s->period_p50_error_s = 1e-4;
+    s->period_p99_error_s = 2e-3;
+    s->period_max_error_s = 5e-3;
+}
+
+/* Every field, one fault at a time (bad enums and unterminated strings in
+ * memory: no DDS writer can send them from here), and the edges that pass. */
+static void status_check_every_field(void **state)
+{
+    (void)state;
+    lcac_fom_FederateStatus s;
+    const char *why = "unset";
+    good_status(&s, "me");
+    assert_int_equal(lcac_fed_status_check(&s, &why), 0);
+    assert_null(why);
+    /* the edges that pass: before any frame, nothing late, states 0..5 */
+    s.tick = -1;
+    s.first_late_tick = -1;
+    s.mean_period_s = s.period_p50_error_s = s.period_p99_error_s = s.period_max_error_s = 0.0;
+    s.fom_hash = UINT64_MAX; /* hashes are compared, not range-checked */
+    s.terrain_hash = 0;
+    for (int st = lcac_fom_JOINING; st <= lcac_fom_REFUSED; st++) {
+        s.state = (lcac_fom_FederateState)st;
+        assert_int_equal(lcac_fed_status_check(&s, NULL), 0);
+    }
+
+    static const struct {
+        int field;
+        const char *reason;
+    } faults[] = {
+        {0, "federate name not terminated"}, {1, "empty federate name"},
+        {2, "role not terminated"},          {3, "empty role"},
+        {4, "state outside the enum"},       {5, "state outside the enum"},
+        {6, "tick below -1"},                {7, "a counter below 0"},
+        {8, "a counter below 0"},            {9, "a counter below 0"},
+        {10, "a counter below 0"},           {11, "a counter below 0"},
+        {12, "first late tick below -1"},    {13, "a period figure not finite or below 0"},
+        {14, "a period figure not finite or below 0"},
+        {15, "a period figure not finite or below 0"},
+        {16, "a period figure not finite or below 0"},
+        {17, "a period figure not finite or below 0"},
+    };
+    for (size_t i = 0; i < sizeof faults / sizeof faults[0]; i++) {
+        good_status(&s, "me");
+        const int32_t six = 6, minus = -1;
+        switch (faults[i].field) {
+        case 0: memset(s.federate, 'x', sizeof s.federate); break;
+        case 1: s.federate[0] = '\0'; break;
+        case 2: memset(s.role, 'y', sizeof s.role); break;
+        case 3: s.role[0] = '\0'; break;
+        case 4: memcpy(&s.state, &six, sizeof six); break;
+        case 5: memcpy(&s.state, &minus, sizeof minus); break;
+        case 6: s.tick = -2; break;
+        case 7: s.late_inputs = -1; break;
+        case 8: s.missed_deadlines = -3; break;
+        case 9: s.rejected_samples = INT64_MIN; break;
+        case 10: s.freezes = -1; break;
+        case 11: s.resets = -1; break;
+        case 12: s.first_late_tick = -5; break;
+        case 13: s.mean_period_s = NAN; break;
+        case 14: s.period_p50_error_s = -1e-9; break;
+        case 15: s.period_p99_error_s = INFINITY; break;
+        case 16: s.period_max_error_s = -INFINITY; break;
+        case 17: s.mean_period_s = -0.5; break;
+        default: fail();
+        }
+        why = NULL;
+        if (lcac_fed_status_check(&s, &why) != -1)
+            fail_msg("fault %d passed the check", faults[i].field);
+        assert_non_null(why);
+        assert_string_equal(why, faults[i].reason);
+    }
+}
+
+/* Over DDS: statuses with a tick below -1, a negative counter and a NaN
+ * period are refused - no peer of them, counted - and a good one after
+ * them is taken.  Domain 124. */
+static void bad_status_refused_and_counted(void **state)
+{
+    (void)state;
+    char ex[LCAC_FED_NAME_LEN];
+    exercise_name(ex, sizeof ex, "badstatus");
+    lcac_fed *a = join("overland", "ov", 124, ex, 0);
+    raw_fed r;
+    raw_open(&r, 124, ex, NULL);
+    lcac_fom_FederateStatus s;
+    good_status(&s, "bad-tick");
+    s.tick = -7;
+    assert_int_equal(dds_write(r.writer, &s), DDS_RETCODE_OK);
+    good_status(&s, "bad-counter");
+    s.missed_deadlines = -1;
+    assert_int_equal(dds_write(r.writer, &s), DDS_RETCODE_OK);
+    good_status(&s, "bad-period");
+    s.period_p99_error_s = NAN;
+    assert_int_equal(dds_write(r.writer, &s), DDS_RETCODE_OK);
+    good_status(&s, "good");
+    assert_int_equal(dds_write(r.writer, &s), DDS_RETCODE_OK);
+    /* one writer, reliable: the good one arrives after the three bad ones */
+    assert_true(wait_peer(a, NULL, "good", lcac_fom_RUNNING, 1, WAIT_S));
+    assert_int_equal(lcac_fed_peer_tick(a, "good"), 45);
+    assert_int_equal(lcac_fed_peer_state(a, "bad-tick", NULL), -1);
+    assert_int_equal(lcac_fed_peer_state(a, "bad-counter", NULL), -1);
+    assert_int_equal(lcac_fed_peer_state(a, "bad-period", NULL), -1);
+    assert_int_equal(lcac_fed_status_rejected(a), 3);
+    /* a known peer's bad sample changes nothing of what is known of it */
+    good_status(&s, "good");
+    s.tick = 90;
+    s.late_inputs = -4;
+    assert_int_equal(dds_write(r.writer, &s), DDS_RETCODE_OK);
+    assert_int_equal(dds_wait_for_acks(r.writer, DDS_SECS(5)), DDS_RETCODE_OK);
+    for (int k = 0; k < 500 && lcac_fed_status_rejected(a) < 4; k++) {
+        poll_ok(a);
+        nap();
+    }
+    assert_int_equal(lcac_fed_status_rejected(a), 4);
+    assert_int_equal(lcac_fed_peer_tick(a, "good"), 45);
     raw_close(&r);
     lcac_fed_resign(a);
 }
@@ -1084,6 +1217,8 @@ int main(int argc, char **argv)
         cmocka_unit_test(status_sample_carries_identity_and_counters),
         cmocka_unit_test(other_object_model_refused),
         cmocka_unit_test(other_terrain_refused_only_when_both_have_one),
+        cmocka_unit_test(status_check_every_field),
+        cmocka_unit_test(bad_status_refused_and_counted),
         cmocka_unit_test(writer_gone_is_lost_then_returns),
         cmocka_unit_test(killed_process_lost_terminated_resigns),
         cmocka_unit_test(control_in_serial_order_and_stop),

@@ -892,7 +892,8 @@ static void test_default_path(void **state)
 
 static const char *const shipped_profiles[] = {
     "lcac::state_30hz",   "lcac::points_50hz",           "lcac::forces_owned",
-    "lcac::forces_owned_primary", "lcac::forces_owned_standby", "lcac::static_data",
+    "lcac::forces_owned_primary", "lcac::forces_owned_standby", "lcac::forces_owned_takeover",
+    "lcac::static_data",
     "lcac::control",      "lcac::status",
 };
 #define N_SHIPPED (sizeof shipped_profiles / sizeof shipped_profiles[0])
@@ -1056,6 +1057,7 @@ static void test_shipped_ownership(void **state)
     } owned[] = {
         {"lcac::forces_owned_primary", 20},
         {"lcac::forces_owned_standby", 10},
+        {"lcac::forces_owned_takeover", 30}, /* above the primary: a standby that took over */
     };
     dds_ownership_kind_t k;
     int32_t s;
