@@ -314,7 +314,7 @@ static int run_frames(motion_fed *m, lcac_craft_state *s, char *err, size_t err_
         release(m, T);
         if (T == 0 && publish_state(m, s, 0, err, err_size) != 0)
             return -1;
-        if (T > 0) /* a standby in real time: the primary's state(T) by 0.1 of frame T */
+        if (T > 0) /* a standby in real time: the primary's state(T) by 0.25 of frame T */
             lcac_fed_standby_check(&m->sb, T, m->release_s + LCAC_FED_STANDBY_DEADLINE_MOTION *
                                                   LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S);
         const long long next = T + LCAC_FRAME_TICKS;

@@ -10,47 +10,60 @@
  * passes to the standby only once the primary's writers' lease (1 s) has
  * run out: in real time the forces were gone for a second after a kill.
  *
- * How it takes over at once.  The standby watches the primary's output:
- * for every writer it keeps, a reader of the same topic (the same owned
- * profile, so it sees what every other reader sees: the primary's
- * samples), and it keeps its own last LCAC_FED_STANDBY_FRAMES outputs.
- * When it decides the primary is gone it raises its writers' ownership
- * strength above every matched writer's (dds_set_qos: OWNERSHIP_STRENGTH
- * is changeable, and Cyclone 0.10 sends the new value with the writer's
- * discovery data, which the remote readers apply to the next sample -
- * checked with a three-process experiment: the sample written just after
- * dds_set_qos was taken, from the standby, 0.5 ms later), then
- * republishes what it computed after the last tick it saw from the
- * primary on each writer.  It decides:
+ * What it keeps and watches.  For each output writer: its last
+ * LCAC_FED_STANDBY_FRAMES samples; a reader of the same topic and owned
+ * profile (so it sees what every reader sees: the primary's samples, and
+ * the newest tick of them); and a second, silent writer with
+ * lcac::forces_owned_takeover (strength 30), created and matched when the
+ * standby starts.
+ *
+ * Taking over.  When it decides the primary is gone, it writes from then
+ * on with the takeover writers, whose first sample outranks the primary's
+ * at once, and republishes what it computed from the last tick the watch
+ * saw of each writer (that one included: the primary may have died between
+ * sending it here and to another reader; a reader keeps one sample per
+ * tick).  It decides:
  *   - in real time, per frame (lcac_fed_standby_check): its own output of
  *     a tick is written and the primary's of that tick has not come by a
- *     deadline the federate gives, staged before the readers' budgets
- *     (overland: 0.7 of its frame, motion's budget ends at 0.8; motion:
- *     0.1 into the next frame, before media's 0.3 and overland's 0.6).
- *     A short explicit lease (MANUAL_BY_TOPIC, asserted every frame) was
- *     the other way: it flips ownership on every late frame of a loaded
- *     host, and the standby still has to learn when the lease ran out to
- *     republish the frames dropped meanwhile; the watch knows that at once;
+ *     deadline staged before the readers' budgets (overland: 0.7 of its
+ *     frame, motion waits to 0.8; motion: 0.25 into the frame of the
+ *     state, media waits to 0.3, overland to 0.6);
  *   - in both modes, when the primary's status loses liveliness (0.5 s),
  *     polled every 50 ms while it waits (lcac_fed_standby_idle).
  * In lockstep it republishes every LCAC_FED_STANDBY_RETRY_S until
- * delivery moves on (the federate says what was delivered: overland knows
- * state(T) came, so forces(T - 5) was used); in real time it republishes
- * once more at the next check: a remote reader that applied the new
- * strength after the first republished sample (discovery and data travel
- * apart) gets it then.  A reader that gets a tick twice keeps one.
+ * delivery moves on (the federate says what was used); in real time once
+ * more at the next check.
+ *
+ * Why these choices (tried with three-process experiments on Cyclone
+ * 0.10).  Raising the one writer's strength with dds_set_qos works
+ * (OWNERSHIP_STRENGTH is changeable and the readers apply it), but the new
+ * value travels with the writer's discovery data, apart from the samples:
+ * in a kill test the first republished frame was still dropped and only the
+ * next frame's copy was taken (a 67 ms gap, one frame late).  The takeover
+ * writer has no discovery in the way.  A short MANUAL_BY_TOPIC lease on
+ * the owned writers flips ownership on every late frame of a loaded host,
+ * and the standby would still have to learn when it ran out to republish
+ * the frames dropped meanwhile: the watch knows at once.
  *
  * A primary that was only slow, not dead: the standby takes over all the
- * same (logged, counted in takeovers) and keeps ownership; the primary's
- * later samples of the same ticks carry the same values (lockstep) or the
- * same computation on its own inputs (real time), and readers keep one
- * sample per tick, so nothing wrong is used.
+ * same (its samples carry the values the primary computes for that tick in
+ * lockstep, its own computation on its own inputs in real time; readers
+ * keep one sample per tick), then, when the primary's status shows a tick
+ * past the one found missing, hands ownership back: the takeover writers
+ * unregister their instance (autodispose off: no dispose), so the readers
+ * take the next sample of any writer and the primary's outrank the
+ * standby's again; the newest two are written once more with the weak
+ * writer for a reader whose primary copy was dropped meanwhile.  On this
+ * loaded 2-core machine that happens a few times a minute (logged,
+ * counted in takeovers and handbacks).
  *
- * Measured (tests/deploy/test_standby_realtime.sh, hover in real time,
- * SIGKILL of the primary overland at 10 s on the loaded 2-core machine):
- * the largest interval between consecutive OverlandForces ticks' first
- * writes around the kill 1011 ms before this takeover, see
- * federates/README.md "Hot standby" for the figure after.
+ * Measured (bash tests/deploy/test_standby_realtime.sh, hover in real
+ * time, SIGKILL of the primary past tick 1500, load average 7 to 20 from
+ * other work on the machine): before, the largest interval between
+ * consecutive OverlandForces ticks' first writes was 1011 ms (30 frames
+ * without forces); now 55 ms for overland (0 frames used older forces;
+ * 67 ms and one frame with dds_set_qos) and 42 to 68 ms for motion's
+ * CraftState (0 frames used an older state).
  *
  * Only for samples without sequences or strings (copied byte for byte).
  */
@@ -142,8 +155,9 @@ int lcac_fed_standby_add_writer(lcac_fed_standby *sb, dds_entity_t writer, const
 /* Write sample with writer and keep it: the dds_write return code. */
 dds_return_t lcac_fed_standby_write(lcac_fed_standby *sb, dds_entity_t writer, const void *sample);
 
-/* Lockstep: the federate learnt that its output of tick was used (in real
- * time a step goes on with an older input, so only the watch counts). */
+/* Lockstep: the federate learnt that its output of tick was used, so
+ * delivery moved on after a takeover (in real time a step goes on with an
+ * older input, so this is ignored there). */
 void lcac_fed_standby_delivered(lcac_fed_standby *sb, long long tick);
 
 /* Real time, once this standby's output of tick is written: wait until

@@ -7,7 +7,8 @@
 # SIGKILL (overland in one run, motion in another).  Oracles:
 #   - the run completes, and its CSV equals lcac-sim's byte for byte (and so
 #     the undisturbed run's): the standby's forces are the primary's, and
-#     the frames whose forces the ownership had dropped were republished;
+#     the frames whose forces the ownership had dropped were republished
+#     (with its takeover writer, strength 30: fed_standby.h);
 #   - the standby says it took over, the others report the primary's loss
 #     of liveliness, and only the primary died (by signal 9);
 #   - without the kill, the run with a standby is lcac-sim's too.
