@@ -419,8 +419,8 @@ static void read_status(dds_entity_t reader, child *kids, int n)
     while ((got = dds_take(reader, ptrs, infos, 16, 16)) > 0) {
         for (int k = 0; k < got; k++) {
             const lcac_fom_FederateStatus *s = ptrs[k];
-            if (!infos[k].valid_data)
-                continue;
+            if (!infos[k].valid_data || lcac_fed_status_check(s, NULL) != 0)
+                continue; /* out of range: nothing of it shown (the federates count it) */
             for (int i = 0; i < n; i++)
                 if (strcmp(s->federate, kids[i].name ? kids[i].name : kids[i].role) == 0) {
                     kids[i].last = *s;

@@ -81,6 +81,9 @@ int lcac_fed_standby_add_writer(lcac_fed_standby *sb, dds_entity_t writer, const
     if (w->takeover < 0)
         return add_fail(err, err_size, "the takeover writer (" LCAC_FED_STANDBY_TAKEOVER_PROFILE ")",
                         w->takeover);
+    rc = dds_get_instance_handle(w->takeover, &w->self_takeover);
+    if (rc < 0)
+        return add_fail(err, err_size, "the takeover writer's handle", rc);
     if (!sb->waitset) {
         sb->waitset = dds_create_waitset(dds_get_participant(writer));
         if (sb->waitset < 0)
@@ -130,8 +133,9 @@ static void poll_watches(lcac_fed_standby *sb)
             dds_sample_info_t info;
             if (dds_take(w->watch, samples, &info, 1, 1) <= 0)
                 break;
-            if (!info.valid_data || info.publication_handle == w->self)
-                continue;
+            if (!info.valid_data || info.publication_handle == w->self ||
+                info.publication_handle == w->self_takeover)
+                continue; /* this standby's own */
             long long tick;
             memcpy(&tick, w->scratch + w->tick_offset, sizeof tick);
             if (tick > w->seen && tick <= w->newest + LCAC_FED_STANDBY_HORIZON)
@@ -261,6 +265,7 @@ void lcac_fed_standby_check(lcac_fed_standby *sb, long long tick, double deadlin
         return;
     if (sb->owner) {
         const double now = lcac_fed_monotonic_s();
+        poll_watches(sb); /* drained (keep-all), and fresh for a hand-back */
         if (!hand_back(sb, now))
             confirm(sb, now);
         return;
@@ -292,12 +297,12 @@ void lcac_fed_standby_idle(void *ctx)
     if (!sb || !sb->is_standby)
         return;
     const double now = lcac_fed_monotonic_s();
+    poll_watches(sb); /* keeps the watch readers (keep-all) short */
     if (sb->owner) {
         if (!sb->realtime)
             confirm(sb, now);
         return;
     }
-    poll_watches(sb); /* keeps the watch readers (keep-all) short */
     poll_peers(sb, now); /* learn of the primary's loss soon */
     int alive = 0;
     const int st = lcac_fed_peer_state(sb->fed, sb->primary, &alive);

@@ -93,7 +93,7 @@ typedef struct lcac_fed_standby_writer {
     dds_entity_t writer;
     dds_entity_t watch;                       /* a reader of the writer's topic */
     dds_entity_t takeover;                    /* the same topic, LCAC_FED_STANDBY_TAKEOVER_PROFILE */
-    dds_instance_handle_t self;               /* the writer's handle (its own samples) */
+    dds_instance_handle_t self, self_takeover; /* both writers' handles (own samples) */
     long long seen;                           /* newest tick seen from another writer; -1 */
     long long newest;                         /* newest tick written here; 0 before */
     size_t sample_size, tick_offset;

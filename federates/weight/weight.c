@@ -60,7 +60,8 @@ static void learn_peers(dds_entity_t reader, const char *self, weight_peers *pee
     const dds_return_t n = dds_read(reader, ptrs, infos, BATCH, BATCH);
     for (dds_return_t i = 0; i < n; i++) {
         const lcac_fom_FederateStatus *s = ptrs[i];
-        if (!infos[i].valid_data || strcmp(s->federate, self) == 0 ||
+        if (!infos[i].valid_data || lcac_fed_status_check(s, NULL) != 0 || /* counted by the runtime */
+            strcmp(s->federate, self) == 0 ||
             strcmp(s->role, "launcher") == 0)
             continue;
         size_t k = 0;
