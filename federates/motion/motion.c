@@ -415,6 +415,7 @@ int lcac_motion_federate_with(const lcac_fed_options *o, const lcac_fed_standby_
     const int rc = run(m, err, err_size);
     if (rc != 0)
         lcac_fed_log(m->fed, "%s", err);
+    lcac_fed_standby_report(&m->sb);
     lcac_fed_resign(m->fed);
     motion_fed_free(m);
     return rc;

@@ -613,6 +613,7 @@ int lcac_overland_federate_with(const lcac_fed_options *o, const lcac_overland_f
     const int rc = run(ov, err, err_size);
     if (rc != 0)
         lcac_fed_log(ov->fed, "%s", err);
+    lcac_fed_standby_report(&ov->sb);
     lcac_fed_resign(ov->fed);
     overland_fed_free(ov);
     return rc;

@@ -312,6 +312,16 @@ void lcac_fed_standby_idle(void *ctx)
     take_over(sb, "its status lost liveliness");
 }
 
+void lcac_fed_standby_report(const lcac_fed_standby *sb)
+{
+    if (!sb || !sb->is_standby)
+        return;
+    lcac_fed_log(sb->fed, "hot standby of '%s': %lld takeovers, %lld handed back, %s at the end "
+                 "(last takeover at tick %lld), %lld samples republished", sb->primary,
+                 sb->takeovers, sb->handbacks, sb->owner ? "the owner" : "not the owner",
+                 sb->takeovers > 0 ? sb->takeover_tick : -1LL, sb->republished);
+}
+
 int lcac_fed_take_standby_options(int *argc, char **argv, const char *prog, const char *role,
                                   lcac_fed_standby_options *out)
 {

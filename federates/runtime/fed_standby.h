@@ -61,9 +61,12 @@
  * time, SIGKILL of the primary past tick 1500, load average 7 to 20 from
  * other work on the machine): before, the largest interval between
  * consecutive OverlandForces ticks' first writes was 1011 ms (30 frames
- * without forces); now 55 ms for overland (0 frames used older forces;
- * 67 ms and one frame with dds_set_qos) and 42 to 68 ms for motion's
- * CraftState (0 frames used an older state).
+ * without forces); now 53 to 56 ms for overland (0 frames used older
+ * forces; 67 ms and one frame with dds_set_qos) and 42 to 76 ms for
+ * motion's CraftState, 0 frames of overland with an older state (motion
+ * writes a frame's state early, right after the forces, so the gap to the
+ * takeover at 0.25 into the state's frame can exceed two frames of wall
+ * time while every consumer still has it within its budget).
  *
  * Only for samples without sequences or strings (copied byte for byte).
  */
@@ -168,5 +171,10 @@ void lcac_fed_standby_check(lcac_fed_standby *sb, long long tick, double deadlin
 /* Called every frame and while waiting (lcac_fed_set_idle): when the
  * primary is lost, take over; in lockstep republish until delivery moves on. */
 void lcac_fed_standby_idle(void *sb);
+
+/* One log line: takeovers, hand-backs, whether it owns the outputs at the
+ * end and the tick of its last takeover (the takeovers' own lines stop
+ * after 10).  Before the federate resigns. */
+void lcac_fed_standby_report(const lcac_fed_standby *sb);
 
 #endif

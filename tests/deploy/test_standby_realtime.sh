@@ -79,16 +79,16 @@ kill_run() {
   # the takeover that counts: the last, at the kill (an earlier one, of a
   # primary that was only late on this loaded host, was handed back; one in
   # the frame or two before the kill may not have been yet)
-  local took n_took n_back took_tick
-  took=$(grep -h "took over from '$role'" "$dir/logs/$role-standby.log" | tail -1)
-  n_took=$(grep -c "took over from '$role'" "$dir/logs/$role-standby.log")
-  n_back=$(grep -c "handed back to '$role'" "$dir/logs/$role-standby.log")
-  took_tick=$(echo "$took" | sed -nE 's/.*\(its tick ([0-9]+) missing.*/\1/p')
-  echo "$role-standby: $n_took takeovers, $n_back handed back (a primary only late)"
-  if [ -n "$took" ] && [ $((n_took - n_back)) -eq 1 ] && { [ -z "$took_tick" ] || [ "$took_tick" -gt $((K - 10)) ]; }; then
-    pass "$role: the standby took over after the kill and kept it: ${took#*] }"
+  # (its report line: "N takeovers, M handed back, the owner at the end
+  # (last takeover at tick X)"; the takeovers' own lines stop after 10)
+  local report took_tick
+  report=$(grep -h "hot standby of '$role': " "$dir/logs/$role-standby.log" | tail -1)
+  took_tick=$(echo "$report" | sed -nE 's/.*the owner at the end \(last takeover at tick ([0-9]+)\).*/\1/p')
+  echo "$role-standby: ${report#*: }"
+  if [ -n "$took_tick" ] && [ "$took_tick" -gt $((K - 10)) ]; then
+    pass "$role: the standby took over at the kill (tick $took_tick) and kept it"
   else
-    fail "$role: no takeover after the kill (last: '${took#*] }', $n_took takeovers, $n_back handed back)"
+    fail "$role: no takeover kept from the kill on: '${report#*] }'"
   fi
   local out other
   if [ "$role" = overland ]; then out=lcac_OverlandForces other=lcac_CraftState; else out=lcac_CraftState other=lcac_OverlandForces; fi
