@@ -260,9 +260,8 @@
       Created and matched when the standby starts, silent until it takes
       over: its first sample outranks the primary's at once (raising the
       first writer's strength with dds_set_qos goes through discovery, and a
-      sample written right after it could still be dropped).  When a primary
-      that was only slow goes on, the standby hands ownership back by
-      unregistering its instance: autodispose off, so that is no dispose.
+      sample written right after it could still be dropped).  Autodispose
+      off: a standby that stops writing disposes nothing.
     -->
     <qos_profile name="forces_owned_takeover" base_name="lcac::forces_owned">
       <datawriter_qos>

@@ -220,54 +220,14 @@ static void poll_peers(lcac_fed_standby *sb, double now)
     sb->peers_polled_s = now;
 }
 
-/* Real time, after a takeover: a primary that was only slow goes on, and
- * its status (written after each frame's outputs) shows a tick past the
- * one this standby found missing.  Ownership goes back to it: the
- * takeover writers unregister their instance (no dispose: the profile's
- * autodispose is off), so readers take the next sample of any writer, and
- * the primary's outrank this standby's again. */
-static int hand_back(lcac_fed_standby *sb, double now)
-{
-    poll_peers(sb, now);
-    int alive = 0;
-    const int st = lcac_fed_peer_state(sb->fed, sb->primary, &alive);
-    const long long its_tick = lcac_fed_peer_tick(sb->fed, sb->primary);
-    if (!alive || st != lcac_fom_RUNNING || its_tick < sb->takeover_tick + 5)
-        return 0;
-    for (int i = 0; i < sb->nw; i++) {
-        lcac_fed_standby_writer *w = &sb->w[i];
-        const int k = (int)((unsigned long long)w->newest % LCAC_FED_STANDBY_FRAMES);
-        if (w->tick[k] != w->newest)
-            continue;
-        const dds_return_t rc = dds_unregister_instance(w->takeover, w->ring + (size_t)k * w->sample_size);
-        if (rc != DDS_RETCODE_OK)
-            lcac_fed_log(sb->fed, "dds_unregister_instance (takeover writer): %s", dds_strretcode(rc));
-        /* the newest two again with the weaker writer: a reader whose copy
-         * from the primary was dropped while this standby owned the
-         * instance takes these (no owner now), else drops them */
-        for (long long t = w->newest - 5; t <= w->newest; t += 5) {
-            const int j = (int)((unsigned long long)t % LCAC_FED_STANDBY_FRAMES);
-            if (t >= 0 && w->tick[j] == t)
-                (void)dds_write(w->writer, w->ring + (size_t)j * w->sample_size);
-        }
-    }
-    sb->owner = 0;
-    sb->confirmed = 0;
-    if (sb->handbacks++ < 10)
-        lcac_fed_log(sb->fed, "handed back to '%s': it was slow, not gone (its status at tick %lld, "
-                     "past tick %lld)", sb->primary, its_tick, sb->takeover_tick);
-    return 1;
-}
-
 void lcac_fed_standby_check(lcac_fed_standby *sb, long long tick, double deadline_s)
 {
     if (!sb || !sb->is_standby || !sb->realtime || sb->nw == 0)
         return;
     if (sb->owner) {
         const double now = lcac_fed_monotonic_s();
-        poll_watches(sb); /* drained (keep-all), and fresh for a hand-back */
-        if (!hand_back(sb, now))
-            confirm(sb, now);
+        poll_watches(sb); /* drained (keep-all) */
+        confirm(sb, now);
         return;
     }
     for (int guard = 0; guard < 10000; guard++) {
@@ -316,9 +276,9 @@ void lcac_fed_standby_report(const lcac_fed_standby *sb)
 {
     if (!sb || !sb->is_standby)
         return;
-    lcac_fed_log(sb->fed, "hot standby of '%s': %lld takeovers, %lld handed back, %s at the end "
+    lcac_fed_log(sb->fed, "hot standby of '%s': %lld takeovers, %s at the end "
                  "(last takeover at tick %lld), %lld samples republished", sb->primary,
-                 sb->takeovers, sb->handbacks, sb->owner ? "the owner" : "not the owner",
+                 sb->takeovers, sb->owner ? "the owner" : "not the owner",
                  sb->takeovers > 0 ? sb->takeover_tick : -1LL, sb->republished);
 }
 

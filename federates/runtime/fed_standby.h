@@ -46,16 +46,16 @@
  * the frames dropped meanwhile: the watch knows at once.
  *
  * A primary that was only slow, not dead: the standby takes over all the
- * same (its samples carry the values the primary computes for that tick in
- * lockstep, its own computation on its own inputs in real time; readers
- * keep one sample per tick), then, when the primary's status shows a tick
- * past the one found missing, hands ownership back: the takeover writers
- * unregister their instance (autodispose off: no dispose), so the readers
- * take the next sample of any writer and the primary's outrank the
- * standby's again; the newest two are written once more with the weak
- * writer for a reader whose primary copy was dropped meanwhile.  On this
- * loaded 2-core machine that happens a few times a minute (logged,
- * counted in takeovers and handbacks).
+ * same and keeps the outputs (its samples carry the values the primary
+ * computes for that tick in lockstep, its own computation on its own
+ * inputs in real time; readers keep one sample per tick); the primary's
+ * later samples are dropped by the readers.  On this loaded 2-core machine
+ * that happens now and then (logged; counted in takeovers).  Handing
+ * ownership back (the takeover writer unregistering its instance, which
+ * Cyclone 0.10 honours in a three-process experiment) was tried and taken
+ * out: under takeover/hand-back churn on the loaded host the recorder lost
+ * a few ticks of OverlandForces and CraftState (600 rows became 596-599),
+ * cause not found.
  *
  * Measured (bash tests/deploy/test_standby_realtime.sh, hover in real
  * time, SIGKILL of the primary past tick 1500, load average 7 to 20 from
@@ -121,7 +121,7 @@ typedef struct lcac_fed_standby {
     int confirmed;                  /* lockstep: delivery moved on; real time: republished twice */
     long long takeover_tick;        /* the tick the check found missing; -1: by liveliness */
     long long republished;          /* samples republished */
-    long long takeovers, handbacks; /* real time: a slow primary gets its outputs back */
+    long long takeovers;            /* at most one, then it owns the outputs */
     double peers_polled_s;          /* the peers' table refreshed (monotonic s) */
 } lcac_fed_standby;
 
@@ -172,7 +172,7 @@ void lcac_fed_standby_check(lcac_fed_standby *sb, long long tick, double deadlin
  * primary is lost, take over; in lockstep republish until delivery moves on. */
 void lcac_fed_standby_idle(void *sb);
 
-/* One log line: takeovers, hand-backs, whether it owns the outputs at the
+/* One log line: takeovers, whether it owns the outputs at the
  * end and the tick of its last takeover (the takeovers' own lines stop
  * after 10).  Before the federate resigns. */
 void lcac_fed_standby_report(const lcac_fed_standby *sb);

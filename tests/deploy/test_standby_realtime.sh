@@ -20,8 +20,8 @@
 #   - the largest interval between consecutive ticks' first writes around
 #     the kill, printed (a frame is 33.3 ms);
 #   - no tick lost (600 rows), the standby took over after the kill and
-#     kept it (an earlier takeover of a primary only late on this loaded
-#     host is handed back when its status goes on), only the primary died,
+#     owns the outputs (or had already, the primary late on this loaded
+#     host), only the primary died,
 #     and the launcher reports it killed by signal 9.
 # Run serially (RUN_SERIAL): timing is the point.  Loopback only.
 #     bash tests/deploy/test_standby_realtime.sh LCAC_FEDERATION
@@ -76,19 +76,20 @@ kill_run() {
   local K
   K=$(sed -nE "s/^  $role +killed by signal 9 +last tick ([0-9]+).*/\1/p" "$dir/summary.txt")
   [ -n "$K" ] || { fail "$role: no last tick of the primary in the summary"; return; }
-  # the takeover that counts: the last, at the kill (an earlier one, of a
-  # primary that was only late on this loaded host, was handed back; one in
-  # the frame or two before the kill may not have been yet)
-  # (its report line: "N takeovers, M handed back, the owner at the end
+  # the takeover: at the kill, or earlier when the primary was late on this
+  # loaded host (then the standby owned the outputs already)
+  # (its report line: "N takeovers, the owner at the end
   # (last takeover at tick X)"; the takeovers' own lines stop after 10)
   local report took_tick
   report=$(grep -h "hot standby of '$role': " "$dir/logs/$role-standby.log" | tail -1)
   took_tick=$(echo "$report" | sed -nE 's/.*the owner at the end \(last takeover at tick ([0-9]+)\).*/\1/p')
   echo "$role-standby: ${report#*: }"
   if [ -n "$took_tick" ] && [ "$took_tick" -gt $((K - 10)) ]; then
-    pass "$role: the standby took over at the kill (tick $took_tick) and kept it"
+    pass "$role: the standby took over at the kill (tick $took_tick)"
+  elif [ -n "$took_tick" ]; then # the primary was late there on this loaded host: the standby owned already
+    pass "$role: the standby owned the outputs already (took over at tick $took_tick, the primary late)"
   else
-    fail "$role: no takeover kept from the kill on: '${report#*] }'"
+    fail "$role: the standby does not own the outputs at the end: '${report#*] }'"
   fi
   local out other
   if [ "$role" = overland ]; then out=lcac_OverlandForces other=lcac_CraftState; else out=lcac_CraftState other=lcac_OverlandForces; fi
