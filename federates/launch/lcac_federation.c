@@ -3,6 +3,7 @@
  *
  *   lcac-federation [--scenario NAME] [--mode lockstep|realtime] [--out DIR]
  *                   [--domain N] [--exercise NAME] [--reverse] [--timeout S]
+ *                   [--craft-count N]
  *
  * Starts the eight federate programs as child processes (posix_spawn), all
  * in one DDS domain and partition of their own, on loopback, in the order
@@ -11,7 +12,8 @@
  * read by a status reader of this program's own federate "launcher"),
  * waits for all of them within --timeout (SIGTERM, then SIGKILL, to every
  * child on timeout or on SIGINT/SIGTERM) and leaves in DIR:
- *   trajectory.csv     the recorder's CSV, lcac-sim's columns
+ *   trajectory.csv     the recorder's CSV, lcac-sim's columns (--craft-count N
+ *                      > 1: trajectory-craft-ID.csv for each craft ID 1..N)
  *   recording.sqlite   every sample of every topic
  *   summary.txt        frames, final state, max pressures, each federate's
  *                      exit status and counters
@@ -80,6 +82,7 @@ typedef struct options {
     int external_pilot; /* --pilot external: the scenario federate publishes no PilotControls */
     const char *solver; /* --solver: the overland federate's pressure solution; NULL default */
     int standby[2];     /* --standby overland,motion: a hot standby beside the primary */
+    int craft_count;    /* --craft-count: craft 1..N, each federate runs them all */
 } options;
 
 typedef struct child {
@@ -100,6 +103,7 @@ static void usage(FILE *f)
             "                       [--stagger S] [--hosting processes|threads]\n"
             "                       [--pilot scenario|external] [--solver realtime|reference]\n"
             "                       [--standby overland|motion|overland,motion]\n"
+            "                       [--craft-count N]\n"
             "\n"
             "Runs the whole LCAC federation (scenario, weight, visual, media, propulsion,\n"
             "overland, motion, recorder) as processes on loopback and leaves in DIR the\n"
@@ -122,6 +126,9 @@ static void usage(FILE *f)
             "  --standby ROLES   also start a hot standby of overland and/or motion\n"
             "                    (overland-standby, motion-standby) that takes over the\n"
             "                    outputs if the primary is lost (processes hosting only)\n"
+            "  --craft-count N   N craft (ids 1..N, 1..%d; default 1) in the one federation,\n"
+            "                    each federate running all of them (keyed instances); every\n"
+            "                    craft flies the scenario; N > 1: trajectory-craft-ID.csv\n"
             "  --help            this text\n"
             "The scenario's instructor timeline (FREEZE with a hold, RESET) is applied by\n"
             "every federate at the same tick; lcac-instructor sends the same commands to a\n"
@@ -129,7 +136,8 @@ static void usage(FILE *f)
             "The federates are found beside this program (or in ../federates, or in\n"
             "$LCAC_FEDERATES_DIR).  With LCAC_URI_DIR set (deploy/security/make-pki.sh's\n"
             "folder) each federate ROLE runs with CYCLONEDDS_URI=file://$LCAC_URI_DIR/ROLE.xml\n"
-            "and this program with launcher.xml (DDS Security, one identity each).\n");
+            "and this program with launcher.xml (DDS Security, one identity each).\n",
+            LCAC_FED_MAX_CRAFT);
 }
 
 static int parse_args(int argc, char **argv, options *o)
@@ -141,11 +149,11 @@ static int parse_args(int argc, char **argv, options *o)
         {"timeout", required_argument, NULL, 't'},  {"help", no_argument, NULL, 'h'},
         {"stagger", required_argument, NULL, 'g'},  {"hosting", required_argument, NULL, 'H'},
         {"pilot", required_argument, NULL, 'p'},    {"solver", required_argument, NULL, 'S'},
-        {"standby", required_argument, NULL, 'B'},
+        {"standby", required_argument, NULL, 'B'},  {"craft-count", required_argument, NULL, 'N'},
         {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (options){"beach", "lcac-federation-out", "lockstep", (int)(120 + pid % 111), "", 0,
-                   600.0, 0.0, 0, 0, NULL, {0, 0}};
+                   600.0, 0.0, 0, 0, NULL, {0, 0}, 1};
     snprintf(o->exercise, sizeof o->exercise, "lcac-%ld", pid);
     int ch;
     while ((ch = getopt_long(argc, argv, "s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
@@ -194,6 +202,16 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             break;
+        case 'N': {
+            long v = strtol(optarg, &end, 10);
+            if (end == optarg || *end != '\0' || v < 1 || v > LCAC_FED_MAX_CRAFT) {
+                fprintf(stderr, "lcac-federation: --craft-count: an integer 1..%d, got '%s'\n",
+                        LCAC_FED_MAX_CRAFT, optarg);
+                return -1;
+            }
+            o->craft_count = (int)v;
+            break;
+        }
         case 's': o->scenario = optarg; break;
         case 'o': o->out = optarg; break;
         case 'r': o->reverse = 1; break;
@@ -238,6 +256,11 @@ static int parse_args(int argc, char **argv, options *o)
     }
     if ((o->standby[0] || o->standby[1]) && o->threads) {
         fprintf(stderr, "lcac-federation: --standby needs --hosting processes\n");
+        return -1;
+    }
+    if ((o->standby[0] || o->standby[1]) && o->craft_count > 1) {
+        fprintf(stderr, "lcac-federation: --standby runs one craft: not with --craft-count %d\n",
+                o->craft_count);
         return -1;
     }
     if (o->solver && o->threads) {
@@ -313,6 +336,8 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
                        const char *host_roles)
 {
     char domain[16], timeout[32], db[PATH_MAX], csv[PATH_MAX], log[PATH_MAX], saves[PATH_MAX];
+    char craft_count[16];
+    snprintf(craft_count, sizeof craft_count, "%d", o->craft_count);
     snprintf(saves, sizeof saves, "%s/saves", o->out);
     snprintf(domain, sizeof domain, "%d", o->domain);
     snprintf(timeout, sizeof timeout, "%g", o->timeout_s < 60.0 ? o->timeout_s : 60.0);
@@ -338,6 +363,10 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
     argv[n++] = timeout;
     argv[n++] = "--save-dir";
     argv[n++] = saves;
+    if (o->craft_count > 1) { /* one craft: the argv of before, unchanged */
+        argv[n++] = "--craft-count";
+        argv[n++] = craft_count;
+    }
     if (host_roles) {
         argv[n++] = "--roles";
         argv[n++] = (char *)host_roles;
@@ -477,9 +506,12 @@ static long long csv_facts(const char *path, double last[40], double pmax[4])
 
 static void write_summary(const options *o, long long frames, child *kids, int n, double wall_s)
 {
-    char path[PATH_MAX], csv[PATH_MAX];
+    char path[PATH_MAX], csv[PATH_MAX], csv_name[64];
     snprintf(path, sizeof path, "%s/summary.txt", o->out);
-    snprintf(csv, sizeof csv, "%s/trajectory.csv", o->out);
+    /* many craft: the facts of craft 1's CSV, and each craft's row count */
+    snprintf(csv_name, sizeof csv_name, o->craft_count > 1 ? "trajectory-craft-1.csv"
+                                                           : "trajectory.csv");
+    snprintf(csv, sizeof csv, "%s/%s", o->out, csv_name);
     FILE *f = fopen(path, "w");
     if (!f) {
         fprintf(stderr, "lcac-federation: cannot write %s: %s\n", path, strerror(errno));
@@ -489,8 +521,24 @@ static void write_summary(const options *o, long long frames, child *kids, int n
     const long long rows = csv_facts(csv, last, pmax);
     fprintf(f, "scenario %s, mode %s, domain %d, exercise %s, order %s\n", o->scenario, o->mode,
             o->domain, o->exercise, o->reverse ? "reversed" : "as listed");
-    fprintf(f, "frames: %lld expected, %lld in trajectory.csv; wall time %.2f s\n", frames,
-            rows < 0 ? 0 : rows, wall_s);
+    fprintf(f, "frames: %lld expected, %lld in %s; wall time %.2f s\n", frames,
+            rows < 0 ? 0 : rows, csv_name, wall_s);
+    if (o->craft_count > 1) {
+        long long least = -1, most = -1;
+        int complete = 0;
+        for (int k = 1; k <= o->craft_count; k++) {
+            char each[PATH_MAX];
+            double l[40], p[4];
+            snprintf(each, sizeof each, "%s/trajectory-craft-%d.csv", o->out, k);
+            const long long r = csv_facts(each, l, p);
+            least = least < 0 || r < least ? r : least;
+            most = r > most ? r : most;
+            complete += r == frames;
+        }
+        fprintf(f, "craft: %d (ids 1..%d), trajectory-craft-ID.csv each: %d with all %lld frames, "
+                "rows %lld..%lld\n", o->craft_count, o->craft_count, complete, frames,
+                least < 0 ? 0 : least, most < 0 ? 0 : most);
+    }
     if (rows > 0) {
         fprintf(f, "final state (tick %.0f, %.3f s): N %.3f E %.3f ft, alt %.4f ft, "
                 "roll %.5f pitch %.5f yaw %.5f rad, u %.4f v %.4f w %.4f ft/s\n",
@@ -562,13 +610,15 @@ static void plots(const options *o)
     }
     char gp[PATH_MAX];
     snprintf(gp, sizeof gp, "%s/plots.gp", o->out);
+    /* many craft: the plots of craft 1 (every craft flies the same) */
+    const char *csv = o->craft_count > 1 ? "trajectory-craft-1.csv" : "trajectory.csv";
     FILE *f = fopen(gp, "w");
     if (!f) {
         fprintf(stderr, "lcac-federation: cannot write %s: %s\n", gp, strerror(errno));
         return;
     }
     fprintf(f,
-            "# lcac-federation's plots of trajectory.csv (run: cd DIR && gnuplot plots.gp)\n"
+            "# lcac-federation's plots of %s (run: cd DIR && gnuplot plots.gp)\n"
             "set datafile separator ','\n"
             "set key autotitle columnhead\n"
             "set grid\n"
@@ -576,17 +626,17 @@ static void plots(const options *o)
             "set output 'trajectory.png'\n"
             "set title 'Trajectory over the terrain (%s)'\n"
             "set xlabel 'east, ft'; set ylabel 'north, ft'; set size ratio -1\n"
-            "plot 'trajectory.csv' using 4:3 with lines lw 2 title 'CG'\n"
+            "plot '%s' using 4:3 with lines lw 2 title 'CG'\n"
             "set size noratio\n"
             "set output 'pressures.png'\n"
             "set title 'Pressures'; set xlabel 't, s'; set ylabel 'gauge pressure, lb/ft^2'\n"
-            "plot for [c=15:18] 'trajectory.csv' using 2:c with lines\n"
+            "plot for [c=15:18] '%s' using 2:c with lines\n"
             "set output 'attitude.png'\n"
             "set title 'Attitude'; set ylabel 'angle, deg'\n"
-            "plot 'trajectory.csv' using 2:($6*180/pi) with lines title 'roll', "
+            "plot '%s' using 2:($6*180/pi) with lines title 'roll', "
             "'' using 2:($7*180/pi) with lines title 'pitch', "
             "'' using 2:($8*180/pi) with lines title 'yaw'\n",
-            o->scenario);
+            csv, o->scenario, csv, csv, csv);
     fclose(f);
     /* gnuplot reads its script from DIR: run it there through sh -c "cd". */
     char cmd[PATH_MAX + 64];
@@ -826,7 +876,7 @@ int main(int argc, char **argv)
     }
     write_summary(&o, frames, kids, nkids, wall);
     plots(&o);
-    fprintf(stderr, "lcac-federation: %s/summary.txt, %s/trajectory.csv, %s/recording.sqlite\n",
-            o.out, o.out, o.out);
+    fprintf(stderr, "lcac-federation: %s/summary.txt, %s/%s, %s/recording.sqlite\n", o.out,
+            o.out, o.craft_count > 1 ? "trajectory-craft-ID.csv" : "trajectory.csv", o.out);
     return rc;
 }

@@ -34,6 +34,14 @@
 #include "load.h"
 #include "sim.h"
 
+/* One craft of the set: its GC offset and the collision volumes it
+ * reached at the previous frame. */
+typedef struct media_craft {
+    double gc_offset_body_ft[3];
+    size_t reached[LCAC_MAX_COLLISIONS];
+    size_t n_reached;
+} media_craft;
+
 typedef struct media_fed {
     lcac_fed_options opt;      /* the caller's, with this database's terrain hash */
     lcac_craft_params craft;
@@ -46,11 +54,10 @@ typedef struct media_fed {
     lcac_fed_input state_in, weight_in;
     int have_inputs;
     dds_entity_t media_wr, event_wr;
-    double gc_offset_body_ft[3];
-    lcac_media_sample sample;                        /* media(T) */
+    media_craft *crafts;                             /* opt.craft_count, allocated once */
+    int ncraft;
+    lcac_media_sample sample;                        /* media(T) of the craft being stepped */
     lcac_fom_Feature features[LCAC_MAX_FEATURES_PER_STEP]; /* what the sample's sequence points at */
-    size_t reached[LCAC_MAX_COLLISIONS];             /* volumes reached at the previous frame */
-    size_t n_reached;
     long long events;
 } media_fed;
 
@@ -102,11 +109,14 @@ static int open_io(media_fed *v, char *err, size_t err_size)
  * for late joiners), waited for up to timeout_s: its GC offset. */
 static int wait_weight(media_fed *v, char *err, size_t err_size)
 {
-    const lcac_fom_WeightBalance *w =
-        lcac_fed_input_static(&v->weight_in, v->opt.timeout_s, err, err_size);
-    if (!w)
-        return -1;
-    memcpy(v->gc_offset_body_ft, w->gc_offset_body_ft, sizeof v->gc_offset_body_ft);
+    for (int k = 0; k < v->ncraft; k++) {
+        const lcac_fom_WeightBalance *w =
+            lcac_fed_input_static_k(&v->weight_in, k, v->opt.timeout_s, err, err_size);
+        if (!w)
+            return -1;
+        memcpy(v->crafts[k].gc_offset_body_ft, w->gc_offset_body_ft,
+               sizeof v->crafts[k].gc_offset_body_ft);
+    }
     return 0;
 }
 
@@ -121,12 +131,12 @@ static void report_counters(media_fed *v)
 
 /* TerrainMedia(T) from the sample: the feature sequence points into
  * v->features (no allocation per frame; _release false, Cyclone only reads it). */
-static int publish_media(media_fed *v, long long T, char *err, size_t err_size)
+static int publish_media(media_fed *v, int k, long long T, char *err, size_t err_size)
 {
     const lcac_media_sample *m = &v->sample;
     lcac_fom_TerrainMedia msg;
     memset(&msg, 0, sizeof msg);
-    msg.craft_id = v->opt.craft_id;
+    msg.craft_id = v->opt.craft_id + k;
     msg.tick = T;
     for (int i = 0; i < LCAC_SKIRT_SEGMENTS; i++) {
         msg.friction_coef[i] = m->friction_coef[i];
@@ -163,12 +173,12 @@ static int holds(const size_t *set, size_t n, size_t x)
     return 0;
 }
 
-static int publish_event(media_fed *v, long long T, size_t volume, bool reached, char *err,
-                         size_t err_size)
+static int publish_event(media_fed *v, int k, long long T, size_t volume, bool reached,
+                         char *err, size_t err_size)
 {
     lcac_fom_CollisionEvent ev;
     memset(&ev, 0, sizeof ev);
-    ev.craft_id = v->opt.craft_id;
+    ev.craft_id = v->opt.craft_id + k;
     ev.tick = T;
     snprintf(ev.volume, sizeof ev.volume, "%.48s", v->ground.features.collisions[volume].name);
     ev.reached = reached;
@@ -178,56 +188,77 @@ static int publish_event(media_fed *v, long long T, size_t volume, bool reached,
                  dds_strretcode(rc));
         return -1;
     }
-    lcac_fed_log(v->fed, "tick %lld: %s collision volume '%s'", T, reached ? "reached" : "left",
-                 ev.volume);
+    if (v->ncraft > 1)
+        lcac_fed_log(v->fed, "tick %lld: craft %d %s collision volume '%s'", T, (int)ev.craft_id,
+                     reached ? "reached" : "left", ev.volume);
+    else
+        lcac_fed_log(v->fed, "tick %lld: %s collision volume '%s'", T,
+                     reached ? "reached" : "left", ev.volume);
     v->events++;
     return 0;
 }
 
 /* CollisionEvents for the change from the previous frame's set: the ones
  * left (FALSE), then the ones newly reached (TRUE), in the media's order. */
-static int collision_events(media_fed *v, long long T, char *err, size_t err_size)
+static int collision_events(media_fed *v, int k, long long T, char *err, size_t err_size)
 {
     const lcac_media_sample *m = &v->sample;
-    for (size_t i = 0; i < v->n_reached; i++)
-        if (!holds(m->collisions, m->n_collisions, v->reached[i]) &&
-            publish_event(v, T, v->reached[i], false, err, err_size) != 0)
+    media_craft *c = &v->crafts[k];
+    for (size_t i = 0; i < c->n_reached; i++)
+        if (!holds(m->collisions, m->n_collisions, c->reached[i]) &&
+            publish_event(v, k, T, c->reached[i], false, err, err_size) != 0)
             return -1;
     for (size_t i = 0; i < m->n_collisions; i++)
-        if (!holds(v->reached, v->n_reached, m->collisions[i]) &&
-            publish_event(v, T, m->collisions[i], true, err, err_size) != 0)
+        if (!holds(c->reached, c->n_reached, m->collisions[i]) &&
+            publish_event(v, k, T, m->collisions[i], true, err, err_size) != 0)
             return -1;
-    memcpy(v->reached, m->collisions, m->n_collisions * sizeof m->collisions[0]);
-    v->n_reached = m->n_collisions;
+    memcpy(c->reached, m->collisions, m->n_collisions * sizeof m->collisions[0]);
+    c->n_reached = m->n_collisions;
     return 0;
 }
 
-/* One frame T: state(T), the media step, TerrainMedia(T), the events. */
-static int media_frame(media_fed *v, long long T, char *err, size_t err_size)
+/* One frame T of craft k: state(T), the media step, TerrainMedia(T), the
+ * events; the budget ends budget_end_s (from the frame's release). */
+static int media_craft_frame(media_fed *v, int k, long long T, double budget_end_s, char *err,
+                             size_t err_size)
 {
-    lcac_fed_release_tick(v->fed, T);
     char why[256];
     const lcac_fom_CraftState *m =
-        lcac_fed_input_frame_now(&v->state_in, T, v->opt.mode, LCAC_FED_BUDGET_MEDIA,
-                                 LCAC_FRAME_TICKS, v->opt.timeout_s, why, sizeof why);
+        lcac_fed_input_frame_k(&v->state_in, k, T, v->opt.mode, budget_end_s, v->opt.timeout_s,
+                               why, sizeof why);
     if (!m) {
         if (lcac_fed_should_stop(v->fed))
             return 1;
-        snprintf(err, err_size, "media tick %lld, craft %d: %s", T, v->opt.craft_id, why);
+        snprintf(err, err_size, "media tick %lld, craft %d: %s", T, v->opt.craft_id + k, why);
         return -1;
     }
     lcac_craft_state s;
     lcac_fed_state_from_fom(m, &s);
-    if (lcac_media_step(&v->ground.terrain, &v->ground.features, &s, v->gc_offset_body_ft, T,
-                        &v->sample) != 0) {
+    if (lcac_media_step(&v->ground.terrain, &v->ground.features, &s,
+                        v->crafts[k].gc_offset_body_ft, T, &v->sample) != 0) {
         snprintf(err, err_size, "tick %lld: %zu features within %.0f ft of the craft, at most %d",
                  T, v->sample.n_features_total, LCAC_INFLUENCE_RADIUS_FT,
                  LCAC_MAX_FEATURES_PER_STEP);
         return -1;
     }
-    if (publish_media(v, T, err, err_size) != 0)
+    if (publish_media(v, k, T, err, err_size) != 0)
         return -1;
-    return collision_events(v, T, err, err_size);
+    return collision_events(v, k, T, err, err_size);
+}
+
+/* One frame T: every craft after the other. */
+static int media_frame(media_fed *v, long long T, char *err, size_t err_size)
+{
+    lcac_fed_release_tick(v->fed, T);
+    const double budget_end_s = lcac_fed_monotonic_s() + LCAC_FED_BUDGET_MEDIA *
+                                                             LCAC_FRAME_TICKS /
+                                                             (double)LCAC_TICKS_PER_S;
+    for (int k = 0; k < v->ncraft; k++) {
+        const int rc = media_craft_frame(v, k, T, budget_end_s, err, err_size);
+        if (rc != 0)
+            return rc;
+    }
+    return 0;
 }
 
 static void wait_for_acks(media_fed *v)
@@ -236,15 +267,19 @@ static void wait_for_acks(media_fed *v)
     dds_wait_for_acks(v->event_wr, DDS_SECS(5));
 }
 
-/* SAVE: the collision volumes reached (the events are changes of it). */
+/* SAVE: every craft's collision volumes reached (the events are changes
+ * of it), in craft order. */
 static int save_state(void *ctx, FILE *f, long long tick)
 {
     media_fed *v = ctx;
     (void)tick;
-    return lcac_fed_save_put(f, &v->n_reached, sizeof v->n_reached) != 0 ||
-                   lcac_fed_save_put(f, v->reached, v->n_reached * sizeof v->reached[0]) != 0
-               ? -1
-               : 0;
+    for (int k = 0; k < v->ncraft; k++) {
+        const media_craft *c = &v->crafts[k];
+        if (lcac_fed_save_put(f, &c->n_reached, sizeof c->n_reached) != 0 ||
+            lcac_fed_save_put(f, c->reached, c->n_reached * sizeof c->reached[0]) != 0)
+            return -1;
+    }
+    return 0;
 }
 
 static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
@@ -252,11 +287,14 @@ static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_t
     media_fed *v = ctx;
     (void)from_tick;
     (void)at_tick;
-    size_t n = 0;
-    if (lcac_fed_save_get(f, &n, sizeof n) != 0 || n > LCAC_MAX_COLLISIONS ||
-        lcac_fed_save_get(f, v->reached, n * sizeof v->reached[0]) != 0)
-        return -1;
-    v->n_reached = n;
+    for (int k = 0; k < v->ncraft; k++) {
+        media_craft *c = &v->crafts[k];
+        size_t n = 0;
+        if (lcac_fed_save_get(f, &n, sizeof n) != 0 || n > LCAC_MAX_COLLISIONS ||
+            lcac_fed_save_get(f, c->reached, n * sizeof c->reached[0]) != 0)
+            return -1;
+        c->n_reached = n;
+    }
     return 0;
 }
 
@@ -280,8 +318,8 @@ static int run(media_fed *v, char *err, size_t err_size)
         const enum lcac_fed_gate g = lcac_fed_run_gate(&run, T, NULL, NULL);
         if (g == LCAC_FED_END)
             break;
-        if (g == LCAC_FED_RESET)
-            v->n_reached = 0;
+        for (int k = 0; g == LCAC_FED_RESET && k < v->ncraft; k++)
+            v->crafts[k].n_reached = 0;
         const int rc = media_frame(v, T, err, err_size);
         if (rc < 0)
             return -1;
@@ -305,7 +343,11 @@ int lcac_media_federate(const lcac_fed_options *o, char *err, size_t err_size)
         snprintf(err, err_size, "out of memory");
         return -1;
     }
-    int rc = load_world(v, o, err, err_size);
+    v->ncraft = o->craft_count > 0 ? o->craft_count : 1;
+    v->crafts = calloc((size_t)v->ncraft, sizeof *v->crafts);
+    int rc = v->crafts ? load_world(v, o, err, err_size) : -1;
+    if (!v->crafts)
+        snprintf(err, err_size, "out of memory");
     if (rc == 0) {
         v->fed = lcac_fed_join(&v->opt, err, err_size);
         rc = v->fed ? 0 : -1;
@@ -324,6 +366,7 @@ int lcac_media_federate(const lcac_fed_options *o, char *err, size_t err_size)
         lcac_ground_free(&v->ground);
     if (v->have_scenario)
         lcac_scenario_free(&v->scenario);
+    free(v->crafts);
     free(v);
     return rc;
 }

@@ -13,7 +13,9 @@
  * CVODE is re-initialised every frame (motion.h), so state(T + 5) is a
  * pure function of state(T), the wrench, the mass properties and dt: the
  * lockstep federation equals lcac-sim bit for bit, and so does a standby
- * that computes the same frame.
+ * that computes the same frame.  The same is why one integrator serves
+ * every craft of a --craft-count set: each frame steps craft after craft,
+ * each from its own state and mass properties (motion_craft).
  *
  *   reads      InitialConditions (static data; the trim: state(0))
  *              WeightBalance     (static data; the mass properties)
@@ -46,6 +48,13 @@ const char lcac_motion_usage[] =
 /* A force or moment beyond this is no physical input (lbf, ft lbf). */
 #define MOTION_MAX_WRENCH 1e12
 
+/* One craft of the set: its mass properties, initial and current state. */
+typedef struct motion_craft {
+    lcac_mass_props mass;
+    lcac_craft_state initial; /* the initial conditions' state: state(0), and state(R) of a reset */
+    lcac_craft_state state;   /* the state of the frame being run */
+} motion_craft;
+
 typedef struct motion_fed {
     const lcac_fed_options *o;
     lcac_fed *fed;
@@ -53,7 +62,8 @@ typedef struct motion_fed {
     lcac_terrain_types types;
     lcac_scenario scenario;
     int scenario_loaded;
-    lcac_mass_props mass;
+    motion_craft *crafts;     /* o->craft_count, allocated once at the start */
+    int ncraft;
     lcac_motion *motion;
     lcac_fed_input ic, weight, overland, thrust;
     int inputs_made;
@@ -62,8 +72,6 @@ typedef struct motion_fed {
     lcac_fed_run run;
     lcac_fed_standby sb;      /* a standby's kept states (fed_standby.h) */
     const char *writer_profile;
-    lcac_craft_state initial; /* the initial conditions' state: state(0), and state(R) of a reset */
-    lcac_craft_state *current; /* the state of the frame being run (run_frames') */
     double release_s;  /* when the current frame was released (monotonic s) */
 } motion_fed;
 
@@ -130,14 +138,14 @@ static void release(motion_fed *m, long long tick)
     m->release_s = lcac_fed_monotonic_s();
 }
 
-/* A frame input (lcac_fed_input_frame) with this federate's budget. */
-static const void *frame_input(motion_fed *m, lcac_fed_input *in, long long tick, char *err,
-                               size_t err_size)
+/* A frame input of craft k (lcac_fed_input_frame_k) with this federate's budget. */
+static const void *frame_input(motion_fed *m, lcac_fed_input *in, int k, long long tick,
+                               char *err, size_t err_size)
 {
     const double budget_end_s =
         m->release_s + LCAC_FED_BUDGET_MOTION * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
-    return lcac_fed_input_frame(in, tick, m->o->mode, budget_end_s, m->o->timeout_s, err,
-                                err_size);
+    return lcac_fed_input_frame_k(in, k, tick, m->o->mode, budget_end_s, m->o->timeout_s, err,
+                                  err_size);
 }
 
 static void report_counters(motion_fed *m, int final)
@@ -218,11 +226,11 @@ static int make_endpoints(motion_fed *m, char *err, size_t err_size)
  * state is volatile, so state(0) must not go out before they listen. */
 #define MOTION_STATE_READERS 4 /* overland, propulsion, visual, media */
 
-static int publish_state(motion_fed *m, const lcac_craft_state *s, long long tick, char *err,
-                         size_t err_size)
+static int publish_state(motion_fed *m, int k, const lcac_craft_state *s, long long tick,
+                         char *err, size_t err_size)
 {
     lcac_fom_CraftState out;
-    lcac_fed_state_to_fom(s, m->o->craft_id, tick, &out);
+    lcac_fed_state_to_fom(s, m->o->craft_id + k, tick, &out);
     const dds_return_t rc = lcac_fed_standby_write(&m->sb, m->state_writer, &out);
     if (rc != DDS_RETCODE_OK) {
         snprintf(err, err_size, "writing %s at tick %lld: %s", LCAC_TOPIC_CRAFT_STATE, tick,
@@ -234,14 +242,15 @@ static int publish_state(motion_fed *m, const lcac_craft_state *s, long long tic
 
 /* ---- the frames ------------------------------------------------------------ */
 
-/* One step T -> T + 5 from state(T) (*s), published and left in *s. */
-static int step(motion_fed *m, long long T, lcac_craft_state *s, char *err, size_t err_size)
+/* One step of craft k T -> T + 5 from state(T), published and kept. */
+static int step(motion_fed *m, int k, long long T, char *err, size_t err_size)
 {
-    const lcac_fom_OverlandForces *of = frame_input(m, &m->overland, T, err, err_size);
+    lcac_craft_state *s = &m->crafts[k].state;
+    const lcac_fom_OverlandForces *of = frame_input(m, &m->overland, k, T, err, err_size);
     if (!of)
         return -1;
     lcac_fed_standby_delivered(&m->sb, T); /* overland(T) read state(T) */
-    const lcac_fom_PropulsionForces *pf = frame_input(m, &m->thrust, T, err, err_size);
+    const lcac_fom_PropulsionForces *pf = frame_input(m, &m->thrust, k, T, err, err_size);
     if (!pf)
         return -1;
     if (of->status != 0) {
@@ -256,13 +265,14 @@ static int step(motion_fed *m, long long T, lcac_craft_state *s, char *err, size
     lcac_vec3_accumulate(applied.moment_body_ftlbf, pf->moment_body_ftlbf);
     const double dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
     lcac_craft_state next;
-    const int rc = lcac_motion_step(m->motion, &m->mass, &applied, dt_s, s, &next);
+    const int rc = lcac_motion_step(m->motion, &m->crafts[k].mass, &applied, dt_s, s, &next);
     if (rc != 0) {
-        snprintf(err, err_size, "tick %lld: the equations of motion failed (%d)", T, rc);
+        snprintf(err, err_size, "tick %lld: craft %d: the equations of motion failed (%d)", T,
+                 m->o->craft_id + k, rc);
         return -1;
     }
     *s = next;
-    return publish_state(m, s, T + LCAC_FRAME_TICKS, err, err_size);
+    return publish_state(m, k, s, T + LCAC_FRAME_TICKS, err, err_size);
 }
 
 /* 1: the loop should end here (stop, refusal: rc in *rc), 0: go on. */
@@ -284,13 +294,16 @@ static int frame_end(motion_fed *m, long long T, int *rc, char *err, size_t err_
  * output is the initial state instead of a step, so every federate's frame
  * R starts from the initial conditions as frame 0 did.
  */
-/* SAVE before frame tick: the state of tick tick (motion's only memory:
- * CVODE starts afresh every frame). */
+/* SAVE before frame tick: every craft's state of tick tick, in craft
+ * order (motion's only memory: CVODE starts afresh every frame). */
 static int save_state(void *ctx, FILE *f, long long tick)
 {
     motion_fed *m = ctx;
     (void)tick;
-    return lcac_fed_save_put(f, m->current, sizeof *m->current);
+    for (int k = 0; k < m->ncraft; k++)
+        if (lcac_fed_save_put(f, &m->crafts[k].state, sizeof m->crafts[k].state) != 0)
+            return -1;
+    return 0;
 }
 
 static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
@@ -298,38 +311,55 @@ static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_t
     motion_fed *m = ctx;
     (void)from_tick;
     (void)at_tick;
-    return lcac_fed_save_get(f, m->current, sizeof *m->current);
+    for (int k = 0; k < m->ncraft; k++)
+        if (lcac_fed_save_get(f, &m->crafts[k].state, sizeof m->crafts[k].state) != 0)
+            return -1;
+    return 0;
 }
 
 static const lcac_fed_run_hooks motion_hooks = {save_state, restore_state};
 
-static int run_frames(motion_fed *m, lcac_craft_state *s, char *err, size_t err_size)
+/* A RESTORE at next: state(next) of every craft is its saved state. */
+static int restore_frame(motion_fed *m, FILE *saved, long long next, long long from, char *err,
+                         size_t err_size)
 {
-    m->current = s;
+    int bad = 0;
+    for (int k = 0; k < m->ncraft && !bad; k++)
+        bad = lcac_fed_save_get(saved, &m->crafts[k].state, sizeof m->crafts[k].state) != 0 ||
+              publish_state(m, k, &m->crafts[k].state, next, err, err_size) != 0;
+    fclose(saved);
+    if (bad)
+        snprintf(err, err_size, "RESTORE at tick %lld: the saved state of tick %lld "
+                 "could not be read or published", next, from);
+    return bad ? -1 : 0;
+}
+
+static int run_frames(motion_fed *m, char *err, size_t err_size)
+{
     lcac_fed_run_set_hooks(&m->run, &motion_hooks, m);
     for (long long T = 0;; T += LCAC_FRAME_TICKS) {
         if (lcac_fed_run_gate(&m->run, T, NULL, NULL) == LCAC_FED_END)
             return 0;
         release(m, T);
-        if (T == 0 && publish_state(m, s, 0, err, err_size) != 0)
-            return -1;
+        for (int k = 0; T == 0 && k < m->ncraft; k++)
+            if (publish_state(m, k, &m->crafts[k].state, 0, err, err_size) != 0)
+                return -1;
         const long long next = T + LCAC_FRAME_TICKS;
         long long from = -1;
         FILE *saved = lcac_fed_run_restore_at(&m->run, next, &from);
-        if (saved) { /* a RESTORE at next: state(next) is the saved state */
-            const int got = lcac_fed_save_get(saved, s, sizeof *s);
-            fclose(saved);
-            if (got != 0 || publish_state(m, s, next, err, err_size) != 0) {
-                snprintf(err, err_size, "RESTORE at tick %lld: the saved state of tick %lld "
-                         "could not be read or published", next, from);
+        if (saved) {
+            if (restore_frame(m, saved, next, from, err, err_size) != 0)
                 return -1;
-            }
         } else if (lcac_fed_run_reset_at(&m->run, next)) {
-            *s = m->initial;
-            if (publish_state(m, s, next, err, err_size) != 0)
-                return -1;
-        } else if (next < m->run.end && step(m, T, s, err, err_size) != 0) {
-            return lcac_fed_should_stop(m->fed) ? 0 : -1;
+            for (int k = 0; k < m->ncraft; k++) {
+                m->crafts[k].state = m->crafts[k].initial;
+                if (publish_state(m, k, &m->crafts[k].state, next, err, err_size) != 0)
+                    return -1;
+            }
+        } else if (next < m->run.end) {
+            for (int k = 0; k < m->ncraft; k++) /* craft after craft, in the same frame */
+                if (step(m, k, T, err, err_size) != 0)
+                    return lcac_fed_should_stop(m->fed) ? 0 : -1;
         }
         int rc = 0;
         if (frame_end(m, T, &rc, err, err_size))
@@ -346,22 +376,25 @@ static int run(motion_fed *m, char *err, size_t err_size)
         lcac_fed_wait_matched(m->fed, m->state_writer, LCAC_TOPIC_CRAFT_STATE,
                               MOTION_STATE_READERS, m->o->timeout_s, err, err_size) != 0)
         return lcac_fed_should_stop(m->fed) ? 0 : -1;
-    const lcac_fom_InitialConditions *ic =
-        lcac_fed_input_static(&m->ic, m->o->timeout_s, err, err_size);
-    if (!ic)
-        return lcac_fed_should_stop(m->fed) ? 0 : -1;
-    lcac_fed_state_from_fom(&ic->state, &m->initial);
-    lcac_craft_state s = m->initial;
-    const lcac_fom_WeightBalance *w =
-        lcac_fed_input_static(&m->weight, m->o->timeout_s, err, err_size);
-    if (!w)
-        return lcac_fed_should_stop(m->fed) ? 0 : -1;
-    lcac_fed_mass_from_fom(w, &m->mass);
+    for (int k = 0; k < m->ncraft; k++) {
+        motion_craft *c = &m->crafts[k];
+        const lcac_fom_InitialConditions *ic =
+            lcac_fed_input_static_k(&m->ic, k, m->o->timeout_s, err, err_size);
+        if (!ic)
+            return lcac_fed_should_stop(m->fed) ? 0 : -1;
+        lcac_fed_state_from_fom(&ic->state, &c->initial);
+        c->state = c->initial;
+        const lcac_fom_WeightBalance *w =
+            lcac_fed_input_static_k(&m->weight, k, m->o->timeout_s, err, err_size);
+        if (!w)
+            return lcac_fed_should_stop(m->fed) ? 0 : -1;
+        lcac_fed_mass_from_fom(w, &c->mass);
+    }
     if (lcac_fed_run_start(&m->run, m->fed, m->frames * LCAC_FRAME_TICKS, m->o->timeout_s, err,
                            err_size) != 0)
         return lcac_fed_should_stop(m->fed) ? 0 : -1;
     lcac_fed_set_state(m->fed, lcac_fom_RUNNING, 0);
-    const int rc = run_frames(m, &s, err, err_size);
+    const int rc = run_frames(m, err, err_size);
     report_counters(m, 1); /* before the ack wait: deadlines run on once the frames end */
     /* the last states reach their readers before the writer goes */
     const dds_return_t ack = dds_wait_for_acks(m->state_writer, DDS_SECS(5));
@@ -377,6 +410,7 @@ static void motion_fed_free(motion_fed *m)
     for (int i = 0; i < m->inputs_made; i++)
         lcac_fed_input_fini(ins[i]);
     lcac_motion_free(m->motion);
+    free(m->crafts);
     lcac_fed_standby_fini(&m->sb);
     if (m->scenario_loaded)
         lcac_scenario_free(&m->scenario);
@@ -398,6 +432,14 @@ int lcac_motion_federate_with(const lcac_fed_options *o, const lcac_fed_standby_
         return -1;
     }
     m->o = o;
+    m->ncraft = o->craft_count > 0 ? o->craft_count : 1;
+    m->crafts = calloc((size_t)m->ncraft, sizeof *m->crafts);
+    if (!m->crafts || (sb->standby && m->ncraft > 1)) {
+        snprintf(err, err_size, m->crafts ? "a hot standby runs one craft (--craft-count 1)"
+                                          : "out of memory");
+        motion_fed_free(m);
+        return -1;
+    }
     m->writer_profile = sb->standby ? "lcac::forces_owned_standby" : "lcac::forces_owned_primary";
     m->fed = lcac_fed_join(o, err, err_size);
     if (!m->fed) {

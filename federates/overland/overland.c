@@ -64,6 +64,16 @@ typedef struct overland_terrain {
     int water_segments;
 } overland_terrain;
 
+/* One craft of the set: the cushion's memory, its mass properties and
+ * trim, and what a RESTORE gave its frame. */
+typedef struct overland_craft {
+    lcac_mass_props mass;
+    lcac_cushion_memory mem;
+    overland_terrain restored;     /* a RESTORE's frame's earlier inputs */
+    lcac_feature restored_features[LCAC_MAX_FEATURES_PER_STEP];
+    double ic_cushion_psf[LCAC_COMPARTMENTS], ic_bag_psf; /* the trim: memory at 0 and at a reset */
+} overland_craft;
+
 typedef struct overland_fed {
     const lcac_fed_options *o;
     lcac_fed *fed;
@@ -71,8 +81,8 @@ typedef struct overland_fed {
     lcac_terrain_types types;
     lcac_scenario scenario;
     int scenario_loaded;
-    lcac_mass_props mass;
-    lcac_cushion_memory mem;
+    overland_craft *crafts;        /* o->craft_count, allocated once at the start */
+    int ncraft;
     lcac_fed_input state, points, media, fan, weight, ic;
     int inputs_made;
     dds_entity_t forces_writer, bag_writer;
@@ -82,9 +92,7 @@ typedef struct overland_fed {
     const char *writer_profile;    /* forces_owned_primary or _standby */
     int solver_made;
     lcac_fed_run run;
-    overland_terrain restored;     /* a RESTORE's frame's earlier inputs */
-    long long restored_tick;       /* that frame; -1 none */
-    double ic_cushion_psf[LCAC_COMPARTMENTS], ic_bag_psf; /* the trim: memory at 0 and at a reset */
+    long long restored_tick;       /* a RESTORE's frame (every craft's); -1 none */
     double release_s;                          /* when the frame was released (monotonic s) */
     lcac_feature features[LCAC_MAX_FEATURES_PER_STEP]; /* media(T - 5)'s, for the step */
     lcac_cushion_output out;
@@ -241,14 +249,14 @@ static void release(overland_fed *ov, long long tick)
     ov->release_s = lcac_fed_monotonic_s();
 }
 
-/* A frame input (lcac_fed_input_frame) with this federate's budget. */
-static const void *frame_input(overland_fed *ov, lcac_fed_input *in, long long tick, char *err,
-                               size_t err_size)
+/* A frame input of craft k (lcac_fed_input_frame_k) with this federate's budget. */
+static const void *frame_input(overland_fed *ov, lcac_fed_input *in, int k, long long tick,
+                               char *err, size_t err_size)
 {
     const double budget_end_s =
         ov->release_s + LCAC_FED_BUDGET_OVERLAND * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
-    return lcac_fed_input_frame(in, tick, ov->o->mode, budget_end_s, ov->o->timeout_s, err,
-                                err_size);
+    return lcac_fed_input_frame_k(in, k, tick, ov->o->mode, budget_end_s, ov->o->timeout_s, err,
+                                  err_size);
 }
 
 static void report_counters(overland_fed *ov, int final)
@@ -344,11 +352,11 @@ static int publish(overland_fed *ov, const lcac_fom_OverlandForces *f, int with_
 
 /* The step refused (status < 0): forces zero, the status says why, so
  * motion stops with the reason rather than waiting for a frame. */
-static void publish_refusal(overland_fed *ov, long long T, int status, int water_segments)
+static void publish_refusal(overland_fed *ov, int k, long long T, int status, int water_segments)
 {
     lcac_fom_OverlandForces f;
     memset(&f, 0, sizeof f);
-    f.craft_id = ov->o->craft_id;
+    f.craft_id = ov->o->craft_id + k;
     f.tick = T;
     f.status = status;
     f.water_segments = water_segments;
@@ -362,16 +370,17 @@ static void publish_refusal(overland_fed *ov, long long T, int status, int water
  * points (the 25 grid heights), the media of T - 5 (friction, features in
  * ov->features, water), both of tick T at the run's first frame.  What a
  * SAVE keeps, so that a RESTORE can compute frame T again. */
-static int frame_terrain(overland_fed *ov, long long T, overland_terrain *t, char *err,
+static int frame_terrain(overland_fed *ov, int k, long long T, overland_terrain *t, char *err,
                          size_t err_size)
 {
     const int first = T == ov->run.origin; /* frame 0, or the frame of a reset */
     const lcac_fom_TerrainMedia *md =
-        frame_input(ov, &ov->media, first ? T : T - LCAC_FRAME_TICKS, err, err_size);
+        frame_input(ov, &ov->media, k, first ? T : T - LCAC_FRAME_TICKS, err, err_size);
     if (!md)
         return -1;
     const long long points_tick = first ? T : ((T - 1) / LCAC_VISUAL_TICKS) * LCAC_VISUAL_TICKS;
-    const lcac_fom_TerrainPoints *pt = frame_input(ov, &ov->points, points_tick, err, err_size);
+    const lcac_fom_TerrainPoints *pt =
+        frame_input(ov, &ov->points, k, points_tick, err, err_size);
     if (!pt)
         return -1;
     lcac_cushion_input in;
@@ -384,31 +393,36 @@ static int frame_terrain(overland_fed *ov, long long T, overland_terrain *t, cha
     return 0;
 }
 
-/* Overland(T): inputs by the schedule, the core step, the outputs. */
-static int step(overland_fed *ov, long long T, char *err, size_t err_size)
+/* Overland(T) of craft k: inputs by the schedule, the core step, the outputs. */
+static int step(overland_fed *ov, int k, long long T, char *err, size_t err_size)
 {
-    const lcac_fom_CraftState *st = frame_input(ov, &ov->state, T, err, err_size);
+    overland_craft *c = &ov->crafts[k];
+    const lcac_fom_CraftState *st = frame_input(ov, &ov->state, k, T, err, err_size);
     if (!st)
         return -1;
     lcac_fed_standby_delivered(&ov->sb, T - LCAC_FRAME_TICKS); /* state(T) came of forces(T - 5) */
     overland_terrain t;
-    if (T == ov->restored_tick) /* a RESTORE's frame: its earlier inputs from the save */
-        t = ov->restored;
-    else if (frame_terrain(ov, T, &t, err, err_size) != 0)
+    if (T == ov->restored_tick) { /* a RESTORE's frame: its earlier inputs from the save */
+        t = c->restored;
+        memcpy(ov->features, c->restored_features, t.n_features * sizeof ov->features[0]);
+    } else if (frame_terrain(ov, k, T, &t, err, err_size) != 0) {
         return -1;
+    }
     lcac_cushion_input in;
     memset(&in, 0, sizeof in);
     lcac_fed_state_from_fom(st, &in.state);
     if (t.water_segments > 0) {
         lcac_fed_log(ov->fed, "over water: the overwater model is outside this project");
-        publish_refusal(ov, T, OVERLAND_STATUS_WATER, t.water_segments);
+        publish_refusal(ov, k, T, OVERLAND_STATUS_WATER, t.water_segments);
         snprintf(err, err_size,
-                 "tick %lld: %d skirt segments over water or off the terrain at N %.1f E %.1f ft; "
-                 "the overwater model is outside this project, so the overland run stops here",
-                 T, t.water_segments, in.state.pos_ned_ft[0], in.state.pos_ned_ft[1]);
+                 "tick %lld: craft %d: %d skirt segments over water or off the terrain at N %.1f "
+                 "E %.1f ft; the overwater model is outside this project, so the overland run "
+                 "stops here",
+                 T, ov->o->craft_id + k, t.water_segments, in.state.pos_ned_ft[0],
+                 in.state.pos_ned_ft[1]);
         return -1;
     }
-    const lcac_fom_FanFlow *fan = frame_input(ov, &ov->fan, T, err, err_size);
+    const lcac_fom_FanFlow *fan = frame_input(ov, &ov->fan, k, T, err, err_size);
     if (!fan)
         return -1;
     memcpy(in.terrain_alt_ft, t.alt_ft, sizeof in.terrain_alt_ft);
@@ -418,17 +432,18 @@ static int step(overland_fed *ov, long long T, char *err, size_t err_size)
     in.fan.q_cfs = fan->q_cfs;
     in.fan.dq_dp_cfs_per_psf = fan->dq_dp_cfs_per_psf;
     in.fan.p_ref_psf = fan->p_ref_psf;
-    in.mass = ov->mass;
+    in.mass = c->mass;
     in.dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
-    const int rc = lcac_cushion_step_solver(&ov->craft, &ov->solver, &ov->mem, &in, &ov->out);
+    const int rc = lcac_cushion_step_solver(&ov->craft, &ov->solver, &c->mem, &in, &ov->out);
     if (rc != LCAC_OK) {
-        publish_refusal(ov, T, rc, t.water_segments);
-        snprintf(err, err_size, "tick %lld: overland refused its input (status %d)", T, rc);
+        publish_refusal(ov, k, T, rc, t.water_segments);
+        snprintf(err, err_size, "tick %lld: craft %d: overland refused its input (status %d)", T,
+                 ov->o->craft_id + k, rc);
         return -1;
     }
     lcac_fom_OverlandForces f;
     memset(&f, 0, sizeof f);
-    f.craft_id = ov->o->craft_id;
+    f.craft_id = ov->o->craft_id + k;
     f.tick = T;
     forces_to_fom(&in, &ov->out, &f);
     f.water_segments = t.water_segments;
@@ -436,35 +451,42 @@ static int step(overland_fed *ov, long long T, char *err, size_t err_size)
     return publish(ov, &f, 1, err, err_size);
 }
 
-/* SAVE: the cushion's memory and frame tick's earlier inputs. */
+/* SAVE: every craft's cushion memory and frame tick's earlier inputs, in
+ * craft order. */
 static int save_state(void *ctx, FILE *f, long long tick)
 {
     overland_fed *ov = ctx;
-    overland_terrain t;
-    char err[256];
-    if (frame_terrain(ov, tick, &t, err, sizeof err) != 0) {
-        lcac_fed_log(ov->fed, "SAVE: %s", err);
-        return -1;
+    for (int k = 0; k < ov->ncraft; k++) {
+        overland_terrain t;
+        char err[256];
+        if (frame_terrain(ov, k, tick, &t, err, sizeof err) != 0) {
+            lcac_fed_log(ov->fed, "SAVE: %s", err);
+            return -1;
+        }
+        if (lcac_fed_save_put(f, &ov->crafts[k].mem, sizeof ov->crafts[k].mem) != 0 ||
+            lcac_fed_save_put(f, &t, sizeof t) != 0 ||
+            lcac_fed_save_put(f, ov->features, t.n_features * sizeof ov->features[0]) != 0)
+            return -1;
     }
-    return lcac_fed_save_put(f, &ov->mem, sizeof ov->mem) != 0 ||
-                   lcac_fed_save_put(f, &t, sizeof t) != 0 ||
-                   lcac_fed_save_put(f, ov->features, t.n_features * sizeof ov->features[0]) != 0
-               ? -1
-               : 0;
+    return 0;
 }
 
 static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
 {
     overland_fed *ov = ctx;
     (void)from_tick;
-    overland_terrain t;
-    lcac_cushion_memory mem;
-    if (lcac_fed_save_get(f, &mem, sizeof mem) != 0 || lcac_fed_save_get(f, &t, sizeof t) != 0 ||
-        t.n_features > LCAC_MAX_FEATURES_PER_STEP ||
-        lcac_fed_save_get(f, ov->features, t.n_features * sizeof ov->features[0]) != 0)
-        return -1;
-    ov->mem = mem;
-    ov->restored = t;
+    for (int k = 0; k < ov->ncraft; k++) {
+        overland_craft *c = &ov->crafts[k];
+        overland_terrain t;
+        lcac_cushion_memory mem;
+        if (lcac_fed_save_get(f, &mem, sizeof mem) != 0 ||
+            lcac_fed_save_get(f, &t, sizeof t) != 0 || t.n_features > LCAC_MAX_FEATURES_PER_STEP ||
+            lcac_fed_save_get(f, c->restored_features,
+                              t.n_features * sizeof c->restored_features[0]) != 0)
+            return -1;
+        c->mem = mem;
+        c->restored = t;
+    }
     ov->restored_tick = at_tick;
     return 0;
 }
@@ -479,11 +501,14 @@ static int run_frames(overland_fed *ov, char *err, size_t err_size)
         const enum lcac_fed_gate g = lcac_fed_run_gate(&ov->run, T, NULL, NULL);
         if (g == LCAC_FED_END)
             return 0;
-        if (g == LCAC_FED_RESET)
-            lcac_cushion_memory_init(&ov->mem, ov->ic_cushion_psf, ov->ic_bag_psf);
+        for (int k = 0; g == LCAC_FED_RESET && k < ov->ncraft; k++) {
+            overland_craft *c = &ov->crafts[k];
+            lcac_cushion_memory_init(&c->mem, c->ic_cushion_psf, c->ic_bag_psf);
+        }
         release(ov, T);
-        if (step(ov, T, err, err_size) != 0)
-            return lcac_fed_should_stop(ov->fed) ? 0 : -1;
+        for (int k = 0; k < ov->ncraft; k++) /* craft after craft, in the same frame */
+            if (step(ov, k, T, err, err_size) != 0)
+                return lcac_fed_should_stop(ov->fed) ? 0 : -1;
         lcac_fed_set_state(ov->fed, lcac_fom_RUNNING, T);
         report_counters(ov, 0);
         if (lcac_fed_poll_peers(ov->fed, err, err_size) != 0) {
@@ -537,18 +562,21 @@ static int run(overland_fed *ov, char *err, size_t err_size)
         lcac_fed_wait_matched(ov->fed, ov->bag_writer, LCAC_TOPIC_BAG_PRESSURE, 1,
                               ov->o->timeout_s, err, err_size) != 0)
         return lcac_fed_should_stop(ov->fed) ? 0 : -1;
-    const lcac_fom_WeightBalance *w =
-        lcac_fed_input_static(&ov->weight, ov->o->timeout_s, err, err_size);
-    if (!w)
-        return lcac_fed_should_stop(ov->fed) ? 0 : -1;
-    lcac_fed_mass_from_fom(w, &ov->mass);
-    const lcac_fom_InitialConditions *ic =
-        lcac_fed_input_static(&ov->ic, ov->o->timeout_s, err, err_size);
-    if (!ic)
-        return lcac_fed_should_stop(ov->fed) ? 0 : -1;
-    memcpy(ov->ic_cushion_psf, ic->p_cushion_psf, sizeof ov->ic_cushion_psf);
-    ov->ic_bag_psf = ic->p_bag_psf;
-    lcac_cushion_memory_init(&ov->mem, ov->ic_cushion_psf, ov->ic_bag_psf);
+    for (int k = 0; k < ov->ncraft; k++) {
+        overland_craft *c = &ov->crafts[k];
+        const lcac_fom_WeightBalance *w =
+            lcac_fed_input_static_k(&ov->weight, k, ov->o->timeout_s, err, err_size);
+        if (!w)
+            return lcac_fed_should_stop(ov->fed) ? 0 : -1;
+        lcac_fed_mass_from_fom(w, &c->mass);
+        const lcac_fom_InitialConditions *ic =
+            lcac_fed_input_static_k(&ov->ic, k, ov->o->timeout_s, err, err_size);
+        if (!ic)
+            return lcac_fed_should_stop(ov->fed) ? 0 : -1;
+        memcpy(c->ic_cushion_psf, ic->p_cushion_psf, sizeof c->ic_cushion_psf);
+        c->ic_bag_psf = ic->p_bag_psf;
+        lcac_cushion_memory_init(&c->mem, c->ic_cushion_psf, c->ic_bag_psf);
+    }
     if (lcac_fed_run_start(&ov->run, ov->fed, ov->frames * LCAC_FRAME_TICKS, ov->o->timeout_s, err,
                            err_size) != 0)
         return lcac_fed_should_stop(ov->fed) ? 0 : -1;
@@ -570,6 +598,7 @@ static void overland_fed_free(overland_fed *ov)
         lcac_scenario_free(&ov->scenario);
     if (ov->solver_made)
         lcac_solver_destroy(&ov->solver);
+    free(ov->crafts);
     lcac_fed_standby_fini(&ov->sb);
     free(ov);
 }
@@ -595,6 +624,14 @@ int lcac_overland_federate_with(const lcac_fed_options *o, const lcac_overland_f
         return -1;
     }
     ov->solver_made = 1;
+    ov->ncraft = o->craft_count > 0 ? o->craft_count : 1;
+    ov->crafts = calloc((size_t)ov->ncraft, sizeof *ov->crafts);
+    if (!ov->crafts || (oo->sb.standby && ov->ncraft > 1)) {
+        snprintf(err, err_size, ov->crafts ? "a hot standby runs one craft (--craft-count 1)"
+                                           : "out of memory");
+        overland_fed_free(ov);
+        return -1;
+    }
     ov->writer_profile = oo->sb.standby ? "lcac::forces_owned_standby" : "lcac::forces_owned_primary";
     ov->o = o;
     ov->fed = lcac_fed_join(o, err, err_size);

@@ -11,11 +11,14 @@
  *     -> FanFlow(T) for overland(T), PropulsionForces(T) for motion(T).
  * The fan speed is this federate's memory, started from
  * InitialConditions.fan_speed_rpm, exactly as lcac-sim's prop_mem.
+ * With --craft-count N each craft of the set has its own (prop_craft),
+ * and each frame runs craft after craft.
  */
 #include "propulsion.h"
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -89,8 +92,18 @@ static void controls_from_fom(const lcac_fom_PilotControls *in, lcac_controls *c
 
 /* ---- the federate ---------------------------------------------------------- */
 
+/* One craft of the set: its mass, fan speed and bag pressure memory. */
+typedef struct prop_craft {
+    lcac_mass_props mass;
+    lcac_propulsion_memory mem;
+    double p_bag_prev_psf;
+    double ic_fan_speed_rpm, ic_bag_psf; /* the initial conditions: frame 0 and a reset */
+} prop_craft;
+
 typedef struct prop_fed {
     const lcac_fed_options *o;
+    prop_craft *crafts;                  /* o->craft_count, allocated once at the start */
+    int ncraft;
     lcac_fed *f;
     lcac_craft_params craft;
     lcac_terrain_types types;
@@ -99,10 +112,6 @@ typedef struct prop_fed {
     lcac_fed_input in[IN_COUNT];
     int have_in[IN_COUNT];
     dds_entity_t fan_writer, thrust_writer;
-    lcac_mass_props mass;
-    lcac_propulsion_memory mem;
-    double p_bag_prev_psf;
-    double ic_fan_speed_rpm, ic_bag_psf; /* the initial conditions: frame 0 and a reset */
     lcac_fed_run run;
     double release_s;                    /* when the frame was released (monotonic s) */
     long long restored_tick;             /* a RESTORE's frame: the bag pressure from the save */
@@ -165,45 +174,50 @@ static void report_counters(prop_fed *p)
     lcac_fed_inputs_report(p->f, ins, IN_COUNT, 0);
 }
 
-/* A static input's sample (tick 0), or NULL with err naming the topic. */
-static const void *need(prop_fed *p, int i, char *err, size_t err_size)
+/* A static input's sample of craft k (tick 0), or NULL with err naming the topic. */
+static const void *need(prop_fed *p, int i, int k, char *err, size_t err_size)
 {
-    return lcac_fed_input_static(&p->in[i], p->o->timeout_s, err, err_size);
+    return lcac_fed_input_static_k(&p->in[i], k, p->o->timeout_s, err, err_size);
 }
 
-/* A frame input of this tick, within the step's real-time budget
- * (lcac_fed_input_frame), or NULL with err naming topic and tick. */
-static const void *frame_input(prop_fed *p, int i, long long tick, char *err, size_t err_size)
+/* A frame input of craft k and this tick, within the step's real-time
+ * budget (lcac_fed_input_frame_k), or NULL with err naming topic and tick. */
+static const void *frame_input(prop_fed *p, int i, int k, long long tick, char *err,
+                               size_t err_size)
 {
     const double budget_end_s =
         p->release_s + LCAC_FED_BUDGET_PROPULSION * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
-    return lcac_fed_input_frame(&p->in[i], tick, p->o->mode, budget_end_s, p->o->timeout_s, err,
-                                err_size);
+    return lcac_fed_input_frame_k(&p->in[i], k, tick, p->o->mode, budget_end_s, p->o->timeout_s,
+                                  err, err_size);
 }
 
-/* Before frame 0: the mass, the fan speed and the bag pressure at 0. */
+/* Before frame 0: every craft's mass, fan speed and bag pressure at 0. */
 static int start_values(prop_fed *p, char *err, size_t err_size)
 {
-    const lcac_fom_InitialConditions *ic = need(p, IN_IC, err, err_size);
-    if (!ic)
-        return -1;
-    p->ic_fan_speed_rpm = ic->fan_speed_rpm;
-    p->ic_bag_psf = ic->p_bag_psf;
-    p->mem.fan_speed_rpm = p->ic_fan_speed_rpm;
-    p->p_bag_prev_psf = p->ic_bag_psf;
-    const lcac_fom_WeightBalance *w = need(p, IN_WEIGHT, err, err_size);
-    if (!w)
-        return -1;
-    lcac_fed_mass_from_fom(w, &p->mass);
+    for (int k = 0; k < p->ncraft; k++) {
+        prop_craft *c = &p->crafts[k];
+        const lcac_fom_InitialConditions *ic = need(p, IN_IC, k, err, err_size);
+        if (!ic)
+            return -1;
+        c->ic_fan_speed_rpm = ic->fan_speed_rpm;
+        c->ic_bag_psf = ic->p_bag_psf;
+        c->mem.fan_speed_rpm = c->ic_fan_speed_rpm;
+        c->p_bag_prev_psf = c->ic_bag_psf;
+        const lcac_fom_WeightBalance *w = need(p, IN_WEIGHT, k, err, err_size);
+        if (!w)
+            return -1;
+        lcac_fed_mass_from_fom(w, &c->mass);
+    }
     return 0;
 }
 
-static int publish(const prop_fed *p, long long T, double fan_speed_rpm, const lcac_fan_flow *fan,
-                   const lcac_wrench *thrust, char *err, size_t err_size)
+static int publish(const prop_fed *p, int k, long long T, double fan_speed_rpm,
+                   const lcac_fan_flow *fan, const lcac_wrench *thrust, char *err,
+                   size_t err_size)
 {
     lcac_fom_FanFlow ff;
     memset(&ff, 0, sizeof ff);
-    ff.craft_id = p->o->craft_id;
+    ff.craft_id = p->o->craft_id + k;
     ff.tick = T;
     ff.q_cfs = fan->q_cfs;
     ff.dq_dp_cfs_per_psf = fan->dq_dp_cfs_per_psf;
@@ -211,7 +225,7 @@ static int publish(const prop_fed *p, long long T, double fan_speed_rpm, const l
     ff.fan_speed_rpm = fan_speed_rpm;
     lcac_fom_PropulsionForces pf;
     memset(&pf, 0, sizeof pf);
-    pf.craft_id = p->o->craft_id;
+    pf.craft_id = p->o->craft_id + k;
     pf.tick = T;
     memcpy(pf.force_body_lbf, thrust->force_body_lbf, sizeof pf.force_body_lbf);
     memcpy(pf.moment_body_ftlbf, thrust->moment_body_ftlbf, sizeof pf.moment_body_ftlbf);
@@ -228,68 +242,77 @@ static int publish(const prop_fed *p, long long T, double fan_speed_rpm, const l
     return 0;
 }
 
-/* One frame T, as lcac_sim_frame's propulsion call.  0, or -1 with err. */
-static int frame(prop_fed *p, long long T, char *err, size_t err_size)
+/* One frame T of craft k, as lcac_sim_frame's propulsion call.  0, or -1 with err. */
+static int frame(prop_fed *p, int k, long long T, char *err, size_t err_size)
 {
+    prop_craft *pc = &p->crafts[k];
     const long long dt_ticks = LCAC_FRAME_TICKS;
     const double dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
-    const lcac_fom_PilotControls *cm = frame_input(p, IN_CONTROLS, T, err, err_size);
+    const lcac_fom_PilotControls *cm = frame_input(p, IN_CONTROLS, k, T, err, err_size);
     if (!cm)
         return -1;
-    const lcac_fom_CraftState *sm = frame_input(p, IN_STATE, T, err, err_size);
+    const lcac_fom_CraftState *sm = frame_input(p, IN_STATE, k, T, err, err_size);
     if (!sm)
         return -1;
     /* at frame 0 and a reset: the initial conditions' bag pressure; at a
      * restore's frame: the saved one */
     if (T > p->run.origin && T != p->restored_tick) {
-        const lcac_fom_BagPressure *bm = frame_input(p, IN_BAG, T - dt_ticks, err, err_size);
+        const lcac_fom_BagPressure *bm = frame_input(p, IN_BAG, k, T - dt_ticks, err, err_size);
         if (!bm)
             return -1;
-        p->p_bag_prev_psf = bm->p_bag_psf;
+        pc->p_bag_prev_psf = bm->p_bag_psf;
     }
     lcac_controls c;
     lcac_craft_state s;
     controls_from_fom(cm, &c);
     lcac_fed_state_from_fom(sm, &s);
-    const double fan_speed_rpm = p->mem.fan_speed_rpm; /* at T, before the step */
+    const double fan_speed_rpm = pc->mem.fan_speed_rpm; /* at T, before the step */
     lcac_fan_flow fan;
     lcac_wrench thrust;
-    if (lcac_propulsion_step(&p->craft, &p->mem, &c, p->p_bag_prev_psf, &s, &p->mass, dt_s, &fan,
-                             &thrust) != 0) {
-        snprintf(err, err_size, "tick %lld: propulsion refused its controls", T);
+    if (lcac_propulsion_step(&p->craft, &pc->mem, &c, pc->p_bag_prev_psf, &s, &pc->mass, dt_s,
+                             &fan, &thrust) != 0) {
+        snprintf(err, err_size, "tick %lld: craft %d: propulsion refused its controls", T,
+                 p->o->craft_id + k);
         return -1;
     }
-    return publish(p, T, fan_speed_rpm, &fan, &thrust, err, err_size);
+    return publish(p, k, T, fan_speed_rpm, &fan, &thrust, err, err_size);
 }
 
-/* SAVE before frame tick: the fan speed and the bag pressure frame tick reads. */
+/* SAVE before frame tick: every craft's fan speed and the bag pressure
+ * frame tick reads, in craft order. */
 static int save_state(void *ctx, FILE *f, long long tick)
 {
     prop_fed *p = ctx;
-    double p_bag_psf = p->p_bag_prev_psf;
-    if (tick > p->run.origin) {
-        char err[256];
-        const lcac_fom_BagPressure *bm = frame_input(p, IN_BAG, tick - LCAC_FRAME_TICKS, err,
-                                                     sizeof err);
-        if (!bm) {
-            lcac_fed_log(p->f, "SAVE: %s", err);
-            return -1;
+    for (int k = 0; k < p->ncraft; k++) {
+        const prop_craft *pc = &p->crafts[k];
+        double p_bag_psf = pc->p_bag_prev_psf;
+        if (tick > p->run.origin) {
+            char err[256];
+            const lcac_fom_BagPressure *bm =
+                frame_input(p, IN_BAG, k, tick - LCAC_FRAME_TICKS, err, sizeof err);
+            if (!bm) {
+                lcac_fed_log(p->f, "SAVE: %s", err);
+                return -1;
+            }
+            p_bag_psf = bm->p_bag_psf;
         }
-        p_bag_psf = bm->p_bag_psf;
+        if (lcac_fed_save_put(f, &pc->mem, sizeof pc->mem) != 0 ||
+            lcac_fed_save_put(f, &p_bag_psf, sizeof p_bag_psf) != 0)
+            return -1;
     }
-    return lcac_fed_save_put(f, &p->mem, sizeof p->mem) != 0 ||
-                   lcac_fed_save_put(f, &p_bag_psf, sizeof p_bag_psf) != 0
-               ? -1
-               : 0;
+    return 0;
 }
 
 static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
 {
     prop_fed *p = ctx;
     (void)from_tick;
-    if (lcac_fed_save_get(f, &p->mem, sizeof p->mem) != 0 ||
-        lcac_fed_save_get(f, &p->p_bag_prev_psf, sizeof p->p_bag_prev_psf) != 0)
-        return -1;
+    for (int k = 0; k < p->ncraft; k++) {
+        prop_craft *pc = &p->crafts[k];
+        if (lcac_fed_save_get(f, &pc->mem, sizeof pc->mem) != 0 ||
+            lcac_fed_save_get(f, &pc->p_bag_prev_psf, sizeof pc->p_bag_prev_psf) != 0)
+            return -1;
+    }
     p->restored_tick = at_tick;
     return 0;
 }
@@ -306,14 +329,15 @@ static int run_frames(prop_fed *p, int *refused, char *err, size_t err_size)
         const enum lcac_fed_gate g = lcac_fed_run_gate(&p->run, T, NULL, NULL);
         if (g == LCAC_FED_END)
             return 0;
-        if (g == LCAC_FED_RESET) {
-            p->mem.fan_speed_rpm = p->ic_fan_speed_rpm;
-            p->p_bag_prev_psf = p->ic_bag_psf;
+        for (int k = 0; g == LCAC_FED_RESET && k < p->ncraft; k++) {
+            p->crafts[k].mem.fan_speed_rpm = p->crafts[k].ic_fan_speed_rpm;
+            p->crafts[k].p_bag_prev_psf = p->crafts[k].ic_bag_psf;
         }
         lcac_fed_release_tick(p->f, T);
         p->release_s = lcac_fed_monotonic_s();
-        if (frame(p, T, err, err_size) != 0)
-            return -1;
+        for (int k = 0; k < p->ncraft; k++) /* craft after craft, in the same frame */
+            if (frame(p, k, T, err, err_size) != 0)
+                return -1;
         report_counters(p);
         lcac_fed_set_state(p->f, lcac_fom_RUNNING, T);
         if (lcac_fed_poll_peers(p->f, err, err_size) != 0) {
@@ -342,6 +366,7 @@ static void cleanup(prop_fed *p)
             lcac_fed_input_fini(&p->in[i]);
     if (p->have_sc)
         lcac_scenario_free(&p->sc);
+    free(p->crafts);
     lcac_fed_resign(p->f);
 }
 
@@ -350,9 +375,17 @@ int lcac_propulsion_federate(const lcac_fed_options *o, char *err, size_t err_si
     prop_fed p;
     memset(&p, 0, sizeof p);
     p.o = o;
-    p.f = lcac_fed_join(o, err, err_size);
-    if (!p.f)
+    p.ncraft = o->craft_count > 0 ? o->craft_count : 1;
+    p.crafts = calloc((size_t)p.ncraft, sizeof *p.crafts);
+    if (!p.crafts) {
+        snprintf(err, err_size, "out of memory");
         return -1;
+    }
+    p.f = lcac_fed_join(o, err, err_size);
+    if (!p.f) {
+        free(p.crafts);
+        return -1;
+    }
     if (lcac_load_craft(NULL, &p.craft, err, err_size) != 0 ||
         lcac_load_types(NULL, &p.types, err, err_size) != 0 ||
         lcac_load_scenario(o->scenario, &p.types, &p.sc, err, err_size) != 0) {

@@ -7,10 +7,16 @@
  * described once, column by column (name, kind, offset in the C sample),
  * so creating the tables, inserting and reading back are one loop each.
  * It knows the run's length from the scenario (lcac_sim_frame_count) and
- * keeps, for its craft, which of the five topics the CSV needs it holds for
- * each frame; when every frame is complete (and after a short drain for the
- * last samples nobody waits for) it commits, writes the CSV from the
- * database, the same code as `lcac-recorder --export`, and resigns.  Its
+ * keeps, for each craft of its set (--craft ID --craft-count N), which of
+ * the five topics the CSV needs it holds for each frame; when every frame of
+ * every craft is complete (and after a short drain for the last samples
+ * nobody waits for) it commits, writes the CSV from the database, the same
+ * code as `lcac-recorder --export`, and resigns.  With N > 1 it writes one
+ * CSV per craft, the CSV's name with "-craft-ID" before its extension
+ * (trajectory.csv -> trajectory-craft-1.csv, ...), after indexing the
+ * tables by craft and tick.  Inserts go in one transaction per frame (the
+ * commit when the frame is complete for every craft, or when nothing
+ * came), so 300 craft keep up.  Its
  * status tick is the last frame T whose row it holds, which is the
  * launcher's progress.  It is no input of anyone: the others' steps never
  * wait for it, so it must be READY before the scenario starts (the
@@ -34,7 +40,7 @@
 #include "sim.h"
 #include "fed_input.h"
 
-#define REC_TAKE_BATCH 32
+#define REC_TAKE_BATCH 256
 #define REC_DRAIN_S 0.5            /* after the last frame: what else is on the way */
 #define REC_IDLE_SLEEP_NS 2000000L /* 2 ms between polls when nothing came */
 #define REC_FEATURE_BYTES 48
@@ -496,8 +502,10 @@ typedef struct recorder {
     long long counts[T_COUNT];
     long long frames;             /* the run's frames: the scenario's, after the last reset */
     long long scenario_frames;    /* the scenario's own */
-    unsigned char *have;          /* frames x ROW_TOPICS: the craft's sample is held */
-    long long complete;           /* frames with all five, counted from 0 */
+    int craft_id, ncraft;         /* the set: craft_id .. craft_id + ncraft - 1 */
+    unsigned char *have;          /* frames x ncraft x ROW_TOPICS: the craft's sample is held */
+    int *held;                    /* frames: how many of have's ncraft x ROW_TOPICS are set */
+    long long complete;           /* frames with all five of every craft, counted from 0 */
     int in_txn;
 } recorder;
 
@@ -512,6 +520,7 @@ static void recorder_close(recorder *r)
         sqlite3_close(r->db);
     }
     free(r->have);
+    free(r->held);
     if (r->fed)
         lcac_fed_resign(r->fed);
 }
@@ -547,28 +556,36 @@ static int recorder_open(recorder *r, const lcac_fed_options *o, const lcac_reco
     return 0;
 }
 
-/* Note a sample of one of the CSV's topics for the progress. */
-static void note_frame(recorder *r, int topic, const void *s, int craft_id)
+/* The have flags of frame f: ncraft x ROW_TOPICS. */
+static size_t have_at(const recorder *r, long long f, int k, size_t slot)
+{
+    return ((size_t)f * (size_t)r->ncraft + (size_t)k) * ROW_TOPICS + slot;
+}
+
+/* Note a sample of one of the CSV's topics for the progress (O(1): a
+ * count per frame, so 300 craft cost no scan). */
+static void note_frame(recorder *r, int topic, const void *s)
 {
     int slot = -1;
     for (size_t i = 0; i < ROW_TOPICS; i++)
         if (row_topics[i] == topic)
             slot = (int)i;
-    if (slot < 0 || get_i32(s, topics[topic].craft_off) != craft_id)
+    if (slot < 0)
+        return;
+    const long long k = (long long)get_i32(s, topics[topic].craft_off) - r->craft_id;
+    if (k < 0 || k >= r->ncraft)
         return;
     const int64_t tick = get_i64(s, topics[topic].tick_off);
     if (tick < 0 || tick % LCAC_FRAME_TICKS != 0 || tick / LCAC_FRAME_TICKS >= r->frames)
         return;
-    r->have[tick / LCAC_FRAME_TICKS * ROW_TOPICS + (size_t)slot] = 1;
-    while (r->complete < r->frames) {
-        const unsigned char *h = &r->have[r->complete * (long long)ROW_TOPICS];
-        size_t k = 0;
-        while (k < ROW_TOPICS && h[k])
-            k++;
-        if (k < ROW_TOPICS)
-            break;
-        r->complete++;
+    const long long f = tick / LCAC_FRAME_TICKS;
+    unsigned char *h = &r->have[have_at(r, f, (int)k, (size_t)slot)];
+    if (!*h) {
+        *h = 1;
+        r->held[f]++;
     }
+    while (r->complete < r->frames && r->held[r->complete] == r->ncraft * (int)ROW_TOPICS)
+        r->complete++;
 }
 
 /* A RESET at tick R (fed_run.h) makes the run R / 5 frames longer than
@@ -594,13 +611,18 @@ static int note_control(recorder *r, const lcac_fom_FederationControl *c, char *
         c->tick / LCAC_FRAME_TICKS + r->scenario_frames - done_ticks / LCAC_FRAME_TICKS;
     if (frames <= r->frames)
         return 0;
-    unsigned char *have = realloc(r->have, (size_t)frames * ROW_TOPICS);
-    if (!have) {
+    const size_t per_frame = (size_t)r->ncraft * ROW_TOPICS;
+    unsigned char *have = realloc(r->have, (size_t)frames * per_frame);
+    if (have)
+        r->have = have;
+    int *held = have ? realloc(r->held, (size_t)frames * sizeof *held) : NULL;
+    if (!have || !held) {
         fail(err, err_size, "out of memory%s%s", "", "");
         return -1;
     }
-    memset(have + (size_t)r->frames * ROW_TOPICS, 0, (size_t)(frames - r->frames) * ROW_TOPICS);
-    r->have = have;
+    r->held = held;
+    memset(have + (size_t)r->frames * per_frame, 0, (size_t)(frames - r->frames) * per_frame);
+    memset(held + r->frames, 0, (size_t)(frames - r->frames) * sizeof *held);
     lcac_fed_log(r->fed, "%s at tick %lld: recording %lld frames instead of %lld",
                  lcac_fed_command_name(c->command), (long long)c->tick, frames, r->frames);
     r->frames = frames;
@@ -608,7 +630,7 @@ static int note_control(recorder *r, const lcac_fom_FederationControl *c, char *
 }
 
 /* Take every reader's samples into the database; samples taken, or -1. */
-static int recorder_poll(recorder *r, int craft_id, char *err, size_t err_size)
+static int recorder_poll(recorder *r, char *err, size_t err_size)
 {
     int taken = 0;
     for (int i = 0; i < T_COUNT; i++) {
@@ -633,7 +655,7 @@ static int recorder_poll(recorder *r, int craft_id, char *err, size_t err_size)
                 taken++;
                 if (i == T_CONTROL && rc == 0)
                     rc = note_control(r, ptrs[k], err, err_size);
-                note_frame(r, i, ptrs[k], craft_id);
+                note_frame(r, i, ptrs[k]);
             }
             dds_return_loan(r->readers[i], ptrs, n);
             if (rc != 0)
@@ -664,9 +686,65 @@ static void missing_message(const recorder *r, char *buf, size_t size)
         return;
     }
     int n = snprintf(buf, size, "tick %lld:", f * LCAC_FRAME_TICKS);
+    int c = 0; /* the first craft missing one */
+    while (c < r->ncraft - 1) {
+        size_t k = 0;
+        while (k < ROW_TOPICS && r->have[have_at(r, f, c, k)])
+            k++;
+        if (k < ROW_TOPICS)
+            break;
+        c++;
+    }
+    if (r->ncraft > 1 && n >= 0 && (size_t)n < size)
+        n += snprintf(buf + n, size - (size_t)n, " craft %d", r->craft_id + c);
     for (size_t k = 0; k < ROW_TOPICS && n >= 0 && (size_t)n < size; k++)
-        if (!r->have[f * (long long)ROW_TOPICS + (long long)k])
+        if (!r->have[have_at(r, f, c, k)])
             n += snprintf(buf + n, size - (size_t)n, " %s", topics[row_topics[k]].name);
+}
+
+/* The CSV of craft id of a set of n: path itself for n = 1, else
+ * "-craft-ID" before its extension (trajectory-craft-3.csv). */
+static void craft_csv_path(const char *path, int id, int n, char *out, size_t size)
+{
+    if (n <= 1 || strcmp(path, "-") == 0) {
+        snprintf(out, size, "%s", path);
+        return;
+    }
+    const char *slash = strrchr(path, '/');
+    const char *dot = strrchr(path, '.');
+    if (!dot || (slash && dot < slash))
+        dot = path + strlen(path);
+    snprintf(out, size, "%.*s-craft-%d%s", (int)(dot - path), path, id, dot);
+}
+
+/* Many craft: the CSV queries select by craft and tick, so index those
+ * once after the run (cheaper than keeping an index during it). */
+static int index_row_tables(sqlite3 *db, char *err, size_t err_size)
+{
+    for (size_t i = 0; i < ROW_TOPICS; i++) {
+        char sql[256];
+        snprintf(sql, sizeof sql, "CREATE INDEX IF NOT EXISTS %s_craft_tick ON %s (craft_id, tick)",
+                 topics[row_topics[i]].name, topics[row_topics[i]].name);
+        if (exec_sql(db, sql, err, err_size) != 0)
+            return -1;
+    }
+    return 0;
+}
+
+/* Every craft's CSV; 0, or -1 with a message in err. */
+static int write_csvs(recorder *r, const char *csv_path, char *err, size_t err_size)
+{
+    if (r->ncraft > 1 && index_row_tables(r->db, err, err_size) != 0)
+        return -1;
+    for (int k = 0; k < r->ncraft; k++) {
+        char path[4096];
+        craft_csv_path(csv_path, r->craft_id + k, r->ncraft, path, sizeof path);
+        const long long rows = csv_from_db(r->db, r->craft_id + k, path, err, err_size);
+        if (rows < 0)
+            return -1;
+        lcac_fed_log(r->fed, "wrote %lld rows to %s", rows, path);
+    }
+    return 0;
 }
 
 static long long scenario_frames(const char *scenario, char *err, size_t err_size)
@@ -692,8 +770,13 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
             fail(err, err_size, "the scenario '%s' has no frames%s", o->scenario, "");
         return -1;
     }
-    r.have = calloc((size_t)r.frames, ROW_TOPICS);
-    if (!r.have) {
+    r.craft_id = o->craft_id;
+    r.ncraft = o->craft_count > 0 ? o->craft_count : 1;
+    r.have = calloc((size_t)r.frames * (size_t)r.ncraft, ROW_TOPICS);
+    r.held = calloc((size_t)r.frames, sizeof *r.held);
+    if (!r.have || !r.held) {
+        free(r.have);
+        free(r.held);
         fail(err, err_size, "out of memory%s%s", "", "");
         return -1;
     }
@@ -702,8 +785,8 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
         return -1;
     }
     lcac_fed_set_state(r.fed, lcac_fom_READY, -1);
-    lcac_fed_log(r.fed, "recording %s, %lld frames, into %s", o->scenario, r.frames,
-                 files->db_path ? files->db_path : "memory");
+    lcac_fed_log(r.fed, "recording %s, %lld frames of %d craft, into %s", o->scenario, r.frames,
+                 r.ncraft, files->db_path ? files->db_path : "memory");
 
     int rc = 0;
     double last_sample = lcac_fed_monotonic_s(), done_at = -1.0;
@@ -717,7 +800,7 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
             rc = -1;
             break;
         }
-        const int taken = recorder_poll(&r, o->craft_id, err, err_size);
+        const int taken = recorder_poll(&r, err, err_size);
         if (taken < 0) {
             rc = -1;
             break;
@@ -773,13 +856,9 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
                  r.frames);
     if (files->csv_path) {
         char csv_err[256];
-        const long long rows = csv_from_db(r.db, o->craft_id, files->csv_path, csv_err,
-                                           sizeof csv_err);
-        if (rows < 0 && rc == 0) {
+        if (write_csvs(&r, files->csv_path, csv_err, sizeof csv_err) != 0 && rc == 0) {
             fail(err, err_size, "%s%s", csv_err, "");
             rc = -1;
-        } else if (rows >= 0) {
-            lcac_fed_log(r.fed, "wrote %lld rows to %s", rows, files->csv_path);
         }
     }
     if (rc == 0)

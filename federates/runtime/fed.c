@@ -265,6 +265,7 @@ static void print_usage(FILE *out, const char *prog, const char *role, const cha
             "  -d, --domain ID         DDS domain id, 0..232 (default: 0)\n"
             "  -e, --exercise NAME     the federation execution: the DDS partition (default: lcac)\n"
             "  -c, --craft ID          craft id, >= 0 (default: 1)\n"
+            "  -N, --craft-count N     run the craft ID .. ID + N - 1, 1..%d (default: 1)\n"
             "  -m, --mode MODE         lockstep or realtime (default: lockstep)\n"
             "  -Q, --qos FILE          QoS profile file (default: %s)\n"
             "  -s, --scenario NAME     built-in scenario or scenario file (default: beach)\n"
@@ -273,7 +274,7 @@ static void print_usage(FILE *out, const char *prog, const char *role, const cha
             "                          (default: lcac-saves)\n"
             "  -q, --quiet             no log on stderr\n"
             "  -h, --help              this help\n",
-            prog, role, role, lcac_qos_default_path());
+            prog, role, role, LCAC_FED_MAX_CRAFT, lcac_qos_default_path());
     if (extra_usage && extra_usage[0]) {
         fprintf(out, "\n%s", extra_usage);
         if (extra_usage[strlen(extra_usage) - 1] != '\n')
@@ -317,6 +318,7 @@ static void options_default(lcac_fed_options *o, const char *role)
     o->domain_id = 0;
     copy_bounded(o->exercise, sizeof o->exercise, "lcac");
     o->craft_id = 1;
+    o->craft_count = 1;
     o->mode = LCAC_FED_LOCKSTEP;
     const char *qp = lcac_qos_default_path();
     if (!qp || copy_bounded(o->qos_path, sizeof o->qos_path, qp) != 0)
@@ -389,6 +391,7 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
     static const struct option longopts[] = {
         {"name", required_argument, NULL, 'n'},   {"domain", required_argument, NULL, 'd'},
         {"exercise", required_argument, NULL, 'e'}, {"craft", required_argument, NULL, 'c'},
+        {"craft-count", required_argument, NULL, 'N'},
         {"mode", required_argument, NULL, 'm'},   {"qos", required_argument, NULL, 'Q'},
         {"scenario", required_argument, NULL, 's'}, {"timeout", required_argument, NULL, 't'},
         {"quiet", no_argument, NULL, 'q'},        {"help", no_argument, NULL, 'h'},
@@ -414,7 +417,7 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
     for (;;) {
         longindex = -1;
         int at = optind ? optind : 1; /* where the option about to be parsed starts */
-        c = getopt_long(argc, argv, "+:n:d:e:c:m:Q:s:t:S:qh", longopts, &longindex);
+        c = getopt_long(argc, argv, "+:n:d:e:c:N:m:Q:s:t:S:qh", longopts, &longindex);
         if (c == -1)
             break;
         const char *optname = longindex >= 0 ? longopts[longindex].name : NULL;
@@ -457,6 +460,14 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
                 return -1;
             }
             o->craft_id = (int)v;
+            break;
+        case 'N':
+            if (parse_long(optarg, 1, LCAC_FED_MAX_CRAFT, &v) != 0) {
+                usage_error(prog, "%s: the craft count must be an integer 1..%d, got '%s'", label,
+                            LCAC_FED_MAX_CRAFT, optarg);
+                return -1;
+            }
+            o->craft_count = (int)v;
             break;
         case 'm':
             if (strcmp(optarg, "lockstep") == 0)
@@ -516,6 +527,11 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
     }
     if (optind < argc) {
         usage_error(prog, "unexpected argument '%s'", argv[optind]);
+        return -1;
+    }
+    if ((long long)o->craft_id + o->craft_count - 1 > INT32_MAX) {
+        usage_error(prog, "--craft %d with --craft-count %d: the last craft id is beyond %ld",
+                    o->craft_id, o->craft_count, (long)INT32_MAX);
         return -1;
     }
     return 0;

@@ -29,6 +29,9 @@
 #include "qos.h"
 
 #define LCAC_FED_NAME_LEN 48
+/* The most craft one federate runs (--craft-count): the fleet benchmark's 300
+ * with room; each craft costs its federates a ring per input (fed_input.h). */
+#define LCAC_FED_MAX_CRAFT 1000
 
 enum lcac_fed_mode { LCAC_FED_LOCKSTEP = 0, LCAC_FED_REALTIME = 1 };
 
@@ -38,7 +41,8 @@ typedef struct lcac_fed_options {
     char role[LCAC_FED_NAME_LEN];      /* overland, motion, visual, media, ... */
     int domain_id;                      /* default 0 */
     char exercise[LCAC_FED_NAME_LEN];  /* the partition; default "lcac" */
-    int craft_id;                       /* default 1 */
+    int craft_id;                       /* default 1: the first craft of the set */
+    int craft_count;                    /* craft ids craft_id .. craft_id + craft_count - 1; default 1 */
     enum lcac_fed_mode mode;            /* default lockstep */
     char qos_path[256];                 /* default lcac_qos_default_path() */
     char scenario[256];                 /* built-in name or file; default "beach" */
@@ -49,7 +53,7 @@ typedef struct lcac_fed_options {
 } lcac_fed_options;
 
 /*
- * Parse the common options (--name, --domain, --exercise, --craft, --mode
+ * Parse the common options (--name, --domain, --exercise, --craft, --craft-count, --mode
  * lockstep|realtime, --qos, --scenario, --timeout, --quiet, --help) into o
  * for a federate of role; extra_usage is printed after the common help.
  * Returns 0 to run, 1 when --help was given (usage printed to stdout), -1

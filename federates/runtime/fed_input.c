@@ -11,9 +11,20 @@
 #include <string.h>
 #include <time.h>
 
-static unsigned char *slot(const lcac_fed_input *in, int i)
+/* Slot i of craft k's ring: index k * LCAC_FED_INPUT_SLOTS + i. */
+static size_t at(int k, int i)
 {
-    return in->slots + (size_t)i * in->sample_size;
+    return (size_t)k * LCAC_FED_INPUT_SLOTS + (size_t)i;
+}
+
+static unsigned char *slot(const lcac_fed_input *in, int k, int i)
+{
+    return in->slots + at(k, i) * in->sample_size;
+}
+
+static unsigned char *batch_sample(const lcac_fed_input *in, int j)
+{
+    return in->batch + (size_t)j * in->sample_size;
 }
 
 static long long sample_tick(const lcac_fed_input *in, const void *s)
@@ -45,17 +56,35 @@ int lcac_fed_input_init(lcac_fed_input *in, lcac_fed *f, const dds_topic_descrip
     in->tick_offset = tick_offset;
     in->craft_offset = craft_offset;
     in->craft_id = craft_id;
+    const lcac_fed_options *o = lcac_fed_options_of(f);
+    in->craft_count = craft_offset == LCAC_FED_NO_OFFSET || !o || o->craft_count < 1
+                          ? 1
+                          : o->craft_count;
     in->validate = validate;
-    for (int i = 0; i < LCAC_FED_INPUT_SLOTS; i++)
-        in->slot_tick[i] = -1;
-    in->asked = -1;
-    in->slots = calloc(LCAC_FED_INPUT_SLOTS, sample_size);
-    in->scratch = calloc(1, sample_size);
-    const dds_entity_t t = lcac_fed_topic(f, desc, topic);
-    in->reader = t < 0 ? t : lcac_fed_reader(f, t, profile);
-    if (!in->slots || !in->scratch || in->reader < 0) {
+    const size_t nslots = (size_t)in->craft_count * LCAC_FED_INPUT_SLOTS;
+    in->slots = calloc(nslots, sample_size);
+    in->slot_tick = malloc(nslots * sizeof *in->slot_tick);
+    in->free_slots = malloc((size_t)in->craft_count * sizeof *in->free_slots);
+    in->late_by = calloc((size_t)in->craft_count, sizeof *in->late_by);
+    in->asked = malloc((size_t)in->craft_count * sizeof *in->asked);
+    in->batch = calloc(LCAC_FED_INPUT_SLOTS, sample_size);
+    const int made = in->slots && in->slot_tick && in->free_slots && in->late_by && in->asked &&
+                     in->batch;
+    if (made) {
+        for (size_t i = 0; i < nslots; i++)
+            in->slot_tick[i] = -1;
+        for (int k = 0; k < in->craft_count; k++) {
+            in->free_slots[k] = LCAC_FED_INPUT_SLOTS;
+            in->asked[k] = -1;
+        }
+        for (int j = 0; j < LCAC_FED_INPUT_SLOTS; j++)
+            in->batch_ptrs[j] = batch_sample(in, j);
+    }
+    const dds_entity_t t = made ? lcac_fed_topic(f, desc, topic) : 0;
+    in->reader = t < 0 ? t : made ? lcac_fed_reader(f, t, profile) : 0;
+    if (!made || in->reader < 0) {
         snprintf(err, err_size, "input '%s' (profile %s): %s", topic, profile,
-                 in->reader < 0 ? dds_strretcode(in->reader) : "out of memory");
+                 made ? dds_strretcode(in->reader) : "out of memory");
         lcac_fed_input_fini(in);
         return -1;
     }
@@ -88,55 +117,99 @@ static void wait_for_data(lcac_fed_input *in, double until_s)
 
 void lcac_fed_input_fini(lcac_fed_input *in)
 {
-    if (in->slots)
-        for (int i = 0; i < LCAC_FED_INPUT_SLOTS; i++)
-            if (in->slot_tick[i] >= 0)
-                dds_sample_free(slot(in, i), in->desc, DDS_FREE_CONTENTS);
-    if (in->scratch)
-        dds_sample_free(in->scratch, in->desc, DDS_FREE_CONTENTS);
+    if (in->slots && in->slot_tick)
+        for (int k = 0; k < in->craft_count; k++)
+            for (int i = 0; i < LCAC_FED_INPUT_SLOTS; i++)
+                if (in->slot_tick[at(k, i)] >= 0)
+                    dds_sample_free(slot(in, k, i), in->desc, DDS_FREE_CONTENTS);
+    if (in->batch) /* refused samples keep their sequences in the batch */
+        for (int j = 0; j < LCAC_FED_INPUT_SLOTS; j++)
+            dds_sample_free(batch_sample(in, j), in->desc, DDS_FREE_CONTENTS);
     free(in->slots);
-    free(in->scratch);
+    free(in->slot_tick);
+    free(in->free_slots);
+    free(in->late_by);
+    free(in->asked);
+    free(in->batch);
     /* the reader and the waitset belong to the participant, deleted when
      * the federate resigns */
     memset(in, 0, sizeof *in);
     in->reader = 0;
 }
 
-/* The slot for a new tick: the one holding it already, an empty one, or
- * the oldest (a ring: a lockstep federate never needs a tick 64 old). */
-static int slot_for(const lcac_fed_input *in, long long tick)
+/* The slot of craft k for a new tick: the one holding it already, an
+ * empty one, or the oldest (a ring: a lockstep federate never needs a tick
+ * 64 old). */
+static int slot_for(const lcac_fed_input *in, int k, long long tick)
 {
-    int oldest = 0;
+    const long long *ticks = &in->slot_tick[at(k, 0)];
+    int oldest = 0, empty = -1;
     for (int i = 0; i < LCAC_FED_INPUT_SLOTS; i++) {
-        if (in->slot_tick[i] == tick || in->slot_tick[i] < 0)
+        if (ticks[i] == tick)
             return i;
-        if (in->slot_tick[i] < in->slot_tick[oldest])
+        if (ticks[i] < 0 && empty < 0)
+            empty = i;
+        if (ticks[i] < ticks[oldest])
             oldest = i;
     }
-    return oldest;
+    return empty >= 0 ? empty : oldest;
 }
 
-/* Keep the scratch sample: it moves into a slot (its sequences with it). */
-static void file_sample(lcac_fed_input *in)
+/* Empty the slots of craft k no step will ask for again (a tick this far
+ * below the newest asked), so that its free count says how many samples
+ * it may take without losing one. */
+static void reclaim(lcac_fed_input *in, int k)
 {
-    const long long tick = sample_tick(in, in->scratch);
-    const int i = slot_for(in, tick);
-    if (in->slot_tick[i] >= 0)
-        dds_sample_free(slot(in, i), in->desc, DDS_FREE_CONTENTS);
-    memcpy(slot(in, i), in->scratch, in->sample_size);
-    memset(in->scratch, 0, in->sample_size);
-    in->slot_tick[i] = tick;
+    if (in->asked[k] < 0)
+        return;
+    for (int i = 0; i < LCAC_FED_INPUT_SLOTS; i++) {
+        long long *t = &in->slot_tick[at(k, i)];
+        if (*t >= 0 && *t < in->asked[k] - LCAC_FED_INPUT_KEEP_TICKS) {
+            dds_sample_free(slot(in, k, i), in->desc, DDS_FREE_CONTENTS);
+            memset(slot(in, k, i), 0, in->sample_size);
+            *t = -1;
+            in->free_slots[k]++;
+        }
+    }
 }
 
-static int acceptable(lcac_fed_input *in)
+/* Keep batch sample j, of craft k: it moves into a slot (its sequences
+ * with it) and the batch's sample is zeroed for the next take. */
+static void file_sample(lcac_fed_input *in, int k, int j)
+{
+    void *s = batch_sample(in, j);
+    const long long tick = sample_tick(in, s);
+    const int i = slot_for(in, k, tick);
+    if (in->slot_tick[at(k, i)] >= 0)
+        dds_sample_free(slot(in, k, i), in->desc, DDS_FREE_CONTENTS);
+    else
+        in->free_slots[k]--;
+    memcpy(slot(in, k, i), s, in->sample_size);
+    memset(s, 0, in->sample_size);
+    in->slot_tick[at(k, i)] = tick;
+}
+
+/* The craft index of sample s, or -1 (refused) when outside the set. */
+static int craft_index(const lcac_fed_input *in, const void *s)
+{
+    if (in->craft_offset == LCAC_FED_NO_OFFSET)
+        return 0;
+    const long long k = (long long)sample_craft(in, s) - in->craft_id;
+    return k >= 0 && k < in->craft_count ? (int)k : -1;
+}
+
+static int acceptable(lcac_fed_input *in, const void *s)
 {
     char why[160];
-    if (in->craft_offset != LCAC_FED_NO_OFFSET && sample_craft(in, in->scratch) != in->craft_id) {
-        snprintf(why, sizeof why, "craft %d, not %d", (int)sample_craft(in, in->scratch),
-                 in->craft_id);
-    } else if (in->tick_offset != LCAC_FED_NO_OFFSET && sample_tick(in, in->scratch) < 0) {
-        snprintf(why, sizeof why, "negative tick %lld", sample_tick(in, in->scratch));
-    } else if (in->validate && in->validate(in->scratch, why, sizeof why) != 0) {
+    if (craft_index(in, s) < 0) {
+        if (in->craft_count == 1)
+            snprintf(why, sizeof why, "craft %d, not %d", (int)sample_craft(in, s), in->craft_id);
+        else
+            snprintf(why, sizeof why, "craft %d, not %d..%d", (int)sample_craft(in, s),
+                     in->craft_id, in->craft_id + in->craft_count - 1);
+    } else if (in->tick_offset != LCAC_FED_NO_OFFSET && sample_tick(in, s) < 0) {
+        snprintf(why, sizeof why, "negative tick %lld", sample_tick(in, s));
+    } else if (in->validate && in->validate(s, why, sizeof why) != 0) {
         /* why filled by the check */
     } else {
         return 1;
@@ -184,62 +257,94 @@ static void report_deadlines(lcac_fed_input *in)
     in->deadlines_reported = st.total_count;
 }
 
-/* A slot free, or holding a tick no step will ask for again. */
-static int has_room(const lcac_fed_input *in)
+/* The most samples one take may move without a craft's ring losing one it
+ * still needs: the fewest free slots of any craft (all of a batch may be
+ * one craft's), at most the batch. */
+static int room(lcac_fed_input *in)
 {
-    for (int i = 0; i < LCAC_FED_INPUT_SLOTS; i++)
-        if (in->slot_tick[i] < 0 ||
-            (in->asked >= 0 && in->slot_tick[i] < in->asked - LCAC_FED_INPUT_KEEP_TICKS))
-            return 1;
-    return 0;
+    int least = LCAC_FED_INPUT_SLOTS;
+    for (int k = 0; k < in->craft_count && least > 0; k++) {
+        if (in->free_slots[k] < LCAC_FED_INPUT_SLOTS / 4)
+            reclaim(in, k);
+        if (in->free_slots[k] < least)
+            least = in->free_slots[k];
+    }
+    return least;
 }
 
-static void ask(lcac_fed_input *in, long long tick)
+static void ask(lcac_fed_input *in, int k, long long tick)
 {
-    if (tick > in->asked)
-        in->asked = tick;
+    if (tick > in->asked[k])
+        in->asked[k] = tick;
 }
 
 int lcac_fed_input_poll(lcac_fed_input *in)
 {
     report_deadlines(in);
     int filed = 0;
-    for (int guard = 0; guard < 100000 && has_room(in); guard++) {
-        void *samples[1] = {in->scratch};
-        dds_sample_info_t info;
-        const dds_return_t n = dds_take(in->reader, samples, &info, 1, 1);
+    for (int guard = 0; guard < 100000; guard++) {
+        const int max = room(in);
+        if (max <= 0)
+            break;
+        /* every instance's samples at once: one take for up to max */
+        const dds_return_t n = dds_take(in->reader, in->batch_ptrs, in->batch_infos, (size_t)max,
+                                        (uint32_t)max);
         if (n <= 0)
             break;
-        if (!info.valid_data)
-            continue;
-        if (acceptable(in)) {
-            file_sample(in);
+        for (int j = 0; j < n; j++) {
+            const void *s = batch_sample(in, j);
+            if (!in->batch_infos[j].valid_data || !acceptable(in, s))
+                continue;
+            file_sample(in, craft_index(in, s), j);
             filed++;
         }
+        if (n < max)
+            break; /* the reader is empty */
     }
     return filed;
 }
 
-const void *lcac_fed_input_get(const lcac_fed_input *in, long long tick)
+static int craft_ok(const lcac_fed_input *in, int k)
 {
+    return k >= 0 && k < in->craft_count;
+}
+
+const void *lcac_fed_input_get_k(const lcac_fed_input *in, int k, long long tick)
+{
+    if (!craft_ok(in, k))
+        return NULL;
+    const long long *ticks = &in->slot_tick[at(k, 0)];
     for (int i = 0; i < LCAC_FED_INPUT_SLOTS; i++)
-        if (in->slot_tick[i] == tick)
-            return slot(in, i);
+        if (ticks[i] == tick)
+            return slot(in, k, i);
     return NULL;
 }
 
-const void *lcac_fed_input_latest(const lcac_fed_input *in, long long before_tick, long long *tick)
+const void *lcac_fed_input_get(const lcac_fed_input *in, long long tick)
 {
+    return lcac_fed_input_get_k(in, 0, tick);
+}
+
+const void *lcac_fed_input_latest_k(const lcac_fed_input *in, int k, long long before_tick,
+                                    long long *tick)
+{
+    if (!craft_ok(in, k))
+        return NULL;
+    const long long *ticks = &in->slot_tick[at(k, 0)];
     int best = -1;
     for (int i = 0; i < LCAC_FED_INPUT_SLOTS; i++)
-        if (in->slot_tick[i] >= 0 && in->slot_tick[i] < before_tick &&
-            (best < 0 || in->slot_tick[i] > in->slot_tick[best]))
+        if (ticks[i] >= 0 && ticks[i] < before_tick && (best < 0 || ticks[i] > ticks[best]))
             best = i;
     if (best < 0)
         return NULL;
     if (tick)
-        *tick = in->slot_tick[best];
-    return slot(in, best);
+        *tick = ticks[best];
+    return slot(in, k, best);
+}
+
+const void *lcac_fed_input_latest(const lcac_fed_input *in, long long before_tick, long long *tick)
+{
+    return lcac_fed_input_latest_k(in, 0, before_tick, tick);
 }
 
 double lcac_fed_monotonic_s(void)
@@ -249,22 +354,40 @@ double lcac_fed_monotonic_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* " of craft ID" when the federate runs more than one, else "". */
+static void craft_label(const lcac_fed_input *in, int k, char *buf, size_t size)
+{
+    if (in->craft_count > 1)
+        snprintf(buf, size, " of craft %d", in->craft_id + k);
+    else if (size)
+        buf[0] = '\0';
+}
+
 const void *lcac_fed_input_wait(lcac_fed_input *in, long long tick, double timeout_s)
 {
-    ask(in, tick);
+    return lcac_fed_input_wait_k(in, 0, tick, timeout_s);
+}
+
+const void *lcac_fed_input_wait_k(lcac_fed_input *in, int k, long long tick, double timeout_s)
+{
+    if (!craft_ok(in, k))
+        return NULL;
+    ask(in, k, tick);
     const double start = lcac_fed_monotonic_s(), end = start + timeout_s;
     double report_at = start + LCAC_FED_WAIT_REPORT_S;
     for (;;) {
         lcac_fed_input_poll(in);
-        const void *s = lcac_fed_input_get(in, tick);
+        const void *s = lcac_fed_input_get_k(in, k, tick);
         const double now = lcac_fed_monotonic_s();
         if (s || lcac_fed_should_stop(in->fed) || now > end)
             return s;
         if (now >= report_at) { /* a stall: say who the federation waits for */
-            char who[160];
+            char who[160], craft[32];
             describe_publisher(in, who, sizeof who);
-            lcac_fed_log(in->fed, "waiting %.0f s for %s tick %lld from %s; giving up after %.0f s",
-                         now - start, in->topic, tick, who, timeout_s);
+            craft_label(in, k, craft, sizeof craft);
+            lcac_fed_log(in->fed,
+                         "waiting %.0f s for %s tick %lld%s from %s; giving up after %.0f s",
+                         now - start, in->topic, tick, craft, who, timeout_s);
             report_at += LCAC_FED_WAIT_REPORT_S;
             char ignored[256];
             (void)lcac_fed_poll_peers(in->fed, ignored, sizeof ignored); /* their latest state */
@@ -277,31 +400,47 @@ const void *lcac_fed_input_frame(lcac_fed_input *in, long long tick, enum lcac_f
                                  double budget_end_s, double timeout_s, char *err,
                                  size_t err_size)
 {
+    return lcac_fed_input_frame_k(in, 0, tick, mode, budget_end_s, timeout_s, err, err_size);
+}
+
+const void *lcac_fed_input_frame_k(lcac_fed_input *in, int k, long long tick,
+                                   enum lcac_fed_mode mode, double budget_end_s, double timeout_s,
+                                   char *err, size_t err_size)
+{
     const void *s = NULL;
-    ask(in, tick);
+    if (!craft_ok(in, k)) {
+        snprintf(err, err_size, "%s: craft index %d outside the set of %d", in->topic, k,
+                 in->craft_count);
+        return NULL;
+    }
+    ask(in, k, tick);
     if (mode == LCAC_FED_REALTIME) {
-        for (;;) {
+        /* held already (an earlier poll moved every craft's samples)? */
+        s = lcac_fed_input_get_k(in, k, tick);
+        while (!s) {
             lcac_fed_input_poll(in);
-            s = lcac_fed_input_get(in, tick);
+            s = lcac_fed_input_get_k(in, k, tick);
             if (s || lcac_fed_should_stop(in->fed) || lcac_fed_monotonic_s() > budget_end_s)
                 break;
             wait_for_data(in, budget_end_s);
         }
         if (!s && !lcac_fed_should_stop(in->fed)) {
-            s = lcac_fed_input_latest(in, tick, NULL);
+            s = lcac_fed_input_latest_k(in, k, tick, NULL);
             if (s) {
                 in->late++;
+                in->late_by[k]++;
                 lcac_fed_note_late(in->fed, tick);
             }
         }
     }
     if (!s)
-        s = lcac_fed_input_wait(in, tick, timeout_s);
+        s = lcac_fed_input_wait_k(in, k, tick, timeout_s);
     if (!s) {
-        char who[160];
+        char who[160], craft[32];
         describe_publisher(in, who, sizeof who);
-        snprintf(err, err_size, "no %s for tick %lld within %.1f s: %s stalled or gone", in->topic,
-                 tick, timeout_s, who);
+        craft_label(in, k, craft, sizeof craft);
+        snprintf(err, err_size, "no %s for tick %lld%s within %.1f s: %s stalled or gone",
+                 in->topic, tick, craft, timeout_s, who);
     }
     return s;
 }
@@ -318,16 +457,33 @@ const void *lcac_fed_input_frame_now(lcac_fed_input *in, long long tick, enum lc
 const void *lcac_fed_input_static(lcac_fed_input *in, double timeout_s, char *err,
                                   size_t err_size)
 {
+    return lcac_fed_input_static_k(in, 0, timeout_s, err, err_size);
+}
+
+const void *lcac_fed_input_static_k(lcac_fed_input *in, int k, double timeout_s, char *err,
+                                    size_t err_size)
+{
     const double end = lcac_fed_monotonic_s() + timeout_s;
     const struct timespec pause = {0, 1000000};
-    ask(in, 0);
+    if (!craft_ok(in, k)) {
+        snprintf(err, err_size, "%s: craft index %d outside the set of %d", in->topic, k,
+                 in->craft_count);
+        return NULL;
+    }
+    ask(in, k, 0);
     for (;;) {
+        const void *s = lcac_fed_input_latest_k(in, k, 1, NULL);
+        if (s)
+            return s;
         lcac_fed_input_poll(in);
-        const void *s = lcac_fed_input_latest(in, 1, NULL);
+        s = lcac_fed_input_latest_k(in, k, 1, NULL);
         if (s)
             return s;
         if (lcac_fed_should_stop(in->fed) || lcac_fed_monotonic_s() > end) {
-            snprintf(err, err_size, "no %s (tick <= 0) within %.1f s", in->topic, timeout_s);
+            char craft[32];
+            craft_label(in, k, craft, sizeof craft);
+            snprintf(err, err_size, "no %s%s (tick <= 0) within %.1f s", in->topic, craft,
+                     timeout_s);
             return NULL;
         }
         nanosleep(&pause, NULL);
@@ -343,9 +499,27 @@ void lcac_fed_inputs_report(lcac_fed *f, lcac_fed_input *const *ins, int n, int 
         missed += lcac_fed_input_missed_deadlines(ins[i]);
     }
     lcac_fed_set_counters(f, late, missed, rejected);
-    if (final)
-        lcac_fed_log(f, "late inputs %lld, missed deadlines %lld, rejected samples %lld", late,
-                     missed, rejected);
+    if (!final)
+        return;
+    lcac_fed_log(f, "late inputs %lld, missed deadlines %lld, rejected samples %lld", late,
+                 missed, rejected);
+    if (late == 0 || n == 0 || ins[0]->craft_count <= 1)
+        return;
+    /* many craft: how the late inputs fall on them (the craft late most) */
+    int late_craft = 0, worst = 0;
+    long long worst_late = -1;
+    for (int k = 0; k < ins[0]->craft_count; k++) {
+        long long sum = 0;
+        for (int i = 0; i < n; i++)
+            sum += k < ins[i]->craft_count ? ins[i]->late_by[k] : 0;
+        late_craft += sum > 0;
+        if (sum > worst_late) {
+            worst_late = sum;
+            worst = k;
+        }
+    }
+    lcac_fed_log(f, "late inputs on %d of %d craft; most on craft %d (%lld)", late_craft,
+                 ins[0]->craft_count, ins[0]->craft_id + worst, worst_late);
 }
 
 long long lcac_fed_input_missed_deadlines(const lcac_fed_input *in)

@@ -1,6 +1,7 @@
 /*
- * fed_input.h - one input of a federate's step: a reader's samples for one
- * craft, kept by the tick they carry.
+ * fed_input.h - one input of a federate's step: a reader's samples for the
+ * federate's craft (its --craft ID .. ID + --craft-count - 1), kept per
+ * craft by the tick they carry.
  *
  * The schedule (shared/BRIEF.md, "Time") says exactly which tick each step
  * reads: overland(T) reads state(T), media(T - 5), fan flow(T), the visual
@@ -13,6 +14,17 @@
  *              newest older one held, counted as late (lcac_fed_input_latest).
  * A sample in the ring owns its sequences (Cyclone's allocation) until its
  * slot is reused or the input is finished.
+ *
+ * Many craft (federates/README.md, "Many craft"): one reader per topic for
+ * the whole set of craft (keyed instances); each poll moves every
+ * instance's samples with dds_take of up to LCAC_FED_INPUT_SLOTS at a time,
+ * looping until the reader is empty, and files them in the ring of their
+ * craft.  A batch is never larger than the fewest free slots of any craft's
+ * ring, so a craft far behind loses no sample (the rest wait in the
+ * reader).  The functions ending in _k take k, the craft's index in the set
+ * (craft id - the first id); those without are craft index 0, the single
+ * craft of --craft-count 1.  Late inputs are counted per craft (late_by)
+ * and in sum (late, the status counter).
  */
 #ifndef LCAC_FED_INPUT_H
 #define LCAC_FED_INPUT_H
@@ -42,19 +54,27 @@ typedef struct lcac_fed_input {
     size_t sample_size;
     size_t tick_offset;             /* offset of the long long tick; LCAC_FED_NO_OFFSET: none */
     size_t craft_offset;            /* offset of the int32 craft_id; LCAC_FED_NO_OFFSET: none */
-    int craft_id;
+    int craft_id;                   /* the first craft of the set */
+    int craft_count;                /* the set: craft_id .. craft_id + craft_count - 1 */
     lcac_fed_validate_fn validate;  /* may be NULL */
-    unsigned char *slots;           /* LCAC_FED_INPUT_SLOTS samples */
-    long long slot_tick[LCAC_FED_INPUT_SLOTS]; /* -1: empty */
-    void *scratch;                  /* one sample to take into */
-    long long rejected;             /* samples refused: range, other craft */
-    long long late;                 /* real-time reads that fell back to an older tick */
-    long long asked;                /* the newest tick a wait asked for; -1 none yet */
+    unsigned char *slots;           /* craft_count x LCAC_FED_INPUT_SLOTS samples */
+    long long *slot_tick;           /* craft_count x LCAC_FED_INPUT_SLOTS; -1: empty */
+    int *free_slots;                /* per craft: its empty slots */
+    unsigned char *batch;           /* LCAC_FED_INPUT_SLOTS samples to take into */
+    void *batch_ptrs[LCAC_FED_INPUT_SLOTS];
+    dds_sample_info_t batch_infos[LCAC_FED_INPUT_SLOTS];
+    long long rejected;             /* samples refused: range, craft outside the set */
+    long long late;                 /* real-time reads that fell back to an older tick, all craft */
+    long long *late_by;             /* the same per craft */
+    long long *asked;               /* per craft: the newest tick a wait asked for; -1 none yet */
     long long deadlines_reported;   /* missed deadlines already logged */
     double deadline_logged_s;       /* when the last was logged (monotonic s) */
 } lcac_fed_input;
 
-/* Create the topic and reader (QoS profile by name) and the ring.
+/* Create the topic and reader (QoS profile by name) and a ring for each
+ * craft of the set: craft_id and the federate's craft count
+ * (lcac_fed_options_of(f)->craft_count; 1 when the type has no craft_id).
+ * Allocates everything the input needs; polls never allocate.
  * 0, or -1 with a message in err. */
 int lcac_fed_input_init(lcac_fed_input *in, lcac_fed *f, const dds_topic_descriptor_t *desc,
                         const char *topic, const char *profile, size_t sample_size,
@@ -105,6 +125,18 @@ const void *lcac_fed_input_frame_now(lcac_fed_input *in, long long tick, enum lc
  * tick <= 0, waited for up to timeout_s; NULL with a message. */
 const void *lcac_fed_input_static(lcac_fed_input *in, double timeout_s, char *err,
                                   size_t err_size);
+
+/* The per-craft forms: k is the craft's index in the set, 0 <= k <
+ * craft_count (the functions above are k = 0). */
+const void *lcac_fed_input_get_k(const lcac_fed_input *in, int k, long long tick);
+const void *lcac_fed_input_latest_k(const lcac_fed_input *in, int k, long long before_tick,
+                                    long long *tick);
+const void *lcac_fed_input_wait_k(lcac_fed_input *in, int k, long long tick, double timeout_s);
+const void *lcac_fed_input_frame_k(lcac_fed_input *in, int k, long long tick,
+                                   enum lcac_fed_mode mode, double budget_end_s, double timeout_s,
+                                   char *err, size_t err_size);
+const void *lcac_fed_input_static_k(lcac_fed_input *in, int k, double timeout_s, char *err,
+                                    size_t err_size);
 
 /* Deadlines its reader has missed so far (0 when DDS cannot say). */
 long long lcac_fed_input_missed_deadlines(const lcac_fed_input *in);

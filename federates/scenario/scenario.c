@@ -13,6 +13,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -44,7 +45,11 @@ typedef struct scenario_fed {
     lcac_fed_run run;
     lcac_instructor instructor;
     lcac_scenario_fed_options so;
-    lcac_craft_state prev;  /* state(T - 5) for the pilot; the initial state at the first frame */
+    /* per craft of the set (o->craft_count, allocated once): state(T - 5)
+     * for its pilot; the initial state at the first frame.  Every craft
+     * flies the same scenario from the same initial conditions. */
+    lcac_craft_state *prev;
+    int ncraft;
     long long restored_tick; /* a RESTORE's frame: prev from the save; -1 none */
 } scenario_fed;
 
@@ -94,19 +99,23 @@ static int make_entities(scenario_fed *s, char *err, size_t err_size)
     return 0;
 }
 
+/* InitialConditions of every craft of the set (one instance each). */
 static int publish_initial(scenario_fed *s, char *err, size_t err_size)
 {
-    lcac_fom_InitialConditions m;
-    memset(&m, 0, sizeof m);
-    m.craft_id = s->o->craft_id;
-    lcac_fed_state_to_fom(&s->ic.state, s->o->craft_id, 0, &m.state);
-    memcpy(m.p_cushion_psf, s->ic.p_psf, sizeof m.p_cushion_psf);
-    m.p_bag_psf = s->ic.p_bag_psf;
-    m.fan_speed_rpm = s->ic.fan_speed_rpm;
-    const dds_return_t rc = dds_write(s->ic_writer, &m);
-    if (rc != DDS_RETCODE_OK) {
-        snprintf(err, err_size, "writing %s: %s", LCAC_TOPIC_INITIAL_CONDITIONS, dds_strretcode(rc));
-        return -1;
+    for (int k = 0; k < s->ncraft; k++) {
+        lcac_fom_InitialConditions m;
+        memset(&m, 0, sizeof m);
+        m.craft_id = s->o->craft_id + k;
+        lcac_fed_state_to_fom(&s->ic.state, m.craft_id, 0, &m.state);
+        memcpy(m.p_cushion_psf, s->ic.p_psf, sizeof m.p_cushion_psf);
+        m.p_bag_psf = s->ic.p_bag_psf;
+        m.fan_speed_rpm = s->ic.fan_speed_rpm;
+        const dds_return_t rc = dds_write(s->ic_writer, &m);
+        if (rc != DDS_RETCODE_OK) {
+            snprintf(err, err_size, "writing %s of craft %d: %s", LCAC_TOPIC_INITIAL_CONDITIONS,
+                     (int)m.craft_id, dds_strretcode(rc));
+            return -1;
+        }
     }
     return 0;
 }
@@ -126,12 +135,12 @@ static void controls_at(const scenario_fed *s, long long T, const lcac_craft_sta
                               s->craft.bow_thruster_max_lbf, c);
 }
 
-static int publish_controls(const scenario_fed *s, long long T, const lcac_controls *c,
+static int publish_controls(const scenario_fed *s, int k, long long T, const lcac_controls *c,
                             char *err, size_t err_size)
 {
     lcac_fom_PilotControls m;
     memset(&m, 0, sizeof m);
-    m.craft_id = s->o->craft_id;
+    m.craft_id = s->o->craft_id + k;
     m.tick = T;
     m.lift_throttle = c->lift_throttle;
     memcpy(m.prop_pitch, c->prop_pitch, sizeof m.prop_pitch);
@@ -156,42 +165,47 @@ static void report_counters(scenario_fed *s)
  * commands now due, then PilotControls(T) from state(T - 5) (the initial
  * state at frame 0 and at a reset).  0, or -1 with err (an input timed
  * out, a write failed, a peer refused: *refused set). */
-/* state(T - 5) for frame T (the initial state at the run's first frame). */
-static int state_before(scenario_fed *s, long long T, double release_s, char *err,
+/* state(T - 5) of craft k for frame T (the initial state at the run's first frame). */
+static int state_before(scenario_fed *s, int k, long long T, double release_s, char *err,
                         size_t err_size)
 {
     if (T <= s->run.origin) {
-        s->prev = s->ic.state;
+        s->prev[k] = s->ic.state;
         return 0;
     }
-    const lcac_fom_CraftState *st = lcac_fed_input_frame(
-        &s->state_in, T - LCAC_FRAME_TICKS, s->o->mode,
+    const lcac_fom_CraftState *st = lcac_fed_input_frame_k(
+        &s->state_in, k, T - LCAC_FRAME_TICKS, s->o->mode,
         release_s + LCAC_FED_BUDGET_SCENARIO * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S,
         s->o->timeout_s, err, err_size);
     if (!st)
         return -1;
-    lcac_fed_state_from_fom(st, &s->prev);
+    lcac_fed_state_from_fom(st, &s->prev[k]);
     return 0;
 }
 
-/* SAVE before frame tick: the state the pilot acts on at tick. */
+/* SAVE before frame tick: the state each craft's pilot acts on at tick. */
 static int save_state(void *ctx, FILE *f, long long tick)
 {
     scenario_fed *s = ctx;
-    char err[256];
-    if (state_before(s, tick, lcac_fed_monotonic_s(), err, sizeof err) != 0) {
-        lcac_fed_log(s->f, "SAVE: %s", err);
-        return -1;
+    for (int k = 0; k < s->ncraft; k++) {
+        char err[256];
+        if (state_before(s, k, tick, lcac_fed_monotonic_s(), err, sizeof err) != 0) {
+            lcac_fed_log(s->f, "SAVE: %s", err);
+            return -1;
+        }
+        if (lcac_fed_save_put(f, &s->prev[k], sizeof s->prev[k]) != 0)
+            return -1;
     }
-    return lcac_fed_save_put(f, &s->prev, sizeof s->prev);
+    return 0;
 }
 
 static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
 {
     scenario_fed *s = ctx;
     (void)from_tick;
-    if (lcac_fed_save_get(f, &s->prev, sizeof s->prev) != 0)
-        return -1;
+    for (int k = 0; k < s->ncraft; k++)
+        if (lcac_fed_save_get(f, &s->prev[k], sizeof s->prev[k]) != 0)
+            return -1;
     s->restored_tick = at_tick;
     return 0;
 }
@@ -209,14 +223,17 @@ static int run_frames(scenario_fed *s, int *refused, char *err, size_t err_size)
             return 0;
         lcac_fed_release_tick(s->f, T);
         const double release_s = lcac_fed_monotonic_s();
-        if (T != s->restored_tick && state_before(s, T, release_s, err, err_size) != 0)
-            return lcac_fed_should_stop(s->f) ? 0 : -1;
+        for (int k = 0; k < s->ncraft && T != s->restored_tick; k++)
+            if (state_before(s, k, T, release_s, err, err_size) != 0)
+                return lcac_fed_should_stop(s->f) ? 0 : -1;
         if (lcac_instructor_frame(&s->instructor, T, err, err_size) != 0)
             return -1;
-        lcac_controls c;
-        controls_at(s, T, &s->prev, &c);
-        if (s->controls_writer > 0 && publish_controls(s, T, &c, err, err_size) != 0)
-            return -1;
+        for (int k = 0; k < s->ncraft; k++) { /* each craft's pilot, the same scenario */
+            lcac_controls c;
+            controls_at(s, T, &s->prev[k], &c);
+            if (s->controls_writer > 0 && publish_controls(s, k, T, &c, err, err_size) != 0)
+                return -1;
+        }
         report_counters(s);
         lcac_fed_set_state(s->f, lcac_fom_RUNNING, T);
         if (lcac_fed_poll_peers(s->f, err, err_size) != 0) {
@@ -246,6 +263,7 @@ static void cleanup(scenario_fed *s)
         lcac_fed_input_fini(&s->state_in);
     if (s->have_sc)
         lcac_scenario_free(&s->sc);
+    free(s->prev);
     lcac_fed_resign(s->f);
 }
 
@@ -262,9 +280,17 @@ int lcac_scenario_federate_with(const lcac_fed_options *o, const lcac_scenario_f
     memset(&s, 0, sizeof s);
     s.o = o;
     s.so = *so;
-    s.f = lcac_fed_join(o, err, err_size);
-    if (!s.f)
+    s.ncraft = o->craft_count > 0 ? o->craft_count : 1;
+    s.prev = calloc((size_t)s.ncraft, sizeof *s.prev);
+    if (!s.prev) {
+        snprintf(err, err_size, "out of memory");
         return -1;
+    }
+    s.f = lcac_fed_join(o, err, err_size);
+    if (!s.f) {
+        free(s.prev);
+        return -1;
+    }
     int refused = 0;
     if (load_and_trim(&s, err, err_size) != 0 || make_entities(&s, err, err_size) != 0 ||
         publish_initial(&s, err, err_size) != 0) {

@@ -31,6 +31,12 @@
 #include "load.h"
 #include "sim.h"
 
+/* One craft of the set: its 15 points (each with its tick) and GC offset. */
+typedef struct visual_craft {
+    lcac_visual_points points;
+    double gc_offset_body_ft[3];
+} visual_craft;
+
 typedef struct visual_fed {
     lcac_fed_options opt;      /* the caller's, with this database's terrain hash */
     lcac_craft_params craft;
@@ -43,8 +49,8 @@ typedef struct visual_fed {
     lcac_fed_input state_in, weight_in;
     int have_inputs;
     dds_entity_t points_wr;
-    lcac_visual_points points;
-    double gc_offset_body_ft[3];
+    visual_craft *crafts;      /* opt.craft_count, allocated once */
+    int ncraft;
 } visual_fed;
 
 /* ---- set-up ---------------------------------------------------------------- */
@@ -92,11 +98,14 @@ static int open_io(visual_fed *v, char *err, size_t err_size)
  * for late joiners), waited for up to timeout_s: its GC offset. */
 static int wait_weight(visual_fed *v, char *err, size_t err_size)
 {
-    const lcac_fom_WeightBalance *w =
-        lcac_fed_input_static(&v->weight_in, v->opt.timeout_s, err, err_size);
-    if (!w)
-        return -1;
-    memcpy(v->gc_offset_body_ft, w->gc_offset_body_ft, sizeof v->gc_offset_body_ft);
+    for (int k = 0; k < v->ncraft; k++) {
+        const lcac_fom_WeightBalance *w =
+            lcac_fed_input_static_k(&v->weight_in, k, v->opt.timeout_s, err, err_size);
+        if (!w)
+            return -1;
+        memcpy(v->crafts[k].gc_offset_body_ft, w->gc_offset_body_ft,
+               sizeof v->crafts[k].gc_offset_body_ft);
+    }
     return 0;
 }
 
@@ -109,15 +118,16 @@ static void report_counters(visual_fed *v)
     lcac_fed_inputs_report(v->fed, ins, 2, 0);
 }
 
-static int publish_points(visual_fed *v, long long t, char *err, size_t err_size)
+static int publish_points(visual_fed *v, int k, long long t, char *err, size_t err_size)
 {
+    const lcac_visual_points *p = &v->crafts[k].points;
     lcac_fom_TerrainPoints msg;
     memset(&msg, 0, sizeof msg);
-    msg.craft_id = v->opt.craft_id;
+    msg.craft_id = v->opt.craft_id + k;
     msg.tick = t;
-    memcpy(msg.alt_ft, v->points.alt_ft, sizeof msg.alt_ft);
+    memcpy(msg.alt_ft, p->alt_ft, sizeof msg.alt_ft);
     for (int i = 0; i < LCAC_VISUAL_POINTS; i++)
-        msg.point_tick[i] = v->points.tick[i];
+        msg.point_tick[i] = p->tick[i];
     const dds_return_t rc = dds_write(v->points_wr, &msg);
     if (rc != DDS_RETCODE_OK) {
         snprintf(err, err_size, "tick %lld: writing %s: %s", t, LCAC_TOPIC_TERRAIN_POINTS,
@@ -127,39 +137,59 @@ static int publish_points(visual_fed *v, long long t, char *err, size_t err_size
     return 0;
 }
 
-/* One visual frame t: state(floor(t/5)*5), the row due (every row at the
- * run's first frame, first), TerrainPoints(t). */
-static int visual_frame(visual_fed *v, long long t, int first, char *err, size_t err_size)
+/* Visual frame t of craft k: state(floor(t/5)*5), the row due (every row
+ * at the run's first frame, first), TerrainPoints(t). */
+static int visual_craft_frame(visual_fed *v, int k, long long t, int first, double budget_end_s,
+                              char *err, size_t err_size)
 {
     const long long T = (t / LCAC_FRAME_TICKS) * LCAC_FRAME_TICKS;
-    lcac_fed_release_tick(v->fed, t);
+    visual_craft *c = &v->crafts[k];
     char why[256];
     const lcac_fom_CraftState *m =
-        lcac_fed_input_frame_now(&v->state_in, T, v->opt.mode, LCAC_FED_BUDGET_VISUAL,
-                                 LCAC_VISUAL_TICKS, v->opt.timeout_s, why, sizeof why);
+        lcac_fed_input_frame_k(&v->state_in, k, T, v->opt.mode, budget_end_s, v->opt.timeout_s,
+                               why, sizeof why);
     if (!m) {
         if (lcac_fed_should_stop(v->fed))
             return 1;
-        snprintf(err, err_size, "visual tick %lld, craft %d: %s", t, v->opt.craft_id, why);
+        snprintf(err, err_size, "visual tick %lld, craft %d: %s", t, v->opt.craft_id + k, why);
         return -1;
     }
     lcac_craft_state s;
     lcac_fed_state_from_fom(m, &s);
     if (first)
-        lcac_visual_frame_all(&v->points, t, &s, v->gc_offset_body_ft, lcac_ground_alt_ft,
+        lcac_visual_frame_all(&c->points, t, &s, c->gc_offset_body_ft, lcac_ground_alt_ft,
                               &v->ground);
     else
-        lcac_visual_frame(&v->points, t, &s, v->gc_offset_body_ft, lcac_ground_alt_ft,
+        lcac_visual_frame(&c->points, t, &s, c->gc_offset_body_ft, lcac_ground_alt_ft,
                           &v->ground);
-    return publish_points(v, t, err, err_size);
+    return publish_points(v, k, t, err, err_size);
 }
 
-/* SAVE before visual tick tick: the 15 points and when each was measured. */
+/* One visual frame t: every craft after the other, one budget from the release. */
+static int visual_frame(visual_fed *v, long long t, int first, char *err, size_t err_size)
+{
+    lcac_fed_release_tick(v->fed, t);
+    const double budget_end_s = lcac_fed_monotonic_s() + LCAC_FED_BUDGET_VISUAL *
+                                                             LCAC_VISUAL_TICKS /
+                                                             (double)LCAC_TICKS_PER_S;
+    for (int k = 0; k < v->ncraft; k++) {
+        const int rc = visual_craft_frame(v, k, t, first, budget_end_s, err, err_size);
+        if (rc != 0)
+            return rc;
+    }
+    return 0;
+}
+
+/* SAVE before visual tick tick: every craft's 15 points and when each was
+ * measured, in craft order. */
 static int save_state(void *ctx, FILE *f, long long tick)
 {
     visual_fed *v = ctx;
     (void)tick;
-    return lcac_fed_save_put(f, &v->points, sizeof v->points);
+    for (int k = 0; k < v->ncraft; k++)
+        if (lcac_fed_save_put(f, &v->crafts[k].points, sizeof v->crafts[k].points) != 0)
+            return -1;
+    return 0;
 }
 
 /* RESTORE: the points, their ticks moved by the restore's shift so that
@@ -167,11 +197,14 @@ static int save_state(void *ctx, FILE *f, long long tick)
 static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
 {
     visual_fed *v = ctx;
-    if (lcac_fed_save_get(f, &v->points, sizeof v->points) != 0)
-        return -1;
-    for (int i = 0; i < LCAC_VISUAL_POINTS; i++)
-        if (v->points.tick[i] >= 0)
-            v->points.tick[i] += at_tick - from_tick;
+    for (int k = 0; k < v->ncraft; k++) {
+        lcac_visual_points *p = &v->crafts[k].points;
+        if (lcac_fed_save_get(f, p, sizeof *p) != 0)
+            return -1;
+        for (int i = 0; i < LCAC_VISUAL_POINTS; i++)
+            if (p->tick[i] >= 0)
+                p->tick[i] += at_tick - from_tick;
+    }
     return 0;
 }
 
@@ -189,15 +222,16 @@ static int run(visual_fed *v, char *err, size_t err_size)
         return lcac_fed_should_stop(v->fed) ? 0 : -1;
     lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
     lcac_fed_run_set_hooks(&run, &visual_hooks, v);
-    lcac_visual_points_init(&v->points);
+    for (int k = 0; k < v->ncraft; k++)
+        lcac_visual_points_init(&v->crafts[k].points);
     /* visual ticks t = 0, 3, 6, ... below the run's end (fed_run.h): a
      * reset's tick is one of them, and starts the points afresh */
     for (long long t = 0;; t += LCAC_VISUAL_TICKS) {
         const enum lcac_fed_gate g = lcac_fed_run_gate(&run, t, NULL, NULL);
         if (g == LCAC_FED_END)
             break;
-        if (g == LCAC_FED_RESET)
-            lcac_visual_points_init(&v->points);
+        for (int k = 0; g == LCAC_FED_RESET && k < v->ncraft; k++)
+            lcac_visual_points_init(&v->crafts[k].points);
         const int rc = visual_frame(v, t, t == run.origin, err, err_size);
         if (rc < 0)
             return -1;
@@ -222,7 +256,11 @@ int lcac_visual_federate(const lcac_fed_options *o, char *err, size_t err_size)
         snprintf(err, err_size, "out of memory");
         return -1;
     }
-    int rc = load_world(v, o, err, err_size);
+    v->ncraft = o->craft_count > 0 ? o->craft_count : 1;
+    v->crafts = calloc((size_t)v->ncraft, sizeof *v->crafts);
+    int rc = v->crafts ? load_world(v, o, err, err_size) : -1;
+    if (!v->crafts)
+        snprintf(err, err_size, "out of memory");
     if (rc == 0) {
         v->fed = lcac_fed_join(&v->opt, err, err_size);
         rc = v->fed ? 0 : -1;
@@ -241,6 +279,7 @@ int lcac_visual_federate(const lcac_fed_options *o, char *err, size_t err_size)
         lcac_ground_free(&v->ground);
     if (v->have_scenario)
         lcac_scenario_free(&v->scenario);
+    free(v->crafts);
     free(v);
     return rc;
 }

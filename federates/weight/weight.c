@@ -160,13 +160,17 @@ int lcac_weight_federate(const lcac_fed_options *o, char *err, size_t err_size)
         lcac_fed_resign(f);
         return -1;
     }
-    lcac_fom_WeightBalance wb;
-    lcac_fed_mass_to_fom(&mass, o->craft_id, 0, &wb);
-    const dds_return_t rc = dds_write(writer, &wb);
-    if (rc != DDS_RETCODE_OK) {
-        snprintf(err, err_size, "writing %s: %s", LCAC_TOPIC_WEIGHT_BALANCE, dds_strretcode(rc));
-        lcac_fed_resign(f);
-        return -1;
+    /* one instance per craft of the set: every craft has the same scenario */
+    for (int k = 0; k < (o->craft_count > 0 ? o->craft_count : 1); k++) {
+        lcac_fom_WeightBalance wb;
+        lcac_fed_mass_to_fom(&mass, o->craft_id + k, 0, &wb);
+        const dds_return_t rc = dds_write(writer, &wb);
+        if (rc != DDS_RETCODE_OK) {
+            snprintf(err, err_size, "writing %s of craft %d: %s", LCAC_TOPIC_WEIGHT_BALANCE,
+                     o->craft_id + k, dds_strretcode(rc));
+            lcac_fed_resign(f);
+            return -1;
+        }
     }
     lcac_fed_log(f, "WeightBalance: %.1f lbf, %.3f slug, GC offset %.3f %.3f %.3f ft",
                  mass.gross_weight_lbf, mass.mass_slug, mass.gc_offset_body_ft[0],
