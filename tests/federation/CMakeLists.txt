@@ -93,3 +93,11 @@ add_test(NAME federation_save_restore
           $<TARGET_FILE:lcac-sim> ${CMAKE_CURRENT_SOURCE_DIR}/data/save_restore.yaml
           $<TARGET_FILE:lcac-instructor>)
 set_tests_properties(federation_save_restore PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
+
+# Issue 6, "Many craft": lockstep beach with --craft-count 3 (one process
+# per role, each running the three craft): every craft's CSV equals
+# lcac-sim's byte for byte; --craft-count 1 unchanged.  Domain 127.
+add_test(NAME federation_fleet
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fleet.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim> $<TARGET_FILE:lcac-motion>)
+set_tests_properties(federation_fleet PROPERTIES LABELS federation TIMEOUT 900 RUN_SERIAL ON)

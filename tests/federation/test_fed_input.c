@@ -1,8 +1,10 @@
 /*
  * test_fed_input.c - a federate's input kept by tick: the tick a lockstep
  * step needs, the newest older one for real time, samples of another craft
- * or out of range refused and counted, sequences owned and freed.
- * Domain 102, a partition named after the process; loopback only.
+ * or out of range refused and counted, sequences owned and freed; a set of
+ * craft (--craft-count) filed per craft, none lost when one craft runs far
+ * ahead.  Domains 102 and 128 (the set), a partition named after the
+ * process; loopback only.
  */
 #include <math.h>
 #include <stddef.h>
@@ -21,15 +23,17 @@ static void pause_ms(int ms)
     nanosleep(&ts, NULL);
 }
 
-static lcac_fed *join(const char *name, const char *exercise)
+static lcac_fed *join_set(const char *name, const char *exercise, int domain, int first,
+                         int count)
 {
     lcac_fed_options o;
     memset(&o, 0, sizeof o);
     snprintf(o.role, sizeof o.role, "test");
     snprintf(o.name, sizeof o.name, "%s", name);
-    o.domain_id = 102;
+    o.domain_id = domain;
     snprintf(o.exercise, sizeof o.exercise, "%s", exercise);
-    o.craft_id = 1;
+    o.craft_id = first;
+    o.craft_count = count;
     snprintf(o.qos_path, sizeof o.qos_path, "%s", LCAC_QOS_FILE_PATH);
     o.timeout_s = 5.0;
     o.quiet = 1;
@@ -38,6 +42,11 @@ static lcac_fed *join(const char *name, const char *exercise)
     if (!f)
         fail_msg("join: %s", err);
     return f;
+}
+
+static lcac_fed *join(const char *name, const char *exercise)
+{
+    return join_set(name, exercise, 102, 1, 1);
 }
 
 static int state_finite(const void *sample, char *why, size_t why_size)
@@ -175,11 +184,80 @@ static void sequences_are_owned(void **state)
     lcac_fed_resign(f);
 }
 
+/* A set of craft 5..7 (--craft 5 --craft-count 3): each craft's samples
+ * in its own ring, craft 4 and 8 refused; craft 6 sent 100 frames ahead of
+ * the others (more than a ring holds) loses none: the batch takes never
+ * move more than the fullest ring can file, the rest wait in the reader. */
+static void a_set_of_craft(void **state)
+{
+    (void)state;
+    char exercise[64];
+    snprintf(exercise, sizeof exercise, "set-%ld", (long)getpid());
+    lcac_fed *f = join_set("reader", exercise, 128, 5, 3);
+    lcac_fed_input in;
+    char err[512];
+    assert_int_equal(lcac_fed_input_init(&in, f, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE,
+                                         "lcac::forces_owned_primary", sizeof(lcac_fom_CraftState),
+                                         offsetof(lcac_fom_CraftState, tick),
+                                         offsetof(lcac_fom_CraftState, craft_id), 5, state_finite,
+                                         err, sizeof err),
+                     0);
+    assert_int_equal(in.craft_count, 3);
+    lcac_fed *g = join_set("writer", exercise, 128, 1, 1);
+    const dds_entity_t t = lcac_fed_topic(g, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE);
+    const dds_entity_t w = lcac_fed_writer(g, t, "lcac::forces_owned_primary");
+    assert_true(w > 0);
+    dds_publication_matched_status_t m = {0};
+    for (int i = 0; i < 500 && m.current_count == 0; i++) {
+        dds_get_publication_matched_status(w, &m);
+        pause_ms(10);
+    }
+    assert_true(m.current_count > 0);
+    for (long long tick = 0; tick <= 50; tick += 5)
+        for (int c = 5; c <= 7; c++)
+            write_state(w, c, tick, 1000.0 * c + (double)tick);
+    write_state(w, 4, 55, 1.0); /* outside the set */
+    write_state(w, 8, 55, 1.0);
+    for (int k = 0; k < 3; k++) {
+        const lcac_fom_CraftState *s = lcac_fed_input_wait_k(&in, k, 50, 5.0);
+        assert_non_null(s);
+        assert_int_equal(s->craft_id, 5 + k);
+        assert_true(s->pos_ned_ft[0] == 1000.0 * (5 + k) + 50.0);
+        s = lcac_fed_input_get_k(&in, k, 40); /* within the kept 15 ticks */
+        assert_non_null(s);
+        assert_true(s->pos_ned_ft[0] == 1000.0 * (5 + k) + 40.0);
+    }
+    for (long long tick = 55; tick < 55 + 5 * 100; tick += 5) /* craft 6 far ahead */
+        write_state(w, 6, tick, 6000.0 + (double)tick);
+    assert_null(lcac_fed_input_get_k(&in, 3, 50)); /* no craft index 3 in a set of 3 */
+    /* every one of craft 6's 100 frames ahead, in order */
+    long long found = 0;
+    for (long long tick = 55; tick < 55 + 5 * 100; tick += 5) {
+        const lcac_fom_CraftState *s = lcac_fed_input_wait_k(&in, 1, tick, 5.0);
+        if (s && s->pos_ned_ft[0] == 6000.0 + (double)tick)
+            found++;
+    }
+    assert_int_equal(found, 100);
+    for (int i = 0; i < 500 && in.rejected < 2; i++) {
+        lcac_fed_input_poll(&in);
+        pause_ms(10);
+    }
+    assert_int_equal(in.rejected, 2);
+    assert_null(lcac_fed_input_get_k(&in, 0, 55)); /* craft 5 never got tick 55 */
+    long long got = -1;
+    assert_non_null(lcac_fed_input_latest_k(&in, 2, 1000, &got));
+    assert_int_equal(got, 50);
+    lcac_fed_input_fini(&in);
+    lcac_fed_resign(g);
+    lcac_fed_resign(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(ticks_kept_and_bad_samples_refused),
         cmocka_unit_test(sequences_are_owned),
+        cmocka_unit_test(a_set_of_craft),
     };
     const int rc = cmocka_run_group_tests(tests, NULL, NULL);
     dds_delete(DDS_CYCLONEDDS_HANDLE);
