@@ -8,6 +8,7 @@ add_library(lcac_fedrt STATIC
   runtime/fom.c
   runtime/fed.c
   runtime/fed_input.c
+  runtime/fed_batch.c
   runtime/fed_args.c
   runtime/fed_fom.c
   runtime/fed_run.c

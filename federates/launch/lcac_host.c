@@ -12,6 +12,7 @@
  */
 #include <pthread.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fed_args.h"
@@ -126,6 +127,9 @@ int main(int argc, char **argv)
         n++;
         p += len + (comma ? 1 : 0);
     }
+    /* Cyclone's write batching is global to a process: federates sharing
+     * one would hold each other's writes until a flush (fed_batch.h) */
+    setenv("LCAC_FED_WRITE_BATCH", "0", 1);
     lcac_fed_install_signals();
     pthread_t threads[MAX_THREADS];
     size_t started = 0;

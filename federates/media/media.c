@@ -25,6 +25,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_batch.h"
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
@@ -55,6 +56,7 @@ typedef struct media_fed {
     int have_inputs;
     dds_entity_t media_wr, event_wr;
     media_craft *crafts;                             /* opt.craft_count, allocated once */
+    lcac_fed_batch batch;                            /* many craft: few packets a frame */
     int ncraft;
     lcac_media_sample sample;                        /* media(T) of the craft being stepped */
     lcac_fom_Feature features[LCAC_MAX_FEATURES_PER_STEP]; /* what the sample's sequence points at */
@@ -96,12 +98,15 @@ static int open_io(media_fed *v, char *err, size_t err_size)
         return -1;
     }
     v->have_inputs = 1;
+    lcac_fed_batch_init(&v->batch, v->state_in.reader, v->ncraft);
+    lcac_fed_batch_writers(&v->batch, 1);
     v->media_wr = lcac_fed_open_writer(v->fed, &lcac_fom_TerrainMedia_desc, LCAC_TOPIC_TERRAIN_MEDIA,
                               "lcac::state_30hz", err, err_size);
-    if (v->media_wr < 0)
-        return -1;
-    v->event_wr = lcac_fed_open_writer(v->fed, &lcac_fom_CollisionEvent_desc, LCAC_TOPIC_COLLISION_EVENT,
-                              "lcac::control", err, err_size);
+    v->event_wr = v->media_wr < 0 ? v->media_wr
+                                  : lcac_fed_open_writer(v->fed, &lcac_fom_CollisionEvent_desc,
+                                                         LCAC_TOPIC_COLLISION_EVENT,
+                                                         "lcac::control", err, err_size);
+    lcac_fed_batch_writers(&v->batch, 0);
     return v->event_wr < 0 ? -1 : 0;
 }
 
@@ -241,9 +246,11 @@ static int media_craft_frame(media_fed *v, int k, long long T, double budget_end
                  LCAC_MAX_FEATURES_PER_STEP);
         return -1;
     }
-    if (publish_media(v, k, T, err, err_size) != 0)
+    if (publish_media(v, k, T, err, err_size) != 0 ||
+        collision_events(v, k, T, err, err_size) != 0)
         return -1;
-    return collision_events(v, k, T, err, err_size);
+    lcac_fed_batch_craft_done(&v->batch);
+    return 0;
 }
 
 /* One frame T: every craft after the other. */
@@ -253,12 +260,12 @@ static int media_frame(media_fed *v, long long T, char *err, size_t err_size)
     const double budget_end_s = lcac_fed_monotonic_s() + LCAC_FED_BUDGET_MEDIA *
                                                              LCAC_FRAME_TICKS /
                                                              (double)LCAC_TICKS_PER_S;
-    for (int k = 0; k < v->ncraft; k++) {
-        const int rc = media_craft_frame(v, k, T, budget_end_s, err, err_size);
-        if (rc != 0)
-            return rc;
-    }
-    return 0;
+    lcac_fed_batch_begin(&v->batch);
+    int rc = 0;
+    for (int k = 0; k < v->ncraft && rc == 0; k++)
+        rc = media_craft_frame(v, k, T, budget_end_s, err, err_size);
+    lcac_fed_batch_end(&v->batch);
+    return rc;
 }
 
 static void wait_for_acks(media_fed *v)

@@ -31,6 +31,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_batch.h"
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
@@ -71,6 +72,7 @@ typedef struct motion_fed {
     long long frames;
     lcac_fed_run run;
     lcac_fed_standby sb;      /* a standby's kept states (fed_standby.h) */
+    lcac_fed_batch batch;     /* many craft: a frame's states in few packets (fed_batch.h) */
     const char *writer_profile;
     double release_s;  /* when the current frame was released (monotonic s) */
 } motion_fed;
@@ -209,9 +211,12 @@ static int make_endpoints(motion_fed *m, char *err, size_t err_size)
                             err_size) != 0)
         return -1;
     m->inputs_made = 4;
+    lcac_fed_batch_init(&m->batch, m->ic.reader, m->ncraft);
+    lcac_fed_batch_writers(&m->batch, 1);
     m->state_writer = lcac_fed_open_writer(m->fed, &lcac_fom_CraftState_desc,
                                            LCAC_TOPIC_CRAFT_STATE, m->writer_profile, err,
                                            err_size);
+    lcac_fed_batch_writers(&m->batch, 0);
     if (m->state_writer < 0)
         return -1;
     if (lcac_fed_standby_add_writer(&m->sb, m->state_writer, sizeof(lcac_fom_CraftState),
@@ -237,6 +242,7 @@ static int publish_state(motion_fed *m, int k, const lcac_craft_state *s, long l
                  dds_strretcode(rc));
         return -1;
     }
+    lcac_fed_batch_craft_done(&m->batch);
     return 0;
 }
 
@@ -341,9 +347,12 @@ static int run_frames(motion_fed *m, char *err, size_t err_size)
         if (lcac_fed_run_gate(&m->run, T, NULL, NULL) == LCAC_FED_END)
             return 0;
         release(m, T);
+        lcac_fed_batch_begin(&m->batch);
         for (int k = 0; T == 0 && k < m->ncraft; k++)
             if (publish_state(m, k, &m->crafts[k].state, 0, err, err_size) != 0)
                 return -1;
+        if (T == 0) /* frame 0's steps wait for what state(0) causes: out with it first */
+            lcac_fed_batch_end(&m->batch);
         const long long next = T + LCAC_FRAME_TICKS;
         long long from = -1;
         FILE *saved = lcac_fed_run_restore_at(&m->run, next, &from);
@@ -361,6 +370,7 @@ static int run_frames(motion_fed *m, char *err, size_t err_size)
                 if (step(m, k, T, err, err_size) != 0)
                     return lcac_fed_should_stop(m->fed) ? 0 : -1;
         }
+        lcac_fed_batch_end(&m->batch);
         int rc = 0;
         if (frame_end(m, T, &rc, err, err_size))
             return rc;
@@ -395,6 +405,7 @@ static int run(motion_fed *m, char *err, size_t err_size)
         return lcac_fed_should_stop(m->fed) ? 0 : -1;
     lcac_fed_set_state(m->fed, lcac_fom_RUNNING, 0);
     const int rc = run_frames(m, err, err_size);
+    lcac_fed_batch_end(&m->batch); /* a frame left early: what it wrote goes out */
     report_counters(m, 1); /* before the ack wait: deadlines run on once the frames end */
     /* the last states reach their readers before the writer goes */
     const dds_return_t ack = dds_wait_for_acks(m->state_writer, DDS_SECS(5));

@@ -31,6 +31,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_batch.h"
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
@@ -89,6 +90,7 @@ typedef struct overland_fed {
     long long frames;
     lcac_solver solver;            /* the pressure solution (solver.h) */
     lcac_fed_standby sb;           /* a standby's kept outputs (fed_standby.h) */
+    lcac_fed_batch batch;          /* many craft: a frame's outputs in few packets (fed_batch.h) */
     const char *writer_profile;    /* forces_owned_primary or _standby */
     int solver_made;
     lcac_fed_run run;
@@ -347,6 +349,7 @@ static int publish(overland_fed *ov, const lcac_fom_OverlandForces *f, int with_
                  dds_strretcode(rc));
         return -1;
     }
+    lcac_fed_batch_craft_done(&ov->batch);
     return 0;
 }
 
@@ -506,9 +509,11 @@ static int run_frames(overland_fed *ov, char *err, size_t err_size)
             lcac_cushion_memory_init(&c->mem, c->ic_cushion_psf, c->ic_bag_psf);
         }
         release(ov, T);
+        lcac_fed_batch_begin(&ov->batch);
         for (int k = 0; k < ov->ncraft; k++) /* craft after craft, in the same frame */
             if (step(ov, k, T, err, err_size) != 0)
                 return lcac_fed_should_stop(ov->fed) ? 0 : -1;
+        lcac_fed_batch_end(&ov->batch);
         lcac_fed_set_state(ov->fed, lcac_fom_RUNNING, T);
         report_counters(ov, 0);
         if (lcac_fed_poll_peers(ov->fed, err, err_size) != 0) {
@@ -536,14 +541,17 @@ static int run(overland_fed *ov, char *err, size_t err_size)
 {
     if (load_models(ov, err, err_size) != 0 || make_inputs(ov, err, err_size) != 0)
         return -1;
+    lcac_fed_batch_init(&ov->batch, ov->state.reader, ov->ncraft);
+    lcac_fed_batch_writers(&ov->batch, 1);
     ov->forces_writer = lcac_fed_open_writer(ov->fed, &lcac_fom_OverlandForces_desc,
                                              LCAC_TOPIC_OVERLAND_FORCES, ov->writer_profile, err,
                                              err_size);
-    if (ov->forces_writer < 0)
-        return -1;
-    ov->bag_writer = lcac_fed_open_writer(ov->fed, &lcac_fom_BagPressure_desc,
-                                          LCAC_TOPIC_BAG_PRESSURE, ov->writer_profile, err,
-                                          err_size);
+    ov->bag_writer = ov->forces_writer < 0
+                         ? ov->forces_writer
+                         : lcac_fed_open_writer(ov->fed, &lcac_fom_BagPressure_desc,
+                                                LCAC_TOPIC_BAG_PRESSURE, ov->writer_profile, err,
+                                                err_size);
+    lcac_fed_batch_writers(&ov->batch, 0);
     if (ov->bag_writer < 0)
         return -1;
     if (lcac_fed_standby_add_writer(&ov->sb, ov->forces_writer, sizeof(lcac_fom_OverlandForces),
@@ -584,6 +592,7 @@ static int run(overland_fed *ov, char *err, size_t err_size)
     lcac_fed_run_set_hooks(&ov->run, &overland_hooks, ov);
     lcac_fed_set_state(ov->fed, lcac_fom_RUNNING, 0);
     const int rc = run_frames(ov, err, err_size);
+    lcac_fed_batch_end(&ov->batch); /* a frame left early: what it wrote goes out */
     report_counters(ov, 1); /* before the ack waits: deadlines run on once the frames end */
     wait_acks(ov);
     return rc;

@@ -22,6 +22,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_batch.h"
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
@@ -112,6 +113,7 @@ typedef struct prop_fed {
     lcac_fed_input in[IN_COUNT];
     int have_in[IN_COUNT];
     dds_entity_t fan_writer, thrust_writer;
+    lcac_fed_batch batch;                /* many craft: a frame's outputs in few packets */
     lcac_fed_run run;
     double release_s;                    /* when the frame was released (monotonic s) */
     long long restored_tick;             /* a RESTORE's frame: the bag pressure from the save */
@@ -158,11 +160,16 @@ static int make_entities(prop_fed *p, char *err, size_t err_size)
             return -1;
         p->have_in[i] = 1;
     }
+    lcac_fed_batch_init(&p->batch, p->in[IN_IC].reader, p->ncraft);
+    lcac_fed_batch_writers(&p->batch, 1);
     p->fan_writer = make_writer(p, &lcac_fom_FanFlow_desc, LCAC_TOPIC_FAN_FLOW, err, err_size);
-    if (p->fan_writer < 0)
+    if (p->fan_writer < 0) {
+        lcac_fed_batch_writers(&p->batch, 0);
         return -1;
+    }
     p->thrust_writer = make_writer(p, &lcac_fom_PropulsionForces_desc,
                                    LCAC_TOPIC_PROPULSION_FORCES, err, err_size);
+    lcac_fed_batch_writers(&p->batch, 0);
     return p->thrust_writer < 0 ? -1 : 0;
 }
 
@@ -211,7 +218,7 @@ static int start_values(prop_fed *p, char *err, size_t err_size)
     return 0;
 }
 
-static int publish(const prop_fed *p, int k, long long T, double fan_speed_rpm,
+static int publish(prop_fed *p, int k, long long T, double fan_speed_rpm,
                    const lcac_fan_flow *fan, const lcac_wrench *thrust, char *err,
                    size_t err_size)
 {
@@ -239,6 +246,7 @@ static int publish(const prop_fed *p, int k, long long T, double fan_speed_rpm,
         snprintf(err, err_size, "writing %s tick %lld: %s", topic, T, dds_strretcode(rc));
         return -1;
     }
+    lcac_fed_batch_craft_done(&p->batch);
     return 0;
 }
 
@@ -335,9 +343,11 @@ static int run_frames(prop_fed *p, int *refused, char *err, size_t err_size)
         }
         lcac_fed_release_tick(p->f, T);
         p->release_s = lcac_fed_monotonic_s();
+        lcac_fed_batch_begin(&p->batch);
         for (int k = 0; k < p->ncraft; k++) /* craft after craft, in the same frame */
             if (frame(p, k, T, err, err_size) != 0)
                 return -1;
+        lcac_fed_batch_end(&p->batch);
         report_counters(p);
         lcac_fed_set_state(p->f, lcac_fom_RUNNING, T);
         if (lcac_fed_poll_peers(p->f, err, err_size) != 0) {
@@ -412,6 +422,7 @@ int lcac_propulsion_federate(const lcac_fed_options *o, char *err, size_t err_si
     lcac_fed_set_state(p.f, lcac_fom_RUNNING, 0);
     int refused = 0;
     const int rc = run_frames(&p, &refused, err, err_size);
+    lcac_fed_batch_end(&p.batch); /* a frame left early: what it wrote goes out */
     if (rc != 0) {
         if (refused)
             lcac_fed_set_state(p.f, lcac_fom_REFUSED, 0);

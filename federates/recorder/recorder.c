@@ -393,23 +393,61 @@ static int select_cols(char *buf, size_t size, const rec_topic *t, const char *a
     return n;
 }
 
-/* FROM: the last sample of each tick of one topic for craft ?1. */
+/* FROM: the last sample of each tick of one topic for each craft ?1..?2. */
 static int last_of(char *buf, size_t size, const rec_topic *t, const char *alias)
 {
     return snprintf(buf, size,
                     "(SELECT * FROM %s WHERE rowid IN (SELECT max(rowid) FROM %s "
-                    "WHERE craft_id = ?1 GROUP BY tick)) %s",
+                    "WHERE craft_id BETWEEN ?1 AND ?2 GROUP BY craft_id, tick)) %s",
                     t->name, t->name, alias);
 }
 
-/* Write the CSV of craft_id from db: a row for every tick that has all five
- * samples, in tick order.  Rows written, or -1. */
-static long long csv_from_db(sqlite3 *db, int craft_id, const char *csv_path, char *err,
-                             size_t err_size)
+/* The CSV of craft id of a set of n: path itself for n = 1, else
+ * "-craft-ID" before its extension (trajectory-craft-3.csv). */
+static void craft_csv_path(const char *path, int id, int n, char *out, size_t size)
+{
+    if (n <= 1 || strcmp(path, "-") == 0) {
+        snprintf(out, size, "%s", path);
+        return;
+    }
+    const char *slash = strrchr(path, '/');
+    const char *dot = strrchr(path, '.');
+    if (!dot || (slash && dot < slash))
+        dot = path + strlen(path);
+    snprintf(out, size, "%.*s-craft-%d%s", (int)(dot - path), path, id, dot);
+}
+
+/* One craft's CSV file, opened with its header (stdout for "-"). */
+static FILE *csv_open(const char *path, char *err, size_t err_size)
+{
+    FILE *out = strcmp(path, "-") == 0 ? stdout : fopen(path, "w");
+    if (!out) {
+        fail(err, err_size, "cannot write the CSV '%s': %s", path, strerror(errno));
+        return NULL;
+    }
+    lcac_csv_header(out);
+    return out;
+}
+
+static int csv_close(FILE *out, const char *path, char *err, size_t err_size)
+{
+    if (out && out != stdout && fclose(out) != 0) {
+        fail(err, err_size, "writing the CSV '%s': %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+/* Write the CSVs of craft first .. first + count - 1 from db (csv_path,
+ * or craft_csv_path's names when count > 1) with one query ordered by craft
+ * and tick: a row for every tick that has all five samples.  The rows of
+ * the last craft written, or -1. */
+static long long csv_from_db(sqlite3 *db, int first, int count, const char *csv_path,
+                             char *err, size_t err_size)
 {
     static const char *const alias[ROW_TOPICS] = {"s", "o", "p", "f", "m"};
     char sql[8192];
-    int n = snprintf(sql, sizeof sql, "SELECT s.tick");
+    int n = snprintf(sql, sizeof sql, "SELECT s.craft_id, s.tick");
     for (size_t i = 0; i < ROW_TOPICS; i++)
         n += select_cols(sql + n, sizeof sql - (size_t)n, &topics[row_topics[i]], alias[i]);
     n += snprintf(sql + n, sizeof sql - (size_t)n, " FROM ");
@@ -418,9 +456,11 @@ static long long csv_from_db(sqlite3 *db, int craft_id, const char *csv_path, ch
             n += snprintf(sql + n, sizeof sql - (size_t)n, " JOIN ");
         n += last_of(sql + n, sizeof sql - (size_t)n, &topics[row_topics[i]], alias[i]);
         if (i > 0)
-            n += snprintf(sql + n, sizeof sql - (size_t)n, " ON %s.tick = s.tick", alias[i]);
+            n += snprintf(sql + n, sizeof sql - (size_t)n,
+                          " ON %s.tick = s.tick AND %s.craft_id = s.craft_id", alias[i],
+                          alias[i]);
     }
-    snprintf(sql + n, sizeof sql - (size_t)n, " ORDER BY s.tick");
+    snprintf(sql + n, sizeof sql - (size_t)n, " ORDER BY s.craft_id, s.tick");
 
     sqlite3_stmt *st = NULL;
     if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) != SQLITE_OK) {
@@ -428,31 +468,44 @@ static long long csv_from_db(sqlite3 *db, int craft_id, const char *csv_path, ch
              " (is this a recording of lcac-recorder?)");
         return -1;
     }
-    sqlite3_bind_int(st, 1, craft_id);
-    FILE *out = strcmp(csv_path, "-") == 0 ? stdout : fopen(csv_path, "w");
+    sqlite3_bind_int(st, 1, first);
+    sqlite3_bind_int(st, 2, first + count - 1);
+    char path[4096];
+    int craft = first; /* the craft of the open file */
+    craft_csv_path(csv_path, craft, count, path, sizeof path);
+    FILE *out = csv_open(path, err, err_size);
     if (!out) {
-        fail(err, err_size, "cannot write the CSV '%s': %s", csv_path, strerror(errno));
         sqlite3_finalize(st);
         return -1;
     }
-    lcac_csv_header(out);
     long long rows = 0;
     int rc;
     while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+        const int row_craft = sqlite3_column_int(st, 0);
+        while (out && craft < row_craft && craft < first + count - 1) { /* the next craft's */
+            const int closed = csv_close(out, path, err, err_size);
+            craft_csv_path(csv_path, ++craft, count, path, sizeof path);
+            out = closed == 0 ? csv_open(path, err, err_size) : NULL;
+            rows = 0;
+        }
+        if (!out) {
+            rows = -1;
+            break;
+        }
         lcac_fom_CraftState s = {0};
         lcac_fom_OverlandForces o = {0};
         lcac_fom_PropulsionForces p = {0};
         lcac_fom_FanFlow fan = {0};
         lcac_fom_TerrainMedia m = {0};
         void *samples[ROW_TOPICS] = {&s, &o, &p, &fan, &m};
-        int k = 1;
+        int k = 2;
         int bad = 0;
         for (size_t i = 0; i < ROW_TOPICS; i++) {
             const rec_topic *t = &topics[row_topics[i]];
             bad |= row_read(st, k, t, samples[i]);
             k += (int)t->ncols;
         }
-        s.tick = sqlite3_column_int64(st, 0);
+        s.tick = sqlite3_column_int64(st, 1);
         if (bad) {
             char tick[32];
             snprintf(tick, sizeof tick, "%lld", (long long)s.tick);
@@ -470,9 +523,13 @@ static long long csv_from_db(sqlite3 *db, int craft_id, const char *csv_path, ch
         rows = -1;
     }
     sqlite3_finalize(st);
-    if (out != stdout && fclose(out) != 0 && rows >= 0) {
-        fail(err, err_size, "writing the CSV '%s': %s", csv_path, strerror(errno));
+    if (csv_close(out, path, err, err_size) != 0)
         rows = -1;
+    /* craft without a row: their files hold the header alone */
+    while (rows >= 0 && craft < first + count - 1) {
+        craft_csv_path(csv_path, ++craft, count, path, sizeof path);
+        out = csv_open(path, err, err_size);
+        rows = out && csv_close(out, path, err, err_size) == 0 ? 0 : -1;
     }
     return rows;
 }
@@ -487,7 +544,7 @@ long long lcac_recorder_export(const char *db_path, int craft_id, const char *cs
         sqlite3_close(db);
         return -1;
     }
-    const long long rows = csv_from_db(db, craft_id, csv_path, err, err_size);
+    const long long rows = csv_from_db(db, craft_id, 1, csv_path, err, err_size);
     sqlite3_close(db);
     return rows;
 }
@@ -536,7 +593,10 @@ static int recorder_open(recorder *r, const lcac_fed_options *o, const lcac_reco
              r->db ? sqlite3_errmsg(r->db) : "out of memory");
         return -1;
     }
-    if (exec_sql(r->db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL", err, err_size) != 0)
+    /* a 32 MB page cache: 300 craft insert about 190,000 rows a second */
+    if (exec_sql(r->db,
+                 "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA cache_size=-32768",
+                 err, err_size) != 0)
         return -1;
     for (int i = 0; i < T_COUNT; i++)
         if (table_create(r->db, &topics[i], &r->insert[i], err, err_size) != 0)
@@ -702,21 +762,6 @@ static void missing_message(const recorder *r, char *buf, size_t size)
             n += snprintf(buf + n, size - (size_t)n, " %s", topics[row_topics[k]].name);
 }
 
-/* The CSV of craft id of a set of n: path itself for n = 1, else
- * "-craft-ID" before its extension (trajectory-craft-3.csv). */
-static void craft_csv_path(const char *path, int id, int n, char *out, size_t size)
-{
-    if (n <= 1 || strcmp(path, "-") == 0) {
-        snprintf(out, size, "%s", path);
-        return;
-    }
-    const char *slash = strrchr(path, '/');
-    const char *dot = strrchr(path, '.');
-    if (!dot || (slash && dot < slash))
-        dot = path + strlen(path);
-    snprintf(out, size, "%.*s-craft-%d%s", (int)(dot - path), path, id, dot);
-}
-
 /* Many craft: the CSV queries select by craft and tick, so index those
  * once after the run (cheaper than keeping an index during it). */
 static int index_row_tables(sqlite3 *db, char *err, size_t err_size)
@@ -736,13 +781,17 @@ static int write_csvs(recorder *r, const char *csv_path, char *err, size_t err_s
 {
     if (r->ncraft > 1 && index_row_tables(r->db, err, err_size) != 0)
         return -1;
-    for (int k = 0; k < r->ncraft; k++) {
-        char path[4096];
-        craft_csv_path(csv_path, r->craft_id + k, r->ncraft, path, sizeof path);
-        const long long rows = csv_from_db(r->db, r->craft_id + k, path, err, err_size);
-        if (rows < 0)
-            return -1;
-        lcac_fed_log(r->fed, "wrote %lld rows to %s", rows, path);
+    const long long rows = csv_from_db(r->db, r->craft_id, r->ncraft, csv_path, err, err_size);
+    if (rows < 0)
+        return -1;
+    if (r->ncraft == 1) {
+        lcac_fed_log(r->fed, "wrote %lld rows to %s", rows, csv_path);
+    } else {
+        char a[4096], b[4096];
+        craft_csv_path(csv_path, r->craft_id, r->ncraft, a, sizeof a);
+        craft_csv_path(csv_path, r->craft_id + r->ncraft - 1, r->ncraft, b, sizeof b);
+        lcac_fed_log(r->fed, "wrote the CSVs of %d craft: %s .. %s (%lld rows in the last)",
+                     r->ncraft, a, b, rows);
     }
     return 0;
 }

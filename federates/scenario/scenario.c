@@ -17,6 +17,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_batch.h"
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
@@ -50,6 +51,7 @@ typedef struct scenario_fed {
      * flies the same scenario from the same initial conditions. */
     lcac_craft_state *prev;
     int ncraft;
+    lcac_fed_batch batch;    /* many craft: a frame's controls in few packets (fed_batch.h) */
     long long restored_tick; /* a RESTORE's frame: prev from the save; -1 none */
 } scenario_fed;
 
@@ -83,10 +85,13 @@ static int make_entities(scenario_fed *s, char *err, size_t err_size)
                                         err_size);
     if (s->ic_writer < 0)
         return -1;
+    lcac_fed_batch_init(&s->batch, s->ic_writer, s->ncraft); /* the initial conditions: unbatched */
+    lcac_fed_batch_writers(&s->batch, 1);
     if (!s->so.external_pilot)
         s->controls_writer = lcac_fed_open_writer(s->f, &lcac_fom_PilotControls_desc,
                                               LCAC_TOPIC_PILOT_CONTROLS, "lcac::state_30hz", err,
                                               err_size);
+    lcac_fed_batch_writers(&s->batch, 0);
     if (s->controls_writer < 0)
         return -1;
     if (lcac_fed_input_init(&s->state_in, s->f, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE,
@@ -135,7 +140,7 @@ static void controls_at(const scenario_fed *s, long long T, const lcac_craft_sta
                               s->craft.bow_thruster_max_lbf, c);
 }
 
-static int publish_controls(const scenario_fed *s, int k, long long T, const lcac_controls *c,
+static int publish_controls(scenario_fed *s, int k, long long T, const lcac_controls *c,
                             char *err, size_t err_size)
 {
     lcac_fom_PilotControls m;
@@ -152,6 +157,7 @@ static int publish_controls(const scenario_fed *s, int k, long long T, const lca
                  dds_strretcode(rc));
         return -1;
     }
+    lcac_fed_batch_craft_done(&s->batch);
     return 0;
 }
 
@@ -228,12 +234,14 @@ static int run_frames(scenario_fed *s, int *refused, char *err, size_t err_size)
                 return lcac_fed_should_stop(s->f) ? 0 : -1;
         if (lcac_instructor_frame(&s->instructor, T, err, err_size) != 0)
             return -1;
+        lcac_fed_batch_begin(&s->batch);
         for (int k = 0; k < s->ncraft; k++) { /* each craft's pilot, the same scenario */
             lcac_controls c;
             controls_at(s, T, &s->prev[k], &c);
             if (s->controls_writer > 0 && publish_controls(s, k, T, &c, err, err_size) != 0)
                 return -1;
         }
+        lcac_fed_batch_end(&s->batch);
         report_counters(s);
         lcac_fed_set_state(s->f, lcac_fom_RUNNING, T);
         if (lcac_fed_poll_peers(s->f, err, err_size) != 0) {
@@ -315,7 +323,9 @@ int lcac_scenario_federate_with(const lcac_fed_options *o, const lcac_scenario_f
         return -1;
     }
     lcac_fed_set_state(s.f, lcac_fom_RUNNING, 0);
-    if (run_frames(&s, &refused, err, err_size) != 0) {
+    const int ran = run_frames(&s, &refused, err, err_size);
+    lcac_fed_batch_end(&s.batch); /* a frame left early: what it wrote goes out */
+    if (ran != 0) {
         if (refused)
             lcac_fed_set_state(s.f, lcac_fom_REFUSED, 0);
         cleanup(&s);

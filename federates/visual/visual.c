@@ -22,6 +22,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_batch.h"
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
@@ -50,6 +51,7 @@ typedef struct visual_fed {
     int have_inputs;
     dds_entity_t points_wr;
     visual_craft *crafts;      /* opt.craft_count, allocated once */
+    lcac_fed_batch batch;      /* many craft: a frame's points in few packets (fed_batch.h) */
     int ncraft;
 } visual_fed;
 
@@ -88,9 +90,12 @@ static int open_io(visual_fed *v, char *err, size_t err_size)
         return -1;
     }
     v->have_inputs = 1;
+    lcac_fed_batch_init(&v->batch, v->state_in.reader, v->ncraft);
+    lcac_fed_batch_writers(&v->batch, 1);
     v->points_wr = lcac_fed_open_writer(v->fed, &lcac_fom_TerrainPoints_desc,
                                         LCAC_TOPIC_TERRAIN_POINTS, "lcac::points_50hz", err,
                                         err_size);
+    lcac_fed_batch_writers(&v->batch, 0);
     return v->points_wr < 0 ? -1 : 0;
 }
 
@@ -134,6 +139,7 @@ static int publish_points(visual_fed *v, int k, long long t, char *err, size_t e
                  dds_strretcode(rc));
         return -1;
     }
+    lcac_fed_batch_craft_done(&v->batch);
     return 0;
 }
 
@@ -172,12 +178,12 @@ static int visual_frame(visual_fed *v, long long t, int first, char *err, size_t
     const double budget_end_s = lcac_fed_monotonic_s() + LCAC_FED_BUDGET_VISUAL *
                                                              LCAC_VISUAL_TICKS /
                                                              (double)LCAC_TICKS_PER_S;
-    for (int k = 0; k < v->ncraft; k++) {
-        const int rc = visual_craft_frame(v, k, t, first, budget_end_s, err, err_size);
-        if (rc != 0)
-            return rc;
-    }
-    return 0;
+    lcac_fed_batch_begin(&v->batch);
+    int rc = 0;
+    for (int k = 0; k < v->ncraft && rc == 0; k++)
+        rc = visual_craft_frame(v, k, t, first, budget_end_s, err, err_size);
+    lcac_fed_batch_end(&v->batch);
+    return rc;
 }
 
 /* SAVE before visual tick tick: every craft's 15 points and when each was
