@@ -393,13 +393,21 @@ static int select_cols(char *buf, size_t size, const rec_topic *t, const char *a
     return n;
 }
 
-/* FROM: the last sample of each tick of one topic for each craft ?1..?2. */
-static int last_of(char *buf, size_t size, const rec_topic *t, const char *alias)
+/* The last sample of each craft first..last and tick of one topic, as the
+ * indexed temporary table last_TOPIC: the CSV's join then looks each row up
+ * by (craft, tick) instead of scanning (300 craft x 1800 frames would be a
+ * quadratic join of subqueries).  0, or -1 with a message in err. */
+static int last_of(sqlite3 *db, const rec_topic *t, int first, int last, char *err,
+                   size_t err_size)
 {
-    return snprintf(buf, size,
-                    "(SELECT * FROM %s WHERE rowid IN (SELECT max(rowid) FROM %s "
-                    "WHERE craft_id BETWEEN ?1 AND ?2 GROUP BY craft_id, tick)) %s",
-                    t->name, t->name, alias);
+    char sql[1024];
+    snprintf(sql, sizeof sql,
+             "DROP TABLE IF EXISTS temp.last_%s; "
+             "CREATE TEMP TABLE last_%s AS SELECT * FROM %s WHERE rowid IN "
+             "(SELECT max(rowid) FROM %s WHERE craft_id BETWEEN %d AND %d GROUP BY craft_id, "
+             "tick); CREATE INDEX temp.last_%s_craft_tick ON last_%s (craft_id, tick)",
+             t->name, t->name, t->name, t->name, first, last, t->name, t->name);
+    return exec_sql(db, sql, err, err_size);
 }
 
 /* The CSV of craft id of a set of n: path itself for n = 1, else
@@ -446,6 +454,9 @@ static long long csv_from_db(sqlite3 *db, int first, int count, const char *csv_
                              char *err, size_t err_size)
 {
     static const char *const alias[ROW_TOPICS] = {"s", "o", "p", "f", "m"};
+    for (size_t i = 0; i < ROW_TOPICS; i++)
+        if (last_of(db, &topics[row_topics[i]], first, first + count - 1, err, err_size) != 0)
+            return -1;
     char sql[8192];
     int n = snprintf(sql, sizeof sql, "SELECT s.craft_id, s.tick");
     for (size_t i = 0; i < ROW_TOPICS; i++)
@@ -454,7 +465,8 @@ static long long csv_from_db(sqlite3 *db, int first, int count, const char *csv_
     for (size_t i = 0; i < ROW_TOPICS; i++) {
         if (i > 0)
             n += snprintf(sql + n, sizeof sql - (size_t)n, " JOIN ");
-        n += last_of(sql + n, sizeof sql - (size_t)n, &topics[row_topics[i]], alias[i]);
+        n += snprintf(sql + n, sizeof sql - (size_t)n, "last_%s %s", topics[row_topics[i]].name,
+                      alias[i]);
         if (i > 0)
             n += snprintf(sql + n, sizeof sql - (size_t)n,
                           " ON %s.tick = s.tick AND %s.craft_id = s.craft_id", alias[i],
@@ -468,8 +480,6 @@ static long long csv_from_db(sqlite3 *db, int first, int count, const char *csv_
              " (is this a recording of lcac-recorder?)");
         return -1;
     }
-    sqlite3_bind_int(st, 1, first);
-    sqlite3_bind_int(st, 2, first + count - 1);
     char path[4096];
     int craft = first; /* the craft of the open file */
     craft_csv_path(csv_path, craft, count, path, sizeof path);

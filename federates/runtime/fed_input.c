@@ -376,8 +376,12 @@ const void *lcac_fed_input_wait_k(lcac_fed_input *in, int k, long long tick, dou
     const double start = lcac_fed_monotonic_s(), end = start + timeout_s;
     double report_at = start + LCAC_FED_WAIT_REPORT_S;
     for (;;) {
-        lcac_fed_input_poll(in);
+        /* held already (an earlier poll moved every craft's samples)? */
         const void *s = lcac_fed_input_get_k(in, k, tick);
+        if (!s) {
+            lcac_fed_input_poll(in);
+            s = lcac_fed_input_get_k(in, k, tick);
+        }
         const double now = lcac_fed_monotonic_s();
         if (s || lcac_fed_should_stop(in->fed) || now > end)
             return s;

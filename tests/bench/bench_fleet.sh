@@ -24,11 +24,11 @@
 #                (loading, discovery) is in it.
 #   marg/cf      the same above the 1-craft run: (cpu(N) - cpu(1)) / ((N - 1)
 #                x frames), the cost of one more craft.
-#   rss          the federates' max RSS summed (VmHWM of each process,
-#                sampled every 0.5 s from /proc), MB; mem/craft = (rss(N) -
-#                rss(1)) / (N - 1), KB.
-#   per role     the CPU seconds and max RSS of each federate process
-#                (sampled from /proc: the last 0.5 s may be missing).
+#   rss          the federates' max RSS summed (each federate program runs
+#                under /usr/bin/time through a wrapper in LCAC_FEDERATES_DIR),
+#                MB; mem/craft = (rss(N) - rss(1)) / (N - 1), KB.
+#   per role     each federate process's CPU seconds (user + sys) and max
+#                RSS in MB, from the same /usr/bin/time.
 #
 # Usage: bash tests/bench/bench_fleet.sh [--counts "1 10 100 300"]
 #          [--modes "lockstep realtime"] [--lockstep-s S] [--realtime-s S]
@@ -80,25 +80,16 @@ scenario_of() {
   echo "$f"
 }
 
-# sample EX FILE RUNPID: the federates' CPU and max RSS from /proc every
-# 0.5 s while the run RUNPID lasts (the last sample of each process counts).
-sample() {
-  local ex=$1 file=$2 run=$3
-  : > "$file"
-  while kill -0 "$run" 2>/dev/null; do
-    local p comm stat hwm
-    for p in $(pgrep -f -- "--exercise $ex" 2>/dev/null); do
-      comm=$(cat /proc/$p/comm 2>/dev/null) || continue
-      case $comm in lcac-federation|time|timeout) continue ;; esac
-      stat=$(cut -d' ' -f14,15 /proc/$p/stat 2>/dev/null) || continue
-      hwm=$(awk '/^VmHWM:/ {print $2}' /proc/$p/status 2>/dev/null) || continue
-      [ -n "$hwm" ] && echo "$p $comm $stat $hwm" >> "$file"
-    done
-    sleep 0.5
-  done
-}
+# Every federate program behind a wrapper that runs it under /usr/bin/time,
+# its figures in $FLEET_TIMES/ROLE.PID ("user sys maxrss_kB").
+wrap=$work/wrap
+mkdir -p "$wrap"
+for r in scenario weight visual media propulsion overland motion recorder; do
+  printf '#!/bin/sh\nexec /usr/bin/time -f "%%U %%S %%M" -o "$FLEET_TIMES/%s.$$" "%s" "$@"\n' \
+    "$r" "$build/federates/lcac-$r" > "$wrap/lcac-$r"
+  chmod +x "$wrap/lcac-$r"
+done
 
-tck=$(getconf CLK_TCK)
 declare -A cpu1 rss1
 printf '%-9s %5s %7s %8s %7s %7s %9s %9s %9s %8s %9s  %s\n' mode craft frames frames/s wall late \
   missed cpu/cf_us marg/cf_us rss_MB mem/craft per-role\ cpu_s/rss_MB
@@ -109,12 +100,12 @@ for mode in $modes; do
     sc=$(scenario_of "$secs")
     frames=$((secs * 30))
     ex=fleet-bench-$$-$mode-$n dir=$work/$mode-$n
-    timeout $((bound + 30)) /usr/bin/time -f '%e %U %S %M' -o "$work/$mode-$n.time" \
+    times=$work/$mode-$n.times
+    mkdir -p "$times"
+    FLEET_TIMES=$times LCAC_FEDERATES_DIR=$wrap timeout $((bound + 30)) \
+      /usr/bin/time -f '%e %U %S %M' -o "$work/$mode-$n.time" \
       "$fed" --scenario "$sc" --mode "$mode" --craft-count "$n" --out "$dir" \
-      --domain $domain --exercise "$ex" --timeout "$bound" > "$work/$mode-$n.log" 2>&1 &
-    run=$!
-    sample "$ex" "$work/$mode-$n.proc" "$run"
-    wait "$run"
+      --domain $domain --exercise "$ex" --timeout "$bound" > "$work/$mode-$n.log" 2>&1
     rc=$?
     read -r wall user sys _ < <(tail -1 "$work/$mode-$n.time" 2>/dev/null || echo "- 0 0 0")
     if [ $rc -ne 0 ] || [ ! -s "$dir/summary.txt" ]; then
@@ -129,12 +120,10 @@ for mode in $modes; do
     missed=$(awk '/missed deadlines/ { for (i = 1; i < NF; i++) if ($i == "deadlines") { gsub(",", "", $(i+1)); s += $(i+1) } } END { print s + 0 }' "$dir/summary.txt")
     cpu=$(echo "$user + $sys" | bc)
     cpucf=$(echo "$cpu $n $frames" | awk '{ printf "%.0f", 1e6 * $1 / ($2 * $3) }')
-    # the last sample of each process: CPU ticks and VmHWM (kB)
-    roles=$(awk -v t="$tck" '{ last[$1] = $0 }
-      END { for (p in last) { split(last[p], f, " "); r = f[2]; sub("lcac-", "", r);
-              c[r] += (f[3] + f[4]) / t; m[r] += f[5] }
-            for (r in c) printf "%s %.1f/%.0f ", r, c[r], m[r] / 1024 }' "$work/$mode-$n.proc")
-    rss=$(awk '{ last[$1] = $5 } END { for (p in last) s += last[p]; printf "%.1f", s / 1024 }' "$work/$mode-$n.proc")
+    roles=$(for f in "$times"/*; do
+              [ -s "$f" ] && echo "$(basename "${f%.*}") $(tail -1 "$f")"; done |
+            awk '{ printf "%s %.1f/%.0f ", $1, $2 + $3, $4 / 1024 }')
+    rss=$(cat "$times"/* 2>/dev/null | awk 'NF == 3 { s += $3 } END { printf "%.1f", s / 1024 }')
     if [ "$n" -eq 1 ]; then cpu1[$mode]=$cpu rss1[$mode]=$rss marg=- mem=-
     elif [ -n "${cpu1[$mode]:-}" ]; then
       marg=$(echo "$cpu ${cpu1[$mode]} $n $frames" | awk '{ printf "%.0f", 1e6 * ($1 - $2) / (($3 - 1) * $4) }')
