@@ -32,8 +32,13 @@ add_custom_target(bench_realtime
   COMMAND ${CMAKE_COMMAND} -E env LCAC_BUILD=${CMAKE_BINARY_DIR}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_realtime.sh
   USES_TERMINAL)
+#   cmake --build build --target bench_fleet        # 1, 10, 100, 300 craft (~6 min)
+add_custom_target(bench_fleet
+  COMMAND ${CMAKE_COMMAND} -E env LCAC_BUILD=${CMAKE_BINARY_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_fleet.sh
+  USES_TERMINAL)
 # the launcher, the thread host and every federate program it starts
-foreach(t bench_federation bench_realtime)
+foreach(t bench_federation bench_realtime bench_fleet)
   add_dependencies(${t} lcac-federation lcac-host lcac-scenario lcac-weight lcac-visual
     lcac-media lcac-propulsion lcac-overland lcac-motion lcac-recorder)
 endforeach()
