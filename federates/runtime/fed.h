@@ -42,7 +42,7 @@ typedef struct lcac_fed_options {
     int domain_id;                      /* default 0 */
     char exercise[LCAC_FED_NAME_LEN];  /* the partition; default "lcac" */
     int craft_id;                       /* default 1: the first craft of the set */
-    int craft_count;                    /* craft ids craft_id .. craft_id + craft_count - 1; default 1 */
+    int craft_count;                    /* craft_id .. craft_id + craft_count - 1; default 1 */
     enum lcac_fed_mode mode;            /* default lockstep */
     char qos_path[256];                 /* default lcac_qos_default_path() */
     char scenario[256];                 /* built-in name or file; default "beach" */
