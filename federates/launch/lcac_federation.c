@@ -54,6 +54,7 @@
 #include "load.h"
 #include "sim.h"
 #include "fed_input.h"
+#include "fed_rt.h"
 
 extern char **environ;
 
@@ -82,7 +83,9 @@ typedef struct options {
     int external_pilot; /* --pilot external: the scenario federate publishes no PilotControls */
     const char *solver; /* --solver: the overland federate's pressure solution; NULL default */
     int standby[2];     /* --standby overland,motion: a hot standby beside the primary */
-    int craft_count;    /* --craft-count: craft 1..N, each federate runs them all */
+    const char *rt_priority; /* --rt-priority N: passed on (not to the recorder); NULL none */
+    const char *spin_us;     /* --spin-us US: passed on likewise; NULL none */
+    int craft_count;         /* --craft-count: craft 1..N, each federate runs them all */
 } options;
 
 typedef struct child {
@@ -104,6 +107,7 @@ static void usage(FILE *f)
             "                       [--pilot scenario|external] [--solver realtime|reference]\n"
             "                       [--standby overland|motion|overland,motion]\n"
             "                       [--craft-count N]\n"
+            "                       [--rt-priority N] [--spin-us US]\n"
             "\n"
             "Runs the whole LCAC federation (scenario, weight, visual, media, propulsion,\n"
             "overland, motion, recorder) as processes on loopback and leaves in DIR the\n"
@@ -129,6 +133,11 @@ static void usage(FILE *f)
             "  --craft-count N   N craft (ids 1..N, 1..%d; default 1) in the one federation,\n"
             "                    each federate running all of them (keyed instances); every\n"
             "                    craft flies the scenario; N > 1: trajectory-craft-ID.csv\n"
+            "  --rt-priority N   every federate but the recorder at SCHED_FIFO priority N\n"
+            "                    (1..98), memory locked (needs root or CAP_SYS_NICE; threads\n"
+            "                    hosting: the recorder's thread too)\n"
+            "  --spin-us US      real time: each federate spins the last US microseconds\n"
+            "                    (0..1000) before a release instead of sleeping them\n"
             "  --help            this text\n"
             "The scenario's instructor timeline (FREEZE with a hold, RESET) is applied by\n"
             "every federate at the same tick; lcac-instructor sends the same commands to a\n"
@@ -149,11 +158,12 @@ static int parse_args(int argc, char **argv, options *o)
         {"timeout", required_argument, NULL, 't'},  {"help", no_argument, NULL, 'h'},
         {"stagger", required_argument, NULL, 'g'},  {"hosting", required_argument, NULL, 'H'},
         {"pilot", required_argument, NULL, 'p'},    {"solver", required_argument, NULL, 'S'},
-        {"standby", required_argument, NULL, 'B'},  {"craft-count", required_argument, NULL, 'N'},
+        {"standby", required_argument, NULL, 'B'},  {"rt-priority", required_argument, NULL, 'P'},
+        {"spin-us", required_argument, NULL, 'W'},  {"craft-count", required_argument, NULL, 'N'},
         {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (options){"beach", "lcac-federation-out", "lockstep", (int)(120 + pid % 111), "", 0,
-                   600.0, 0.0, 0, 0, NULL, {0, 0}, 1};
+                   600.0, 0.0, 0, 0, NULL, {0, 0}, NULL, NULL, 1};
     snprintf(o->exercise, sizeof o->exercise, "lcac-%ld", pid);
     int ch;
     while ((ch = getopt_long(argc, argv, "s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
@@ -210,6 +220,26 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             o->craft_count = (int)v;
+            break;
+        }
+        case 'P': {
+            long v = strtol(optarg, &end, 10);
+            if (end == optarg || *end != '\0' || v < 1 || v > LCAC_FED_RT_PRIORITY_MAX) {
+                fprintf(stderr, "lcac-federation: --rt-priority: an integer 1..%d, got '%s'\n",
+                        LCAC_FED_RT_PRIORITY_MAX, optarg);
+                return -1;
+            }
+            o->rt_priority = optarg;
+            break;
+        }
+        case 'W': {
+            long v = strtol(optarg, &end, 10);
+            if (end == optarg || *end != '\0' || v < 0 || v > LCAC_FED_SPIN_US_MAX) {
+                fprintf(stderr, "lcac-federation: --spin-us: an integer 0..%d, got '%s'\n",
+                        LCAC_FED_SPIN_US_MAX, optarg);
+                return -1;
+            }
+            o->spin_us = optarg;
             break;
         }
         case 's': o->scenario = optarg; break;
@@ -348,7 +378,7 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
         fprintf(stderr, "lcac-federation: the log folder's name is too long\n");
         return -1;
     }
-    char *argv[32];
+    char *argv[40];
     int n = 0;
     argv[n++] = (char *)program;
     argv[n++] = "--domain";
@@ -383,6 +413,16 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
     if (o->solver && !host_roles && strcmp(c->role, "overland") == 0) {
         argv[n++] = "--solver";
         argv[n++] = (char *)o->solver;
+    }
+    /* the recorder is off the critical path: its SQLite work stays below
+     * the federates' (in one lcac-host its thread shares their setting) */
+    if (o->rt_priority && (host_roles || strcmp(c->role, "recorder") != 0)) {
+        argv[n++] = "--rt-priority";
+        argv[n++] = (char *)o->rt_priority;
+    }
+    if (o->spin_us && (host_roles || strcmp(c->role, "recorder") != 0)) {
+        argv[n++] = "--spin-us";
+        argv[n++] = (char *)o->spin_us;
     }
     if (host_roles || strcmp(c->role, "recorder") == 0) {
         argv[n++] = "--db";
@@ -519,8 +559,10 @@ static void write_summary(const options *o, long long frames, child *kids, int n
     }
     double last[40] = {0}, pmax[4];
     const long long rows = csv_facts(csv, last, pmax);
-    fprintf(f, "scenario %s, mode %s, domain %d, exercise %s, order %s\n", o->scenario, o->mode,
-            o->domain, o->exercise, o->reverse ? "reversed" : "as listed");
+    fprintf(f, "scenario %s, mode %s, domain %d, exercise %s, order %s, rt-priority %s, "
+            "spin-us %s\n", o->scenario, o->mode, o->domain, o->exercise,
+            o->reverse ? "reversed" : "as listed", o->rt_priority ? o->rt_priority : "none",
+            o->spin_us ? o->spin_us : "0");
     fprintf(f, "frames: %lld expected, %lld in %s; wall time %.2f s\n", frames,
             rows < 0 ? 0 : rows, csv_name, wall_s);
     if (o->craft_count > 1) {

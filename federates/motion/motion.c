@@ -22,6 +22,16 @@
  *              OverlandForces(T), PropulsionForces(T) (exact ticks)
  *   publishes  CraftState(0) = the initial state, then CraftState(T + 5)
  *              for T < the last frame (forces_owned_primary)
+ *
+ * Real time: state(T + 5) is computed in frame T but published at the
+ * release of T + 5 (emit_state), not at the end of frame T's chain: the
+ * state of a time does not go out before that time, and overland,
+ * released at T + 5 too, computes forces(T + 5) as soon as state(T + 5)
+ * and fan flow(T + 5) arrive, so a frame's chain runs right after its
+ * release (state -> forces well under 1 ms, tests/bench/bench_realtime.sh)
+ * instead of straddling two releases.  The values are those of lockstep,
+ * which publishes at once (no release to wait for).  A FREEZE at F shows
+ * the held state(F) while frozen (motion_frozen).
  */
 #include "motion.h"
 
@@ -54,6 +64,7 @@ typedef struct motion_craft {
     lcac_mass_props mass;
     lcac_craft_state initial; /* the initial conditions' state: state(0), and state(R) of a reset */
     lcac_craft_state state;   /* the state of the frame being run */
+    lcac_craft_state held;    /* real time: state(held_tick), out at held_tick's release */
 } motion_craft;
 
 typedef struct motion_fed {
@@ -75,6 +86,7 @@ typedef struct motion_fed {
     lcac_fed_batch batch;     /* many craft: a frame's states in few packets (fed_batch.h) */
     const char *writer_profile;
     double release_s;  /* when the current frame was released (monotonic s) */
+    long long held_tick;    /* real time: the tick of every craft's held state; -1 none */
 } motion_fed;
 
 /* ---- range checks of the inputs (fed_input refuses and counts) ----------- */
@@ -246,6 +258,42 @@ static int publish_state(motion_fed *m, int k, const lcac_craft_state *s, long l
     return 0;
 }
 
+/* Motion's output state(tick), computed in the frame before tick: in
+ * lockstep published now, in real time held for tick's release
+ * (publish_held), so that it does not go out before its time. */
+static int emit_state(motion_fed *m, int k, const lcac_craft_state *s, long long tick,
+                      char *err, size_t err_size)
+{
+    if (m->o->mode != LCAC_FED_REALTIME)
+        return publish_state(m, k, s, tick, err, err_size);
+    m->crafts[k].held = *s;
+    m->held_tick = tick;
+    return 0;
+}
+
+/* Real time, at the release of tick (or frozen at it): the held state(tick) out. */
+static int publish_held(motion_fed *m, long long tick, char *err, size_t err_size)
+{
+    if (m->held_tick != tick)
+        return 0;
+    m->held_tick = -1;
+    for (int k = 0; k < m->ncraft; k++)
+        if (publish_state(m, k, &m->crafts[k].held, tick, err, err_size) != 0)
+            return -1;
+    lcac_fed_batch_end(&m->batch); /* this frame's steps wait for what they cause */
+    return 0;
+}
+
+/* Frozen before releasing tick: the state at the freeze is the one shown
+ * while frozen (the test of a freeze expects it, and so does a display). */
+static void motion_frozen(void *ctx, long long tick)
+{
+    motion_fed *m = ctx;
+    char err[256];
+    if (publish_held(m, tick, err, sizeof err) != 0)
+        lcac_fed_log(m->fed, "frozen at tick %lld: %s", tick, err);
+}
+
 /* ---- the frames ------------------------------------------------------------ */
 
 /* One step of craft k T -> T + 5 from state(T), published and kept. */
@@ -278,7 +326,7 @@ static int step(motion_fed *m, int k, long long T, char *err, size_t err_size)
         return -1;
     }
     *s = next;
-    return publish_state(m, k, s, T + LCAC_FRAME_TICKS, err, err_size);
+    return emit_state(m, k, s, T + LCAC_FRAME_TICKS, err, err_size);
 }
 
 /* 1: the loop should end here (stop, refusal: rc in *rc), 0: go on. */
@@ -332,7 +380,7 @@ static int restore_frame(motion_fed *m, FILE *saved, long long next, long long f
     int bad = 0;
     for (int k = 0; k < m->ncraft && !bad; k++)
         bad = lcac_fed_save_get(saved, &m->crafts[k].state, sizeof m->crafts[k].state) != 0 ||
-              publish_state(m, k, &m->crafts[k].state, next, err, err_size) != 0;
+              emit_state(m, k, &m->crafts[k].state, next, err, err_size) != 0;
     fclose(saved);
     if (bad)
         snprintf(err, err_size, "RESTORE at tick %lld: the saved state of tick %lld "
@@ -344,10 +392,12 @@ static int run_frames(motion_fed *m, char *err, size_t err_size)
 {
     lcac_fed_run_set_hooks(&m->run, &motion_hooks, m);
     for (long long T = 0;; T += LCAC_FRAME_TICKS) {
-        if (lcac_fed_run_gate(&m->run, T, NULL, NULL) == LCAC_FED_END)
+        if (lcac_fed_run_gate(&m->run, T, motion_frozen, m) == LCAC_FED_END)
             return 0;
         release(m, T);
         lcac_fed_batch_begin(&m->batch);
+        if (publish_held(m, T, err, err_size) != 0)
+            return -1;
         for (int k = 0; T == 0 && k < m->ncraft; k++)
             if (publish_state(m, k, &m->crafts[k].state, 0, err, err_size) != 0)
                 return -1;
@@ -362,7 +412,7 @@ static int run_frames(motion_fed *m, char *err, size_t err_size)
         } else if (lcac_fed_run_reset_at(&m->run, next)) {
             for (int k = 0; k < m->ncraft; k++) {
                 m->crafts[k].state = m->crafts[k].initial;
-                if (publish_state(m, k, &m->crafts[k].state, next, err, err_size) != 0)
+                if (emit_state(m, k, &m->crafts[k].state, next, err, err_size) != 0)
                     return -1;
             }
         } else if (next < m->run.end) {
@@ -451,6 +501,7 @@ int lcac_motion_federate_with(const lcac_fed_options *o, const lcac_fed_standby_
         motion_fed_free(m);
         return -1;
     }
+    m->held_tick = -1;
     m->writer_profile = sb->standby ? "lcac::forces_owned_standby" : "lcac::forces_owned_primary";
     m->fed = lcac_fed_join(o, err, err_size);
     if (!m->fed) {

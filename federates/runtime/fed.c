@@ -73,6 +73,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_rt.h"
+#include "fed_rejoin.h"
 #include "fom.h"
 
 #define FED_MAX_PEERS 64           /* peers tracked; more are logged once and ignored */
@@ -98,6 +100,7 @@ typedef struct fed_peer {
     dds_instance_handle_t writer;    /* publication handle of its last sample */
     int alive;                       /* its writer is alive */
     int lost;                        /* gone without resigning */
+    int returned;                    /* back after a loss, not yet RUNNING again (fed_rejoin.h) */
     int mismatch_logged;             /* the hash message was logged for this presence */
 } fed_peer;
 
@@ -272,9 +275,16 @@ static void print_usage(FILE *out, const char *prog, const char *role, const cha
             "  -t, --timeout SECONDS   lockstep: give up waiting for an input after this (default: 30)\n"
             "  -S, --save-dir DIR      where the instructor's SAVE writes and RESTORE reads\n"
             "                          (default: lcac-saves)\n"
+            "      --rt-priority N     SCHED_FIFO at priority N (1..%d) and memory locked\n"
+            "                          (needs root or CAP_SYS_NICE; default: ordinary)\n"
+            "      --spin-us US        real time: spin the last US microseconds (0..%d) before\n"
+            "                          each release instead of sleeping them (default: 0)\n"
+            "  -R, --rejoin            restarted in the middle of a lockstep run: skip START's\n"
+            "                          handshake and catch up from the peers (media, visual)\n"
             "  -q, --quiet             no log on stderr\n"
             "  -h, --help              this help\n",
-            prog, role, role, LCAC_FED_MAX_CRAFT, lcac_qos_default_path());
+            prog, role, role, LCAC_FED_MAX_CRAFT, lcac_qos_default_path(),
+            LCAC_FED_RT_PRIORITY_MAX, LCAC_FED_SPIN_US_MAX);
     if (extra_usage && extra_usage[0]) {
         fprintf(out, "\n%s", extra_usage);
         if (extra_usage[strlen(extra_usage) - 1] != '\n')
@@ -291,6 +301,10 @@ static void usage_error(const char *prog, const char *fmt, ...)
     va_end(ap);
     fprintf(stderr, "%s: %s (try --help)\n", prog, msg);
 }
+
+/* getopt values of the long options that have no short one */
+#define OPT_RT_PRIORITY 1000
+#define OPT_SPIN_US 1001
 
 static int parse_long(const char *s, long lo, long hi, long *out)
 {
@@ -395,7 +409,9 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
         {"mode", required_argument, NULL, 'm'},   {"qos", required_argument, NULL, 'Q'},
         {"scenario", required_argument, NULL, 's'}, {"timeout", required_argument, NULL, 't'},
         {"quiet", no_argument, NULL, 'q'},        {"help", no_argument, NULL, 'h'},
-        {"save-dir", required_argument, NULL, 'S'}, {NULL, 0, NULL, 0}};
+        {"save-dir", required_argument, NULL, 'S'}, {"rejoin", no_argument, NULL, 'R'},
+        {"rt-priority", required_argument, NULL, OPT_RT_PRIORITY},
+        {"spin-us", required_argument, NULL, OPT_SPIN_US},        {NULL, 0, NULL, 0}};
     const char *prog = (argc > 0 && argv && argv[0]) ? argv[0] : "lcac-federate";
     if (!o)
         return -1;
@@ -417,7 +433,7 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
     for (;;) {
         longindex = -1;
         int at = optind ? optind : 1; /* where the option about to be parsed starts */
-        c = getopt_long(argc, argv, "+:n:d:e:c:N:m:Q:s:t:S:qh", longopts, &longindex);
+        c = getopt_long(argc, argv, "+:n:d:e:c:N:m:Q:s:t:S:Rqh", longopts, &longindex);
         if (c == -1)
             break;
         const char *optname = longindex >= 0 ? longopts[longindex].name : NULL;
@@ -512,6 +528,25 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
             o->timeout_s = t;
             break;
         }
+        case OPT_RT_PRIORITY:
+            if (parse_long(optarg, 1, LCAC_FED_RT_PRIORITY_MAX, &v) != 0) {
+                usage_error(prog, "%s: the priority must be an integer 1..%d, got '%s'", label,
+                            LCAC_FED_RT_PRIORITY_MAX, optarg);
+                return -1;
+            }
+            o->rt_priority = (int)v;
+            break;
+        case OPT_SPIN_US:
+            if (parse_long(optarg, 0, LCAC_FED_SPIN_US_MAX, &v) != 0) {
+                usage_error(prog, "%s: the spin must be an integer 0..%d microseconds, got '%s'",
+                            label, LCAC_FED_SPIN_US_MAX, optarg);
+                return -1;
+            }
+            o->spin_us = (int)v;
+            break;
+        case 'R':
+            o->rejoin = 1;
+            break;
         case 'q':
             o->quiet = 1;
             break;
@@ -532,6 +567,15 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
     if ((long long)o->craft_id + o->craft_count - 1 > INT32_MAX) {
         usage_error(prog, "--craft %d with --craft-count %d: the last craft id is beyond %ld",
                     o->craft_id, o->craft_count, (long)INT32_MAX);
+        return -1;
+    }
+    if (o->rejoin && o->craft_count > 1) {
+        usage_error(prog, "--rejoin runs one craft: not with --craft-count %d", o->craft_count);
+        return -1;
+    }
+    char why[300];
+    if (o->rejoin && lcac_fed_rejoin_refused(o, why, sizeof why)) {
+        usage_error(prog, "--rejoin: %s", why);
         return -1;
     }
     return 0;
@@ -712,6 +756,14 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
     }
     f->opts = *o;
     f->fom_hash = lcac_fom_hash();
+    char rt_warning[200] = "";
+    /* before the participant: Cyclone's threads, made with it, inherit
+     * the scheduling (fed_rt.h) */
+    if (o->rt_priority > 0 &&
+        lcac_fed_rt_apply(o->rt_priority, err, err_size, rt_warning, sizeof rt_warning) != 0) {
+        fed_free(f);
+        return NULL;
+    }
     if (join_entities(f, err, err_size) != 0) {
         fed_free(f);
         return NULL;
@@ -734,6 +786,9 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
                  ", %s)",
                  o->exercise, o->domain_id, f->fom_hash, o->terrain_hash,
                  o->mode == LCAC_FED_REALTIME ? "real time" : "lockstep");
+    if (o->rt_priority > 0)
+        lcac_fed_log(f, "SCHED_FIFO priority %d%s%s", o->rt_priority, rt_warning[0] ? "; " : "",
+                     rt_warning);
     return f;
 }
 
@@ -879,6 +934,16 @@ static void peer_update(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds
     }
     int was_alive = p->alive, was_lost = p->lost;
     lcac_fom_FederateState old_state = p->state;
+    if (!is_new && was_alive && p->writer != 0 && si->publication_handle != p->writer &&
+        !state_is_leaving(old_state)) {
+        /* another writer of this name: the federate was restarted, and the
+         * new status reached this reader before the old writer's lapse did
+         * (a history of one keeps the last; the liveliness status names the
+         * last writer that changed, the new one) */
+        peer_gone(f, p, "lost liveliness (restarted: its status has a new writer)");
+        was_alive = 0;
+        was_lost = 1;
+    }
     memcpy(p->role, s->role, sizeof p->role);
     p->role[sizeof p->role - 1] = '\0';
     p->state = s->state;
@@ -889,6 +954,8 @@ static void peer_update(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds
     p->writer = si->publication_handle;
     p->alive = 1;
     p->lost = 0;
+    if (!was_alive && was_lost)
+        p->returned = 1;
 
     if (is_new)
         lcac_fed_log(f, "'%s' (%s) joined, %s", p->name, p->role, state_name(p->state));
@@ -903,6 +970,11 @@ static void peer_update(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds
             lcac_fed_log(f, "'%s' (%s) refused itself and leaves", p->name, p->role);
         else
             lcac_fed_log(f, "'%s' (%s) is %s", p->name, p->role, state_name(p->state));
+    }
+    if (p->returned && p->state == lcac_fom_RUNNING) {
+        /* back in step after a loss (fed_rejoin.h): its last frame done */
+        p->returned = 0;
+        lcac_fed_log(f, "'%s' (%s) rejoined the run at tick %lld", p->name, p->role, p->tick);
     }
 }
 
@@ -1058,6 +1130,19 @@ long long lcac_fed_peer_tick(const lcac_fed *f, const char *name)
         if (strcmp(f->peers[i].name, name) == 0)
             return f->peers[i].tick;
     return -1;
+}
+
+int lcac_fed_peer_at(const lcac_fed *f, size_t i, lcac_fed_peer_view *out)
+{
+    if (!f || !out || i >= f->npeers)
+        return -1;
+    const fed_peer *p = &f->peers[i];
+    out->name = p->name;
+    out->role = p->role;
+    out->state = (int)p->state;
+    out->tick = p->tick;
+    out->alive = p->alive;
+    return 0;
 }
 
 static int role_ready(const lcac_fed *f, const char *role)
@@ -1338,13 +1423,24 @@ void lcac_fed_release_tick(lcac_fed *f, long long tick)
     struct timespec ts = {(time_t)(scheduled / FED_NS_PER_S), (long)(scheduled % FED_NS_PER_S)};
     if (scheduled < 0)
         ts.tv_sec = 0, ts.tv_nsec = 0;
+    /* with a spin, sleep to US before the release and spin the rest: the
+     * timer's wake-up latency (tens of us, ms on a loaded host without
+     * SCHED_FIFO) falls inside the spin instead of after the release */
+    const int64_t wake = scheduled - (int64_t)f->opts.spin_us * 1000;
+    if (wake > 0) {
+        ts.tv_sec = (time_t)(wake / FED_NS_PER_S);
+        ts.tv_nsec = (long)(wake % FED_NS_PER_S);
+    }
     int rc;
     while ((rc = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL)) == EINTR)
         if (lcac_fed_should_stop(f))
             return;
     if (rc != 0)
         lcac_fed_log(f, "clock_nanosleep: %s", strerror(rc));
-    const int64_t now = mono_ns();
+    int64_t now = mono_ns();
+    /* bounded: the spin ends at the release, at most spin_us after the wake */
+    for (long k = 0; f->opts.spin_us > 0 && now < scheduled && k < 100000000L; k++)
+        now = mono_ns();
     const int64_t e = now > scheduled ? now - scheduled : scheduled - now;
     f->error_ns[f->frames % FED_STATS_FRAMES] = e;
     if (f->frames == 0)
