@@ -7,10 +7,16 @@
  * described once, column by column (name, kind, offset in the C sample),
  * so creating the tables, inserting and reading back are one loop each.
  * It knows the run's length from the scenario (lcac_sim_frame_count) and
- * keeps, for its craft, which of the five topics the CSV needs it holds for
- * each frame; when every frame is complete (and after a short drain for the
- * last samples nobody waits for) it commits, writes the CSV from the
- * database, the same code as `lcac-recorder --export`, and resigns.  Its
+ * keeps, for each craft of its set (--craft ID --craft-count N), which of
+ * the five topics the CSV needs it holds for each frame; when every frame of
+ * every craft is complete (and after a short drain for the last samples
+ * nobody waits for) it commits, writes the CSV from the database, the same
+ * code as `lcac-recorder --export`, and resigns.  With N > 1 it writes one
+ * CSV per craft, the CSV's name with "-craft-ID" before its extension
+ * (trajectory.csv -> trajectory-craft-1.csv, ...), after indexing the
+ * tables by craft and tick.  Inserts go in one transaction per frame (the
+ * commit when the frame is complete for every craft, or when nothing
+ * came), so 300 craft keep up.  Its
  * status tick is the last frame T whose row it holds, which is the
  * launcher's progress.  It is no input of anyone: the others' steps never
  * wait for it, so it must be READY before the scenario starts (the
@@ -34,7 +40,7 @@
 #include "sim.h"
 #include "fed_input.h"
 
-#define REC_TAKE_BATCH 32
+#define REC_TAKE_BATCH 256
 #define REC_DRAIN_S 0.5            /* after the last frame: what else is on the way */
 #define REC_IDLE_SLEEP_NS 2000000L /* 2 ms between polls when nothing came */
 #define REC_FEATURE_BYTES 48
@@ -387,34 +393,86 @@ static int select_cols(char *buf, size_t size, const rec_topic *t, const char *a
     return n;
 }
 
-/* FROM: the last sample of each tick of one topic for craft ?1. */
-static int last_of(char *buf, size_t size, const rec_topic *t, const char *alias)
+/* The last sample of each craft first..last and tick of one topic, as the
+ * indexed temporary table last_TOPIC: the CSV's join then looks each row up
+ * by (craft, tick) instead of scanning (300 craft x 1800 frames would be a
+ * quadratic join of subqueries).  0, or -1 with a message in err. */
+static int last_of(sqlite3 *db, const rec_topic *t, int first, int last, char *err,
+                   size_t err_size)
 {
-    return snprintf(buf, size,
-                    "(SELECT * FROM %s WHERE rowid IN (SELECT max(rowid) FROM %s "
-                    "WHERE craft_id = ?1 GROUP BY tick)) %s",
-                    t->name, t->name, alias);
+    char sql[1024];
+    snprintf(sql, sizeof sql,
+             "DROP TABLE IF EXISTS temp.last_%s; "
+             "CREATE TEMP TABLE last_%s AS SELECT * FROM %s WHERE rowid IN "
+             "(SELECT max(rowid) FROM %s WHERE craft_id BETWEEN %d AND %d GROUP BY craft_id, "
+             "tick); CREATE INDEX temp.last_%s_craft_tick ON last_%s (craft_id, tick)",
+             t->name, t->name, t->name, t->name, first, last, t->name, t->name);
+    return exec_sql(db, sql, err, err_size);
 }
 
-/* Write the CSV of craft_id from db: a row for every tick that has all five
- * samples, in tick order.  Rows written, or -1. */
-static long long csv_from_db(sqlite3 *db, int craft_id, const char *csv_path, char *err,
-                             size_t err_size)
+/* The CSV of craft id of a set of n: path itself for n = 1, else
+ * "-craft-ID" before its extension (trajectory-craft-3.csv). */
+static void craft_csv_path(const char *path, int id, int n, char *out, size_t size)
+{
+    if (n <= 1 || strcmp(path, "-") == 0) {
+        snprintf(out, size, "%s", path);
+        return;
+    }
+    const char *slash = strrchr(path, '/');
+    const char *dot = strrchr(path, '.');
+    if (!dot || (slash && dot < slash))
+        dot = path + strlen(path);
+    snprintf(out, size, "%.*s-craft-%d%s", (int)(dot - path), path, id, dot);
+}
+
+/* One craft's CSV file, opened with its header (stdout for "-"). */
+static FILE *csv_open(const char *path, char *err, size_t err_size)
+{
+    FILE *out = strcmp(path, "-") == 0 ? stdout : fopen(path, "w");
+    if (!out) {
+        fail(err, err_size, "cannot write the CSV '%s': %s", path, strerror(errno));
+        return NULL;
+    }
+    lcac_csv_header(out);
+    return out;
+}
+
+static int csv_close(FILE *out, const char *path, char *err, size_t err_size)
+{
+    if (out && out != stdout && fclose(out) != 0) {
+        fail(err, err_size, "writing the CSV '%s': %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+/* Write the CSVs of craft first .. first + count - 1 from db (csv_path,
+ * or craft_csv_path's names when count > 1) with one query ordered by craft
+ * and tick: a row for every tick that has all five samples.  The rows of
+ * the last craft written, or -1. */
+static long long csv_from_db(sqlite3 *db, int first, int count, const char *csv_path,
+                             char *err, size_t err_size)
 {
     static const char *const alias[ROW_TOPICS] = {"s", "o", "p", "f", "m"};
+    for (size_t i = 0; i < ROW_TOPICS; i++)
+        if (last_of(db, &topics[row_topics[i]], first, first + count - 1, err, err_size) != 0)
+            return -1;
     char sql[8192];
-    int n = snprintf(sql, sizeof sql, "SELECT s.tick");
+    int n = snprintf(sql, sizeof sql, "SELECT s.craft_id, s.tick");
     for (size_t i = 0; i < ROW_TOPICS; i++)
         n += select_cols(sql + n, sizeof sql - (size_t)n, &topics[row_topics[i]], alias[i]);
     n += snprintf(sql + n, sizeof sql - (size_t)n, " FROM ");
     for (size_t i = 0; i < ROW_TOPICS; i++) {
         if (i > 0)
             n += snprintf(sql + n, sizeof sql - (size_t)n, " JOIN ");
-        n += last_of(sql + n, sizeof sql - (size_t)n, &topics[row_topics[i]], alias[i]);
+        n += snprintf(sql + n, sizeof sql - (size_t)n, "last_%s %s", topics[row_topics[i]].name,
+                      alias[i]);
         if (i > 0)
-            n += snprintf(sql + n, sizeof sql - (size_t)n, " ON %s.tick = s.tick", alias[i]);
+            n += snprintf(sql + n, sizeof sql - (size_t)n,
+                          " ON %s.tick = s.tick AND %s.craft_id = s.craft_id", alias[i],
+                          alias[i]);
     }
-    snprintf(sql + n, sizeof sql - (size_t)n, " ORDER BY s.tick");
+    snprintf(sql + n, sizeof sql - (size_t)n, " ORDER BY s.craft_id, s.tick");
 
     sqlite3_stmt *st = NULL;
     if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) != SQLITE_OK) {
@@ -422,31 +480,42 @@ static long long csv_from_db(sqlite3 *db, int craft_id, const char *csv_path, ch
              " (is this a recording of lcac-recorder?)");
         return -1;
     }
-    sqlite3_bind_int(st, 1, craft_id);
-    FILE *out = strcmp(csv_path, "-") == 0 ? stdout : fopen(csv_path, "w");
+    char path[4096];
+    int craft = first; /* the craft of the open file */
+    craft_csv_path(csv_path, craft, count, path, sizeof path);
+    FILE *out = csv_open(path, err, err_size);
     if (!out) {
-        fail(err, err_size, "cannot write the CSV '%s': %s", csv_path, strerror(errno));
         sqlite3_finalize(st);
         return -1;
     }
-    lcac_csv_header(out);
     long long rows = 0;
     int rc;
     while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+        const int row_craft = sqlite3_column_int(st, 0);
+        while (out && craft < row_craft && craft < first + count - 1) { /* the next craft's */
+            const int closed = csv_close(out, path, err, err_size);
+            craft_csv_path(csv_path, ++craft, count, path, sizeof path);
+            out = closed == 0 ? csv_open(path, err, err_size) : NULL;
+            rows = 0;
+        }
+        if (!out) {
+            rows = -1;
+            break;
+        }
         lcac_fom_CraftState s = {0};
         lcac_fom_OverlandForces o = {0};
         lcac_fom_PropulsionForces p = {0};
         lcac_fom_FanFlow fan = {0};
         lcac_fom_TerrainMedia m = {0};
         void *samples[ROW_TOPICS] = {&s, &o, &p, &fan, &m};
-        int k = 1;
+        int k = 2;
         int bad = 0;
         for (size_t i = 0; i < ROW_TOPICS; i++) {
             const rec_topic *t = &topics[row_topics[i]];
             bad |= row_read(st, k, t, samples[i]);
             k += (int)t->ncols;
         }
-        s.tick = sqlite3_column_int64(st, 0);
+        s.tick = sqlite3_column_int64(st, 1);
         if (bad) {
             char tick[32];
             snprintf(tick, sizeof tick, "%lld", (long long)s.tick);
@@ -464,9 +533,13 @@ static long long csv_from_db(sqlite3 *db, int craft_id, const char *csv_path, ch
         rows = -1;
     }
     sqlite3_finalize(st);
-    if (out != stdout && fclose(out) != 0 && rows >= 0) {
-        fail(err, err_size, "writing the CSV '%s': %s", csv_path, strerror(errno));
+    if (csv_close(out, path, err, err_size) != 0)
         rows = -1;
+    /* craft without a row: their files hold the header alone */
+    while (rows >= 0 && craft < first + count - 1) {
+        craft_csv_path(csv_path, ++craft, count, path, sizeof path);
+        out = csv_open(path, err, err_size);
+        rows = out && csv_close(out, path, err, err_size) == 0 ? 0 : -1;
     }
     return rows;
 }
@@ -481,7 +554,7 @@ long long lcac_recorder_export(const char *db_path, int craft_id, const char *cs
         sqlite3_close(db);
         return -1;
     }
-    const long long rows = csv_from_db(db, craft_id, csv_path, err, err_size);
+    const long long rows = csv_from_db(db, craft_id, 1, csv_path, err, err_size);
     sqlite3_close(db);
     return rows;
 }
@@ -496,8 +569,10 @@ typedef struct recorder {
     long long counts[T_COUNT];
     long long frames;             /* the run's frames: the scenario's, after the last reset */
     long long scenario_frames;    /* the scenario's own */
-    unsigned char *have;          /* frames x ROW_TOPICS: the craft's sample is held */
-    long long complete;           /* frames with all five, counted from 0 */
+    int craft_id, ncraft;         /* the set: craft_id .. craft_id + ncraft - 1 */
+    unsigned char *have;          /* frames x ncraft x ROW_TOPICS: the craft's sample is held */
+    int *held;                    /* frames: how many of have's ncraft x ROW_TOPICS are set */
+    long long complete;           /* frames with all five of every craft, counted from 0 */
     int in_txn;
 } recorder;
 
@@ -512,6 +587,7 @@ static void recorder_close(recorder *r)
         sqlite3_close(r->db);
     }
     free(r->have);
+    free(r->held);
     if (r->fed)
         lcac_fed_resign(r->fed);
 }
@@ -527,7 +603,10 @@ static int recorder_open(recorder *r, const lcac_fed_options *o, const lcac_reco
              r->db ? sqlite3_errmsg(r->db) : "out of memory");
         return -1;
     }
-    if (exec_sql(r->db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL", err, err_size) != 0)
+    /* a 32 MB page cache: 300 craft insert about 190,000 rows a second */
+    if (exec_sql(r->db,
+                 "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA cache_size=-32768",
+                 err, err_size) != 0)
         return -1;
     for (int i = 0; i < T_COUNT; i++)
         if (table_create(r->db, &topics[i], &r->insert[i], err, err_size) != 0)
@@ -547,28 +626,36 @@ static int recorder_open(recorder *r, const lcac_fed_options *o, const lcac_reco
     return 0;
 }
 
-/* Note a sample of one of the CSV's topics for the progress. */
-static void note_frame(recorder *r, int topic, const void *s, int craft_id)
+/* The have flags of frame f: ncraft x ROW_TOPICS. */
+static size_t have_at(const recorder *r, long long f, int k, size_t slot)
+{
+    return ((size_t)f * (size_t)r->ncraft + (size_t)k) * ROW_TOPICS + slot;
+}
+
+/* Note a sample of one of the CSV's topics for the progress (O(1): a
+ * count per frame, so 300 craft cost no scan). */
+static void note_frame(recorder *r, int topic, const void *s)
 {
     int slot = -1;
     for (size_t i = 0; i < ROW_TOPICS; i++)
         if (row_topics[i] == topic)
             slot = (int)i;
-    if (slot < 0 || get_i32(s, topics[topic].craft_off) != craft_id)
+    if (slot < 0)
+        return;
+    const long long k = (long long)get_i32(s, topics[topic].craft_off) - r->craft_id;
+    if (k < 0 || k >= r->ncraft)
         return;
     const int64_t tick = get_i64(s, topics[topic].tick_off);
     if (tick < 0 || tick % LCAC_FRAME_TICKS != 0 || tick / LCAC_FRAME_TICKS >= r->frames)
         return;
-    r->have[tick / LCAC_FRAME_TICKS * ROW_TOPICS + (size_t)slot] = 1;
-    while (r->complete < r->frames) {
-        const unsigned char *h = &r->have[r->complete * (long long)ROW_TOPICS];
-        size_t k = 0;
-        while (k < ROW_TOPICS && h[k])
-            k++;
-        if (k < ROW_TOPICS)
-            break;
-        r->complete++;
+    const long long f = tick / LCAC_FRAME_TICKS;
+    unsigned char *h = &r->have[have_at(r, f, (int)k, (size_t)slot)];
+    if (!*h) {
+        *h = 1;
+        r->held[f]++;
     }
+    while (r->complete < r->frames && r->held[r->complete] == r->ncraft * (int)ROW_TOPICS)
+        r->complete++;
 }
 
 /* A RESET at tick R (fed_run.h) makes the run R / 5 frames longer than
@@ -594,13 +681,18 @@ static int note_control(recorder *r, const lcac_fom_FederationControl *c, char *
         c->tick / LCAC_FRAME_TICKS + r->scenario_frames - done_ticks / LCAC_FRAME_TICKS;
     if (frames <= r->frames)
         return 0;
-    unsigned char *have = realloc(r->have, (size_t)frames * ROW_TOPICS);
-    if (!have) {
+    const size_t per_frame = (size_t)r->ncraft * ROW_TOPICS;
+    unsigned char *have = realloc(r->have, (size_t)frames * per_frame);
+    if (have)
+        r->have = have;
+    int *held = have ? realloc(r->held, (size_t)frames * sizeof *held) : NULL;
+    if (!have || !held) {
         fail(err, err_size, "out of memory%s%s", "", "");
         return -1;
     }
-    memset(have + (size_t)r->frames * ROW_TOPICS, 0, (size_t)(frames - r->frames) * ROW_TOPICS);
-    r->have = have;
+    r->held = held;
+    memset(have + (size_t)r->frames * per_frame, 0, (size_t)(frames - r->frames) * per_frame);
+    memset(held + r->frames, 0, (size_t)(frames - r->frames) * sizeof *held);
     lcac_fed_log(r->fed, "%s at tick %lld: recording %lld frames instead of %lld",
                  lcac_fed_command_name(c->command), (long long)c->tick, frames, r->frames);
     r->frames = frames;
@@ -608,7 +700,7 @@ static int note_control(recorder *r, const lcac_fom_FederationControl *c, char *
 }
 
 /* Take every reader's samples into the database; samples taken, or -1. */
-static int recorder_poll(recorder *r, int craft_id, char *err, size_t err_size)
+static int recorder_poll(recorder *r, char *err, size_t err_size)
 {
     int taken = 0;
     for (int i = 0; i < T_COUNT; i++) {
@@ -633,7 +725,7 @@ static int recorder_poll(recorder *r, int craft_id, char *err, size_t err_size)
                 taken++;
                 if (i == T_CONTROL && rc == 0)
                     rc = note_control(r, ptrs[k], err, err_size);
-                note_frame(r, i, ptrs[k], craft_id);
+                note_frame(r, i, ptrs[k]);
             }
             dds_return_loan(r->readers[i], ptrs, n);
             if (rc != 0)
@@ -664,9 +756,54 @@ static void missing_message(const recorder *r, char *buf, size_t size)
         return;
     }
     int n = snprintf(buf, size, "tick %lld:", f * LCAC_FRAME_TICKS);
+    int c = 0; /* the first craft missing one */
+    while (c < r->ncraft - 1) {
+        size_t k = 0;
+        while (k < ROW_TOPICS && r->have[have_at(r, f, c, k)])
+            k++;
+        if (k < ROW_TOPICS)
+            break;
+        c++;
+    }
+    if (r->ncraft > 1 && n >= 0 && (size_t)n < size)
+        n += snprintf(buf + n, size - (size_t)n, " craft %d", r->craft_id + c);
     for (size_t k = 0; k < ROW_TOPICS && n >= 0 && (size_t)n < size; k++)
-        if (!r->have[f * (long long)ROW_TOPICS + (long long)k])
+        if (!r->have[have_at(r, f, c, k)])
             n += snprintf(buf + n, size - (size_t)n, " %s", topics[row_topics[k]].name);
+}
+
+/* Many craft: the CSV queries select by craft and tick, so index those
+ * once after the run (cheaper than keeping an index during it). */
+static int index_row_tables(sqlite3 *db, char *err, size_t err_size)
+{
+    for (size_t i = 0; i < ROW_TOPICS; i++) {
+        char sql[256];
+        snprintf(sql, sizeof sql, "CREATE INDEX IF NOT EXISTS %s_craft_tick ON %s (craft_id, tick)",
+                 topics[row_topics[i]].name, topics[row_topics[i]].name);
+        if (exec_sql(db, sql, err, err_size) != 0)
+            return -1;
+    }
+    return 0;
+}
+
+/* Every craft's CSV; 0, or -1 with a message in err. */
+static int write_csvs(recorder *r, const char *csv_path, char *err, size_t err_size)
+{
+    if (r->ncraft > 1 && index_row_tables(r->db, err, err_size) != 0)
+        return -1;
+    const long long rows = csv_from_db(r->db, r->craft_id, r->ncraft, csv_path, err, err_size);
+    if (rows < 0)
+        return -1;
+    if (r->ncraft == 1) {
+        lcac_fed_log(r->fed, "wrote %lld rows to %s", rows, csv_path);
+    } else {
+        char a[4096], b[4096];
+        craft_csv_path(csv_path, r->craft_id, r->ncraft, a, sizeof a);
+        craft_csv_path(csv_path, r->craft_id + r->ncraft - 1, r->ncraft, b, sizeof b);
+        lcac_fed_log(r->fed, "wrote the CSVs of %d craft: %s .. %s (%lld rows in the last)",
+                     r->ncraft, a, b, rows);
+    }
+    return 0;
 }
 
 static long long scenario_frames(const char *scenario, char *err, size_t err_size)
@@ -692,8 +829,13 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
             fail(err, err_size, "the scenario '%s' has no frames%s", o->scenario, "");
         return -1;
     }
-    r.have = calloc((size_t)r.frames, ROW_TOPICS);
-    if (!r.have) {
+    r.craft_id = o->craft_id;
+    r.ncraft = o->craft_count > 0 ? o->craft_count : 1;
+    r.have = calloc((size_t)r.frames * (size_t)r.ncraft, ROW_TOPICS);
+    r.held = calloc((size_t)r.frames, sizeof *r.held);
+    if (!r.have || !r.held) {
+        free(r.have);
+        free(r.held);
         fail(err, err_size, "out of memory%s%s", "", "");
         return -1;
     }
@@ -702,8 +844,8 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
         return -1;
     }
     lcac_fed_set_state(r.fed, lcac_fom_READY, -1);
-    lcac_fed_log(r.fed, "recording %s, %lld frames, into %s", o->scenario, r.frames,
-                 files->db_path ? files->db_path : "memory");
+    lcac_fed_log(r.fed, "recording %s, %lld frames of %d craft, into %s", o->scenario, r.frames,
+                 r.ncraft, files->db_path ? files->db_path : "memory");
 
     int rc = 0;
     double last_sample = lcac_fed_monotonic_s(), done_at = -1.0;
@@ -717,7 +859,7 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
             rc = -1;
             break;
         }
-        const int taken = recorder_poll(&r, o->craft_id, err, err_size);
+        const int taken = recorder_poll(&r, err, err_size);
         if (taken < 0) {
             rc = -1;
             break;
@@ -773,13 +915,9 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
                  r.frames);
     if (files->csv_path) {
         char csv_err[256];
-        const long long rows = csv_from_db(r.db, o->craft_id, files->csv_path, csv_err,
-                                           sizeof csv_err);
-        if (rows < 0 && rc == 0) {
+        if (write_csvs(&r, files->csv_path, csv_err, sizeof csv_err) != 0 && rc == 0) {
             fail(err, err_size, "%s%s", csv_err, "");
             rc = -1;
-        } else if (rows >= 0) {
-            lcac_fed_log(r.fed, "wrote %lld rows to %s", rows, files->csv_path);
         }
     }
     if (rc == 0)

@@ -25,10 +25,10 @@ function(lcac_add_fuzz name seeds)
 endfunction()
 
 lcac_add_fuzz(fuzz_terrain "${PROJECT_BINARY_DIR}/core/terrain"
-  fuzz_terrain.c ${LCAC_SRC}/terrain.c ${LCAC_SRC}/terrain_file.c)
+  fuzz_terrain.c ${LCAC_SRC}/terrain.c ${LCAC_SRC}/terrain_file.c ${LCAC_SRC}/text_file.c)
 lcac_add_fuzz(fuzz_features "${PROJECT_SOURCE_DIR}/deploy/terrain"
   fuzz_features.c ${LCAC_SRC}/feature_db.c ${LCAC_SRC}/feature_file.c ${LCAC_SRC}/terrain.c
-  ${LCAC_SRC}/terrain_file.c)
+  ${LCAC_SRC}/terrain_file.c ${LCAC_SRC}/text_file.c)
 lcac_add_fuzz(fuzz_scenario "${PROJECT_SOURCE_DIR}/deploy/scenarios"
   fuzz_scenario.c ${LCAC_CFG}/yaml_doc.c ${LCAC_CFG}/config_scenario.c ${LCAC_CFG}/config_craft.c
   ${LCAC_CFG}/config_types.c ${LCAC_CFG}/scenario.c ${LCAC_SRC}/terrain_analytic.c
