@@ -32,7 +32,9 @@
 #
 # Usage: bash tests/bench/bench_fleet.sh [--counts "1 10 100 300"]
 #          [--modes "lockstep realtime"] [--lockstep-s S] [--realtime-s S]
-#          [--realtime-300-s S] [--out DIR]
+#          [--realtime-300-s S] [--rt-priority N] [--out DIR]
+# --rt-priority N: the real-time runs at SCHED_FIFO priority N (lcac-federation
+# --rt-priority: every federate but the recorder; needs root or CAP_SYS_NICE).
 # The federation is $LCAC_BUILD/federates/lcac-federation (default build/).
 # Every run is bounded by the launcher's --timeout and by timeout(1)
 # (lockstep 400 s, real time the scenario + 60 s).  Domain 129, a
@@ -43,7 +45,7 @@ root=$(cd "$here/../.." && pwd)
 . "$here/bench_lib.sh"
 
 usage() { sed -n '/^# Usage:/,/^# partition/p' "$0" | sed 's/^# \{0,1\}//'; }
-counts="1 10 100 300" modes="lockstep realtime" lock_s=10 rt_s=10 rt300_s=5 out=
+counts="1 10 100 300" modes="lockstep realtime" lock_s=10 rt_s=10 rt300_s=5 out= rtprio=
 while [ $# -gt 0 ]; do
   case $1 in
     --counts) counts=${2:?--counts needs a list}; shift 2 ;;
@@ -51,12 +53,13 @@ while [ $# -gt 0 ]; do
     --lockstep-s) lock_s=${2:?}; shift 2 ;;
     --realtime-s) rt_s=${2:?}; shift 2 ;;
     --realtime-300-s) rt300_s=${2:?}; shift 2 ;;
+    --rt-priority) rtprio=${2:?--rt-priority needs a priority}; shift 2 ;;
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --help|-h) usage; exit 0 ;;
     *) echo "bench_fleet: unknown option '$1' (--help)" >&2; exit 2 ;;
   esac
 done
-for v in $counts $lock_s $rt_s $rt300_s; do
+for v in $counts $lock_s $rt_s $rt300_s $rtprio; do
   case $v in ''|*[!0-9]*) echo "bench_fleet: '$v' is not a whole number" >&2; exit 2 ;; esac
 done
 for m in $modes; do
@@ -98,6 +101,8 @@ for mode in $modes; do
     if [ "$mode" = lockstep ]; then secs=$lock_s bound=400
     else secs=$rt_s; [ "$n" -ge 300 ] && secs=$rt300_s; bound=$((secs + 60)); fi
     sc=$(scenario_of "$secs")
+    prio=()
+    [ "$mode" = realtime ] && [ -n "$rtprio" ] && prio=(--rt-priority "$rtprio")
     frames=$((secs * 30))
     ex=fleet-bench-$$-$mode-$n dir=$work/$mode-$n
     times=$work/$mode-$n.times
@@ -105,7 +110,7 @@ for mode in $modes; do
     FLEET_TIMES=$times LCAC_FEDERATES_DIR=$wrap timeout $((bound + 30)) \
       /usr/bin/time -f '%e %U %S %M' -o "$work/$mode-$n.time" \
       "$fed" --scenario "$sc" --mode "$mode" --craft-count "$n" --out "$dir" \
-      --domain $domain --exercise "$ex" --timeout "$bound" > "$work/$mode-$n.log" 2>&1
+      --domain $domain --exercise "$ex" --timeout "$bound" "${prio[@]}" > "$work/$mode-$n.log" 2>&1
     rc=$?
     read -r wall user sys _ < <(tail -1 "$work/$mode-$n.time" 2>/dev/null || echo "- 0 0 0")
     if [ $rc -ne 0 ] || [ ! -s "$dir/summary.txt" ]; then
