@@ -11,6 +11,7 @@ packages=(
   libgdal-dev libxml2-dev libsqlite3-dev gnuplot-nox
   iproute2 bc   # tests/deploy: network namespaces and veth links (ip), timings (bc)
   openssl       # deploy/security/make-pki.sh
+  time          # tests/bench/bench_fleet.sh: CPU and max RSS of each federate (/usr/bin/time)
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools g++   # tests/deploy/interop: Fast DDS
 )
 
