@@ -43,6 +43,7 @@
 #define REC_TAKE_BATCH 256
 #define REC_DRAIN_S 0.5            /* after the last frame: what else is on the way */
 #define REC_IDLE_SLEEP_NS 2000000L /* 2 ms between polls when nothing came */
+#define REC_COMMIT_S 0.05          /* a transaction per 50 ms of frames at most */
 #define REC_FEATURE_BYTES 48
 
 enum col_kind { C_I32, C_I64, C_U64, C_F64, C_BOOL, C_STR, C_F64A, C_I32A, C_I64A, C_FEATURES };
@@ -850,7 +851,7 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
     int rc = 0;
     double last_sample = lcac_fed_monotonic_s(), done_at = -1.0;
     long long reported = 0;
-    long long committed_frames = 0;
+    double committed_at = last_sample;
     while (!lcac_fed_should_stop(r.fed)) {
         char peer_err[256];
         if (lcac_fed_poll_peers(r.fed, peer_err, sizeof peer_err) != 0) {
@@ -867,12 +868,17 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
         const double now = lcac_fed_monotonic_s();
         if (taken > 0)
             last_sample = now;
-        if (r.complete > committed_frames || (taken == 0 && r.in_txn)) {
+        /* one transaction per 50 ms, not per frame or per idle poll: a
+         * lockstep run at thousands of frames a second committed about as
+         * often (each commit a WAL append), the recorder's largest cost
+         * after the inserts; what is held is committed within 50 ms and
+         * at the end */
+        if (r.in_txn && now - committed_at >= REC_COMMIT_S) {
             if (recorder_commit(&r, err, err_size) != 0) {
                 rc = -1;
                 break;
             }
-            committed_frames = r.complete;
+            committed_at = now;
         }
         if (r.complete > reported) {
             reported = r.complete;

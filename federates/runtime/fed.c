@@ -14,8 +14,9 @@
  * Join, resign and liveliness are the FederateStatus topic (profile
  * lcac::status), keyed by the federate's instance name.  Each federate
  * writes its own instance on every change of state (JOINING at join,
- * READY, RUNNING, ...) and again as a heartbeat (at least once a second,
- * more often if the profile's liveliness lease is short), so a federate
+ * READY, RUNNING, ...), with a new tick at most every 20 ms (or when a
+ * wait for input lasts 5 ms), and again as a heartbeat (at least once a
+ * second, more often if the profile's liveliness lease is short), so a federate
  * that joins late learns every other federate's state whatever the
  * profile's durability.  It reads every instance and keeps a small table
  * of peers; what DDS tells it maps to HLA's notions as follows:
@@ -83,6 +84,8 @@
 #define FED_CONTROL_QUEUE 32       /* control commands held, not yet returned */
 #define FED_STATS_FRAMES 4096      /* release errors kept for the statistics */
 #define FED_HEARTBEAT_NS INT64_C(1000000000) /* status republished at least this often */
+#define FED_STATUS_TICK_NS INT64_C(20000000) /* a new tick alone goes out at most this often... */
+#define FED_STATUS_WAIT_S 0.005              /* ...or once a wait for an input lasts this long */
 #define FED_WAIT_SLEEP_NS 10000000L          /* lcac_fed_wait_for_roles' poll period */
 #define FED_NS_PER_S INT64_C(1000000000)
 
@@ -117,6 +120,7 @@ struct lcac_fed {
     lcac_fom_FederateStatus status;  /* what this federate publishes */
     int64_t last_status_ns;          /* CLOCK_MONOTONIC of the last status write */
     int64_t heartbeat_ns;            /* republish period */
+    int status_pending;              /* a new tick set, not yet written (lcac_fed_set_state) */
     int manual_liveliness;           /* status writer's liveliness is MANUAL_*: assert it */
 
     fed_peer peers[FED_MAX_PEERS];
@@ -595,6 +599,7 @@ static void write_status(lcac_fed *f)
         fill_period_stats(f);
     dds_return_t rc = dds_write(f->status_writer, &f->status);
     f->last_status_ns = mono_ns();
+    f->status_pending = 0;
     if (rc != DDS_RETCODE_OK)
         lcac_fed_log(f, "status not published: dds_write: %s", dds_strretcode(rc));
 }
@@ -860,11 +865,29 @@ void lcac_fed_set_state(lcac_fed *f, lcac_fom_FederateState state, long long tic
 {
     if (!f)
         return;
-    if (state != f->status.state)
+    const int changed = state != f->status.state;
+    if (changed)
         lcac_fed_log(f, "%s at tick %lld", state_name(state), tick);
     f->status.state = state;
     f->status.tick = tick;
-    write_status(f);
+    /* A change of state goes out at once; a new tick alone at most every
+     * 20 ms.  A status per frame from every federate was 7 of a lockstep
+     * frame's 16 samples and, at 9 readers each, most of its deliveries
+     * and wake-ups (tests/bench/README.md).  What reads the tick (the
+     * launcher's progress, a rejoining federate's place, a stall report)
+     * needs it within a fraction of a second, and a federate held up by a
+     * missing input says where it is once the wait lasts 5 ms
+     * (lcac_fed_waited), so a stopped federation's ticks are exact. */
+    if (changed || mono_ns() - f->last_status_ns >= FED_STATUS_TICK_NS)
+        write_status(f);
+    else
+        f->status_pending = 1;
+}
+
+void lcac_fed_waited(lcac_fed *f, double waited_s)
+{
+    if (f && f->status_pending && waited_s >= FED_STATUS_WAIT_S)
+        write_status(f);
 }
 
 void lcac_fed_set_counters(lcac_fed *f, long long late_inputs, long long missed_deadlines,
@@ -1156,7 +1179,8 @@ static void check_liveliness(lcac_fed *f)
 
 static void heartbeat(lcac_fed *f)
 {
-    if (mono_ns() - f->last_status_ns < f->heartbeat_ns)
+    const int64_t age_ns = mono_ns() - f->last_status_ns;
+    if (age_ns < f->heartbeat_ns && !(f->status_pending && age_ns >= FED_STATUS_TICK_NS))
         return;
     if (f->manual_liveliness) {
         dds_return_t rc = dds_assert_liveliness(f->status_writer);

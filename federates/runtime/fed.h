@@ -92,8 +92,17 @@ dds_entity_t lcac_fed_topic(lcac_fed *f, const dds_topic_descriptor_t *desc, con
 dds_entity_t lcac_fed_writer(lcac_fed *f, dds_entity_t topic, const char *profile);
 dds_entity_t lcac_fed_reader(lcac_fed *f, dds_entity_t topic, const char *profile);
 
-/* Publish this federate's status (state and the last completed tick). */
+/* This federate's status (state and the last completed tick): published
+ * at once when the state changes; a new tick in the same state at most
+ * every 20 ms, the newest one (else with lcac_fed_waited, or with the
+ * heartbeat of lcac_fed_poll_peers), so a lockstep frame's tick is not a
+ * sample to every peer. */
 void lcac_fed_set_state(lcac_fed *f, lcac_fom_FederateState state, long long tick);
+
+/* A wait for an input has lasted waited_s: from 5 ms on, a tick set and
+ * not yet published goes out (a stopped federation's ticks are exact:
+ * fed_rejoin.h reads them). */
+void lcac_fed_waited(lcac_fed *f, double waited_s);
 
 /* The counters carried by the status (late inputs, missed deadlines,
  * rejected samples), published with the next status write (a state change

@@ -103,11 +103,14 @@ int lcac_fed_input_init(lcac_fed_input *in, lcac_fed *f, const dds_topic_descrip
 }
 
 /* Sleep until the reader holds a sample or until_s (CLOCK_MONOTONIC s),
- * in slices of at most 10 ms so that a stop request is seen. */
-static void wait_for_data(lcac_fed_input *in, double until_s)
+ * in slices of at most 10 ms so that a stop request is seen; the wait
+ * began at start_s. */
+static void wait_for_data(lcac_fed_input *in, double start_s, double until_s)
 {
     lcac_fed_idle(in->fed);
-    double left = until_s - lcac_fed_monotonic_s();
+    const double now = lcac_fed_monotonic_s();
+    lcac_fed_waited(in->fed, now - start_s);
+    double left = until_s - now;
     if (left <= 0.0)
         return;
     if (left > 0.01)
@@ -396,7 +399,7 @@ const void *lcac_fed_input_wait_k(lcac_fed_input *in, int k, long long tick, dou
             char ignored[256];
             (void)lcac_fed_poll_peers(in->fed, ignored, sizeof ignored); /* their latest state */
         }
-        wait_for_data(in, end);
+        wait_for_data(in, start, end);
     }
 }
 
@@ -421,12 +424,13 @@ const void *lcac_fed_input_frame_k(lcac_fed_input *in, int k, long long tick,
     if (mode == LCAC_FED_REALTIME) {
         /* held already (an earlier poll moved every craft's samples)? */
         s = lcac_fed_input_get_k(in, k, tick);
+        const double start = lcac_fed_monotonic_s();
         while (!s) {
             lcac_fed_input_poll(in);
             s = lcac_fed_input_get_k(in, k, tick);
             if (s || lcac_fed_should_stop(in->fed) || lcac_fed_monotonic_s() > budget_end_s)
                 break;
-            wait_for_data(in, budget_end_s);
+            wait_for_data(in, start, budget_end_s);
         }
         if (!s && !lcac_fed_should_stop(in->fed)) {
             s = lcac_fed_input_latest_k(in, k, tick, NULL);

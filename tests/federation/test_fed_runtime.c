@@ -320,7 +320,7 @@ static void join_see_each_other_and_resign(void **state)
 /* ---- the status sample ----------------------------------------------------- */
 
 /* A plain reader of the status topic in the exercise, with the status QoS. */
-static dds_entity_t raw_status_reader(dds_entity_t pp, const char *exercise)
+static dds_entity_t raw_status_reader_history(dds_entity_t pp, const char *exercise, int keep_all)
 {
     char err[512];
     lcac_qos_library *lib = NULL;
@@ -331,6 +331,8 @@ static dds_entity_t raw_status_reader(dds_entity_t pp, const char *exercise)
     lcac_qos_library_free(lib);
     if (!tq || !rq)
         fail_msg("status profile: %s", err);
+    if (keep_all) /* every sample written, not the last */
+        dds_qset_history(rq, DDS_HISTORY_KEEP_ALL, 0);
     dds_qos_t *sq = dds_create_qos();
     dds_qset_partition1(sq, exercise);
     dds_entity_t sub = dds_create_subscriber(pp, sq, NULL);
@@ -343,6 +345,11 @@ static dds_entity_t raw_status_reader(dds_entity_t pp, const char *exercise)
     dds_delete_qos(tq);
     dds_delete_qos(rq);
     return rd;
+}
+
+static dds_entity_t raw_status_reader(dds_entity_t pp, const char *exercise)
+{
+    return raw_status_reader_history(pp, exercise, 0);
 }
 
 /* Poll f (its heartbeat) and read rd until a sample of f with the given
@@ -400,6 +407,78 @@ static void status_sample_carries_identity_and_counters(void **state)
     assert_int_equal(s.late_inputs, 6);
     assert_int_equal(s.missed_deadlines, 7);
     assert_int_equal(s.state, lcac_fom_RUNNING);
+
+    assert_int_equal(dds_delete(pp), DDS_RETCODE_OK);
+    lcac_fed_resign(a);
+}
+
+/* Take every status sample rd holds within timeout_s into ticks[] (at
+ * most n), the states into states[]; returns how many. */
+static int take_statuses(dds_entity_t rd, long long *ticks, int *states, int n, double timeout_s)
+{
+    int got = 0;
+    const double end = now_s() + timeout_s;
+    for (int k = 0; k < 1000 && now_s() < end; k++) {
+        lcac_fom_FederateStatus s;
+        void *ptr = &s;
+        dds_sample_info_t si;
+        while (got < n && dds_take(rd, &ptr, &si, 1, 1) == 1)
+            if (si.valid_data) {
+                ticks[got] = s.tick;
+                states[got++] = s.state;
+            }
+        nap();
+    }
+    return got;
+}
+
+/* A new tick in the same state is not a sample of its own: ticks set in
+ * quick succession go out at most every 20 ms, the newest one; a change
+ * of state goes out at once; a wait for input of 5 ms publishes the tick
+ * held back, a shorter one does not (fed.h, lcac_fed_set_state). */
+static void status_ticks_at_most_every_20_ms(void **state)
+{
+    (void)state;
+    char ex[LCAC_FED_NAME_LEN];
+    exercise_name(ex, sizeof ex, "status-rate");
+    lcac_fed *a = join("overland", "ov-1", 100, ex, 0);
+    dds_entity_t pp = dds_create_participant(100, NULL, NULL);
+    assert_true(pp > 0);
+    dds_entity_t rd = raw_status_reader_history(pp, ex, 1);
+    /* matched: the reader holds the JOINING sample (transient local) */
+    long long ticks[256];
+    int states[256];
+    assert_int_equal(take_statuses(rd, ticks, states, 1, WAIT_S), 1);
+    assert_int_equal(states[0], lcac_fom_JOINING);
+
+    const double t0 = now_s();
+    lcac_fed_set_state(a, lcac_fom_RUNNING, 0); /* a change: out at once */
+    for (long long t = 5; t <= 500; t += 5)     /* 100 frames' ticks */
+        lcac_fed_set_state(a, lcac_fom_RUNNING, t);
+    const double elapsed_ms = (now_s() - t0) * 1e3;
+    lcac_fed_waited(a, 0.001); /* a short wait: nothing more */
+    int n = take_statuses(rd, ticks, states, 256, 0.3);
+    assert_true(n >= 1);
+    assert_int_equal(states[0], lcac_fom_RUNNING);
+    assert_int_equal(ticks[0], 0);
+    /* one sample per 20 ms of the loop at most, besides the change */
+    assert_true(n - 1 <= (int)(elapsed_ms / 20.0) + 1);
+    const long long last_sent = ticks[n - 1];
+
+    lcac_fed_waited(a, 0.006); /* a wait of 6 ms: the newest tick goes out */
+    n = take_statuses(rd, ticks, states, 256, 0.3);
+    if (last_sent == 500) /* the loop took 20 ms or more: nothing was held */
+        assert_int_equal(n, 0);
+    else {
+        assert_int_equal(n, 1);
+        assert_int_equal(ticks[0], 500);
+    }
+
+    lcac_fed_set_state(a, lcac_fom_FROZEN, 505); /* a change, however soon */
+    n = take_statuses(rd, ticks, states, 256, 0.3);
+    assert_int_equal(n, 1);
+    assert_int_equal(states[0], lcac_fom_FROZEN);
+    assert_int_equal(ticks[0], 505);
 
     assert_int_equal(dds_delete(pp), DDS_RETCODE_OK);
     lcac_fed_resign(a);
@@ -1297,6 +1376,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(join_errors_are_reported),
         cmocka_unit_test(join_see_each_other_and_resign),
         cmocka_unit_test(status_sample_carries_identity_and_counters),
+        cmocka_unit_test(status_ticks_at_most_every_20_ms),
         cmocka_unit_test(other_object_model_refused),
         cmocka_unit_test(other_terrain_refused_only_when_both_have_one),
         cmocka_unit_test(status_check_every_field),
