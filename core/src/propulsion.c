@@ -203,11 +203,27 @@ int lcac_propulsion_step(const lcac_craft_params *p, lcac_propulsion_memory *mem
                          const lcac_mass_props *mass, double dt_s, lcac_fan_flow *fan,
                          lcac_wrench *thrust)
 {
+    if (lcac_propulsion_fan_step(p, mem, c, p_bag_prev_psf, dt_s, fan) != 0)
+        return -1;
+    lcac_propulsion_finish_step(p, mem, c, s, mass, dt_s, thrust);
+    return 0;
+}
+
+int lcac_propulsion_fan_step(const lcac_craft_params *p, const lcac_propulsion_memory *mem,
+                             const lcac_controls *c, double p_bag_prev_psf, double dt_s,
+                             lcac_fan_flow *fan)
+{
     if (!step_inputs_valid(mem, c, p_bag_prev_psf, dt_s))
         return -1;
     lcac_fans_flow(p, mem->fan_speed_rpm, p_bag_prev_psf, fan);
+    return 0;
+}
+
+void lcac_propulsion_finish_step(const lcac_craft_params *p, lcac_propulsion_memory *mem,
+                                 const lcac_controls *c, const lcac_craft_state *s,
+                                 const lcac_mass_props *mass, double dt_s, lcac_wrench *thrust)
+{
     lcac_thrust_wrench(p, c, s, mass, thrust);
     const double n_cmd = c->lift_throttle * p->fan_design_speed_rpm;
     mem->fan_speed_rpm = fan_speed_after(p, mem->fan_speed_rpm, n_cmd, dt_s);
-    return 0;
 }

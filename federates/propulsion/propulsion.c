@@ -3,12 +3,17 @@
  *
  * Data flow, per frame T = 0, 5, ..., 5 (frames - 1):
  *   PilotControls(T)    scenario
- *   CraftState(T)       motion (the body velocity for the propellers)
  *   BagPressure(T - 5)  overland (T = 0: InitialConditions.p_bag_psf)
+ *     -> lcac_propulsion_fan_step (fan flow at the previous bag pressure)
+ *     -> FanFlow(T) for overland(T), before the state of T is in;
+ *   CraftState(T)       motion (the body velocity for the propellers)
  *   WeightBalance       weight (the CG, for the thrusters' moments)
- *     -> lcac_propulsion_step (fan flow at the previous bag pressure, the
- *        thrust wrench, the fan speed advanced over the frame)
- *     -> FanFlow(T) for overland(T), PropulsionForces(T) for motion(T).
+ *     -> lcac_propulsion_finish_step (the thrust wrench, the fan speed
+ *        advanced over the frame)
+ *     -> PropulsionForces(T) for motion(T).
+ * Together the two halves are lcac-sim's lcac_propulsion_step, bit for
+ * bit; split, the frame's critical path is two hops (state -> overland ->
+ * forces -> motion), not three.
  * The fan speed is this federate's memory, started from
  * InitialConditions.fan_speed_rpm, exactly as lcac-sim's prop_mem.
  * With --craft-count N each craft of the set has its own (prop_craft),
@@ -99,6 +104,7 @@ typedef struct prop_craft {
     lcac_propulsion_memory mem;
     double p_bag_prev_psf;
     double ic_fan_speed_rpm, ic_bag_psf; /* the initial conditions: frame 0 and a reset */
+    lcac_controls controls;              /* of the frame, between its two halves */
 } prop_craft;
 
 typedef struct prop_fed {
@@ -218,9 +224,15 @@ static int start_values(prop_fed *p, char *err, size_t err_size)
     return 0;
 }
 
-static int publish(prop_fed *p, int k, long long T, double fan_speed_rpm,
-                   const lcac_fan_flow *fan, const lcac_wrench *thrust, char *err,
-                   size_t err_size)
+static int write_failed(long long T, const char *topic, dds_return_t rc, char *err,
+                        size_t err_size)
+{
+    snprintf(err, err_size, "writing %s tick %lld: %s", topic, T, dds_strretcode(rc));
+    return -1;
+}
+
+static int publish_fan(prop_fed *p, int k, long long T, double fan_speed_rpm,
+                       const lcac_fan_flow *fan, char *err, size_t err_size)
 {
     lcac_fom_FanFlow ff;
     memset(&ff, 0, sizeof ff);
@@ -230,60 +242,75 @@ static int publish(prop_fed *p, int k, long long T, double fan_speed_rpm,
     ff.dq_dp_cfs_per_psf = fan->dq_dp_cfs_per_psf;
     ff.p_ref_psf = fan->p_ref_psf;
     ff.fan_speed_rpm = fan_speed_rpm;
+    const dds_return_t rc = dds_write(p->fan_writer, &ff);
+    if (rc != DDS_RETCODE_OK)
+        return write_failed(T, LCAC_TOPIC_FAN_FLOW, rc, err, err_size);
+    lcac_fed_batch_craft_done(&p->batch);
+    return 0;
+}
+
+static int publish_thrust(prop_fed *p, int k, long long T, const lcac_wrench *thrust, char *err,
+                          size_t err_size)
+{
     lcac_fom_PropulsionForces pf;
     memset(&pf, 0, sizeof pf);
     pf.craft_id = p->o->craft_id + k;
     pf.tick = T;
     memcpy(pf.force_body_lbf, thrust->force_body_lbf, sizeof pf.force_body_lbf);
     memcpy(pf.moment_body_ftlbf, thrust->moment_body_ftlbf, sizeof pf.moment_body_ftlbf);
-    dds_return_t rc = dds_write(p->fan_writer, &ff);
-    const char *topic = LCAC_TOPIC_FAN_FLOW;
-    if (rc == DDS_RETCODE_OK) {
-        rc = dds_write(p->thrust_writer, &pf);
-        topic = LCAC_TOPIC_PROPULSION_FORCES;
-    }
-    if (rc != DDS_RETCODE_OK) {
-        snprintf(err, err_size, "writing %s tick %lld: %s", topic, T, dds_strretcode(rc));
-        return -1;
-    }
+    const dds_return_t rc = dds_write(p->thrust_writer, &pf);
+    if (rc != DDS_RETCODE_OK)
+        return write_failed(T, LCAC_TOPIC_PROPULSION_FORCES, rc, err, err_size);
     lcac_fed_batch_craft_done(&p->batch);
     return 0;
 }
 
-/* One frame T of craft k, as lcac_sim_frame's propulsion call.  0, or -1 with err. */
-static int frame(prop_fed *p, int k, long long T, char *err, size_t err_size)
+/* Frame T of craft k, as lcac_sim_frame's propulsion call, in its two
+ * halves (lcac_propulsion_fan_step, then _finish_step): the fan flow needs
+ * only the controls and the bag pressure of T - 5, so FanFlow(T) goes out
+ * before CraftState(T) is in and overland's frame T does not wait for
+ * this federate's hop; the state is needed for the thrust alone.  0, or
+ * -1 with err. */
+static int fan_frame(prop_fed *p, int k, long long T, char *err, size_t err_size)
 {
     prop_craft *pc = &p->crafts[k];
-    const long long dt_ticks = LCAC_FRAME_TICKS;
     const double dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
     const lcac_fom_PilotControls *cm = frame_input(p, IN_CONTROLS, k, T, err, err_size);
     if (!cm)
         return -1;
-    const lcac_fom_CraftState *sm = frame_input(p, IN_STATE, k, T, err, err_size);
-    if (!sm)
-        return -1;
     /* at frame 0 and a reset: the initial conditions' bag pressure; at a
      * restore's frame: the saved one */
     if (T > p->run.origin && T != p->restored_tick) {
-        const lcac_fom_BagPressure *bm = frame_input(p, IN_BAG, k, T - dt_ticks, err, err_size);
+        const lcac_fom_BagPressure *bm =
+            frame_input(p, IN_BAG, k, T - LCAC_FRAME_TICKS, err, err_size);
         if (!bm)
             return -1;
         pc->p_bag_prev_psf = bm->p_bag_psf;
     }
-    lcac_controls c;
-    lcac_craft_state s;
-    controls_from_fom(cm, &c);
-    lcac_fed_state_from_fom(sm, &s);
-    const double fan_speed_rpm = pc->mem.fan_speed_rpm; /* at T, before the step */
+    controls_from_fom(cm, &pc->controls);
     lcac_fan_flow fan;
-    lcac_wrench thrust;
-    if (lcac_propulsion_step(&p->craft, &pc->mem, &c, pc->p_bag_prev_psf, &s, &pc->mass, dt_s,
-                             &fan, &thrust) != 0) {
+    if (lcac_propulsion_fan_step(&p->craft, &pc->mem, &pc->controls, pc->p_bag_prev_psf, dt_s,
+                                 &fan) != 0) {
         snprintf(err, err_size, "tick %lld: craft %d: propulsion refused its controls", T,
                  p->o->craft_id + k);
         return -1;
     }
-    return publish(p, k, T, fan_speed_rpm, &fan, &thrust, err, err_size);
+    /* the speed at T, before the finish step advances it */
+    return publish_fan(p, k, T, pc->mem.fan_speed_rpm, &fan, err, err_size);
+}
+
+static int thrust_frame(prop_fed *p, int k, long long T, char *err, size_t err_size)
+{
+    prop_craft *pc = &p->crafts[k];
+    const double dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
+    const lcac_fom_CraftState *sm = frame_input(p, IN_STATE, k, T, err, err_size);
+    if (!sm)
+        return -1;
+    lcac_craft_state s;
+    lcac_fed_state_from_fom(sm, &s);
+    lcac_wrench thrust;
+    lcac_propulsion_finish_step(&p->craft, &pc->mem, &pc->controls, &s, &pc->mass, dt_s, &thrust);
+    return publish_thrust(p, k, T, &thrust, err, err_size);
 }
 
 /* SAVE before frame tick: every craft's fan speed and the bag pressure
@@ -343,10 +370,21 @@ static int run_frames(prop_fed *p, int *refused, char *err, size_t err_size)
         }
         lcac_fed_release_tick(p->f, T);
         p->release_s = lcac_fed_monotonic_s();
+        /* craft after craft, in the same frame: every fan flow, then
+         * every thrust */
         lcac_fed_batch_begin(&p->batch);
-        for (int k = 0; k < p->ncraft; k++) /* craft after craft, in the same frame */
-            if (frame(p, k, T, err, err_size) != 0)
+        for (int k = 0; k < p->ncraft; k++)
+            if (fan_frame(p, k, T, err, err_size) != 0) {
+                lcac_fed_batch_end(&p->batch);
                 return -1;
+            }
+        lcac_fed_batch_end(&p->batch);
+        lcac_fed_batch_begin(&p->batch);
+        for (int k = 0; k < p->ncraft; k++)
+            if (thrust_frame(p, k, T, err, err_size) != 0) {
+                lcac_fed_batch_end(&p->batch);
+                return -1;
+            }
         lcac_fed_batch_end(&p->batch);
         report_counters(p);
         lcac_fed_set_state(p->f, lcac_fom_RUNNING, T);

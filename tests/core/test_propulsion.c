@@ -236,6 +236,38 @@ static void test_step_flow_before_lag(void **st)
     assert_true(mem.fan_speed_rpm < 1900.0);
 }
 
+/* The two halves (fan step, then finish step) are the whole step bit for
+ * bit, and the fan step changes no memory: the federation publishes the
+ * flow before the craft state of the frame is in (federates/propulsion). */
+static void test_halves_are_the_step(void **st)
+{
+    (void)st;
+    const lcac_craft_params p = craft();
+    const lcac_craft_state s = state_at(17.5);
+    const lcac_mass_props m = mass();
+    lcac_controls c = no_controls();
+    c.lift_throttle = 0.7;
+    c.prop_pitch[0] = 0.6;
+    c.prop_pitch[1] = -0.3;
+    c.bow_thrust[1] = 0.4;
+    c.bow_azimuth_rad[1] = 1.2;
+    lcac_propulsion_memory whole = {1234.5}, halves = {1234.5};
+    lcac_fan_flow f1, f2;
+    lcac_wrench w1, w2;
+    assert_int_equal(lcac_propulsion_step(&p, &whole, &c, 118.25, &s, &m, 1.0 / 30.0, &f1, &w1), 0);
+    assert_int_equal(lcac_propulsion_fan_step(&p, &halves, &c, 118.25, 1.0 / 30.0, &f2), 0);
+    assert_true(halves.fan_speed_rpm == 1234.5);
+    lcac_propulsion_finish_step(&p, &halves, &c, &s, &m, 1.0 / 30.0, &w2);
+    assert_memory_equal(&f1, &f2, sizeof f1);
+    assert_memory_equal(&w1, &w2, sizeof w1);
+    assert_true(whole.fan_speed_rpm == halves.fan_speed_rpm);
+    /* the checks are the fan step's: bad controls refused, *fan untouched */
+    c.lift_throttle = 1.5;
+    lcac_fan_flow untouched = f2;
+    assert_int_equal(lcac_propulsion_fan_step(&p, &halves, &c, 118.25, 1.0 / 30.0, &f2), -1);
+    assert_memory_equal(&f2, &untouched, sizeof f2);
+}
+
 static lcac_wrench wrench_for(const lcac_controls *c, double u_fps)
 {
     const lcac_craft_params p = craft();
@@ -388,6 +420,7 @@ int main(void)
         cmocka_unit_test(test_fan_lag_time_constant),
         cmocka_unit_test(test_fan_lag_frame_independent),
         cmocka_unit_test(test_step_flow_before_lag),
+        cmocka_unit_test(test_halves_are_the_step),
         cmocka_unit_test(test_symmetric_pitch),
         cmocka_unit_test(test_differential_pitch),
         cmocka_unit_test(test_bow_thruster_starboard),
