@@ -55,8 +55,9 @@
  * budgets of the steps it waits for.  Fractions of the step's period.
  *
  * Motion publishes state(T), computed in frame T - 5, at T's release
- * (motion.c), so the whole chain of frame T - state(T) -> propulsion,
- * media, visual -> overland -> forces(T) -> motion - normally runs within
+ * (motion.c), so the whole chain of frame T - controls(T) -> propulsion
+ * -> fan flow(T) and state(T) -> overland -> forces(T) -> motion, with
+ * media, visual and propulsion's thrust beside it - normally runs within
  * about a millisecond of the release, far inside every budget: the
  * budgets are what a step waits at most when a peer is late (a stalled
  * process, a loaded host), not the frame's latency, and they keep their

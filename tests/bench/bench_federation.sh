@@ -33,18 +33,20 @@
 #                divided by frames.
 #   marginal CPU/frame  (CPU of a SCENARIO run, median - CPU of the short
 #                run) / (their difference in frames): the fixed costs left out.
-#   ratio        frame p50 / (hops x ddsperf one-way p50), hops = 3 (below).
+#   ratio        frame p50 / (hops x ddsperf one-way p50), hops = 2 (below).
 #
 # Hops on a frame's critical path: federates/README.md's table gives
-# CraftState(T) -> propulsion -> FanFlow(T) -> overland -> OverlandForces(T)
-# -> motion -> CraftState(T+5): three publish-subscribe hops.  scenario ->
-# propulsion is the fourth federate of the path in real time, but in
-# lockstep the scenario needs only CraftState(T-5) for PilotControls(T), so
-# it runs a frame ahead and PilotControls(T) is normally already there when
-# CraftState(T) arrives; the table's "PilotControls(T) before CraftState(T)"
-# column measures how often (from the timestamps), which is the check on the
-# count.  Every other input of frame T (TerrainPoints, TerrainMedia(T-5),
-# BagPressure(T-5)) follows from CraftState(T-5) or earlier.
+# CraftState(T) -> overland -> OverlandForces(T) -> motion -> CraftState(T+5)
+# (and, beside overland, CraftState(T) -> propulsion -> PropulsionForces(T)
+# -> motion): two publish-subscribe hops.  Overland also needs FanFlow(T),
+# but propulsion computes it from PilotControls(T) and BagPressure(T-5)
+# alone and publishes it before CraftState(T) is in (federates/propulsion),
+# and in lockstep the scenario needs only CraftState(T-5) for
+# PilotControls(T), so both run beside motion's hop of frame T-5; the
+# table's "FF<CS%" column is how often FanFlow(T) was written before
+# CraftState(T) (from the timestamps), the check on the count.  Every other
+# input of frame T (TerrainPoints, TerrainMedia(T-5)) follows from
+# CraftState(T-5) or earlier.
 #
 # ddsperf one-way latency = half its ping round trip (ddsperf prints it so),
 # 12-byte samples, between two processes ("ddsperf ping" beside "ddsperf
@@ -130,7 +132,7 @@ measure() {
                        JOIN lcac_CraftState b ON b.tick = a.tick + 5 AND b.craft_id = a.craft_id" | bench_pct)
   local lead
   lead=$(sqlite3 "$db" "SELECT 100.0 * sum(p.source_ts_ns < s.source_ts_ns) / count(*) FROM lcac_CraftState s
-                        JOIN lcac_PilotControls p ON p.tick = s.tick AND p.craft_id = s.craft_id")
+                        JOIN lcac_FanFlow p ON p.tick = s.tick AND p.craft_id = s.craft_id")
   local samples=0 t n vt
   for t in $(sqlite3 "$db" "SELECT name FROM sqlite_master WHERE type = 'table' AND name LIKE 'lcac_%'
                             AND name NOT IN ('lcac_FederateStatus', 'lcac_FederationControl')"); do
@@ -169,7 +171,7 @@ measure thr-short threads 1 87 "$short"
 echo
 echo "every run (times in us; CPU/frame = user+sys of the whole process tree / frames; load = 1-min load average at its start):"
 printf "%-10s %s %6s %9s %9s %9s %8s %8s %7s %8s %6s %5s %-6s %7s\n" hosting run frames frames/s "frame p50" "frame p99" \
-  samples expected "deliv/f" "CPU/f us" "PC<CS%" load launcher "CPU s"
+  samples expected "deliv/f" "CPU/f us" "FF<CS%" load launcher "CPU s"
 cat "$out/runs.txt"
 echo
 echo "ddsperf one-way latency (us; half the ping round trip, 12 B):"
@@ -179,7 +181,7 @@ awk '{ printf "%-9s %s %8s %8s %5s\n", $1, $2, $3, $4, $5 }' "$out/ddsperf.txt"
 col() { awk -v h="$1" -v c="$2" '$1 == h { print $c }' "$3" | bench_median; }
 dp50=$(col processes 3 "$out/ddsperf.txt") dp99=$(col processes 4 "$out/ddsperf.txt")
 dl50=$(col local 3 "$out/ddsperf.txt")
-hops=3
+hops=2
 # marginal HOSTING: (median CPU s of the long runs - CPU s of the short run) /
 # (frames long - frames short), in us; empty when it cannot be had
 marginal() {
