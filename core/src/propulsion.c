@@ -172,13 +172,17 @@ static int controls_valid(const lcac_controls *c)
     return 1;
 }
 
-/* True when a step may run on these inputs (see lcac_propulsion_step). */
-static int step_inputs_valid(const lcac_propulsion_memory *mem, const lcac_controls *c,
-                             double p_bag_prev_psf, double dt_s)
+/* True when the fan flow may be computed (see lcac_propulsion_fan_step). */
+static int fan_inputs_valid(const lcac_propulsion_memory *mem, double p_bag_prev_psf, double dt_s)
 {
     const double n = mem->fan_speed_rpm;
-    return controls_valid(c) && isfinite(p_bag_prev_psf) && isfinite(dt_s) && dt_s > 0.0
-           && isfinite(n) && n >= 0.0;
+    return isfinite(p_bag_prev_psf) && isfinite(dt_s) && dt_s > 0.0 && isfinite(n) && n >= 0.0;
+}
+
+/* True when the thrust and the fan lag may be computed. */
+static int finish_inputs_valid(const lcac_controls *c, double dt_s)
+{
+    return controls_valid(c) && isfinite(dt_s) && dt_s > 0.0;
 }
 
 /* Fan speed after dt_s of the first-order lag toward n_cmd, exactly. */
@@ -203,27 +207,31 @@ int lcac_propulsion_step(const lcac_craft_params *p, lcac_propulsion_memory *mem
                          const lcac_mass_props *mass, double dt_s, lcac_fan_flow *fan,
                          lcac_wrench *thrust)
 {
-    if (lcac_propulsion_fan_step(p, mem, c, p_bag_prev_psf, dt_s, fan) != 0)
+    /* both halves' checks first: a refused step leaves everything as it was */
+    if (!fan_inputs_valid(mem, p_bag_prev_psf, dt_s) || !finish_inputs_valid(c, dt_s))
         return -1;
-    lcac_propulsion_finish_step(p, mem, c, s, mass, dt_s, thrust);
+    (void)lcac_propulsion_fan_step(p, mem, p_bag_prev_psf, dt_s, fan);
+    (void)lcac_propulsion_finish_step(p, mem, c, s, mass, dt_s, thrust);
     return 0;
 }
 
 int lcac_propulsion_fan_step(const lcac_craft_params *p, const lcac_propulsion_memory *mem,
-                             const lcac_controls *c, double p_bag_prev_psf, double dt_s,
-                             lcac_fan_flow *fan)
+                             double p_bag_prev_psf, double dt_s, lcac_fan_flow *fan)
 {
-    if (!step_inputs_valid(mem, c, p_bag_prev_psf, dt_s))
+    if (!fan_inputs_valid(mem, p_bag_prev_psf, dt_s))
         return -1;
     lcac_fans_flow(p, mem->fan_speed_rpm, p_bag_prev_psf, fan);
     return 0;
 }
 
-void lcac_propulsion_finish_step(const lcac_craft_params *p, lcac_propulsion_memory *mem,
-                                 const lcac_controls *c, const lcac_craft_state *s,
-                                 const lcac_mass_props *mass, double dt_s, lcac_wrench *thrust)
+int lcac_propulsion_finish_step(const lcac_craft_params *p, lcac_propulsion_memory *mem,
+                                const lcac_controls *c, const lcac_craft_state *s,
+                                const lcac_mass_props *mass, double dt_s, lcac_wrench *thrust)
 {
+    if (!finish_inputs_valid(c, dt_s))
+        return -1;
     lcac_thrust_wrench(p, c, s, mass, thrust);
     const double n_cmd = c->lift_throttle * p->fan_design_speed_rpm;
     mem->fan_speed_rpm = fan_speed_after(p, mem->fan_speed_rpm, n_cmd, dt_s);
+    return 0;
 }

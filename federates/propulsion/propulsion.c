@@ -2,10 +2,11 @@
  * propulsion.c - the propulsion federate (propulsion.h).
  *
  * Data flow, per frame T = 0, 5, ..., 5 (frames - 1):
- *   PilotControls(T)    scenario
  *   BagPressure(T - 5)  overland (T = 0: InitialConditions.p_bag_psf)
- *     -> lcac_propulsion_fan_step (fan flow at the previous bag pressure)
- *     -> FanFlow(T) for overland(T), before the state of T is in;
+ *     -> lcac_propulsion_fan_step (fan flow at the previous bag pressure
+ *        and the fan speed at T)
+ *     -> FanFlow(T) for overland(T), at the frame's start;
+ *   PilotControls(T)    scenario
  *   CraftState(T)       motion (the body velocity for the propellers)
  *   WeightBalance       weight (the CG, for the thrusters' moments)
  *     -> lcac_propulsion_finish_step (the thrust wrench, the fan speed
@@ -13,7 +14,8 @@
  *     -> PropulsionForces(T) for motion(T).
  * Together the two halves are lcac-sim's lcac_propulsion_step, bit for
  * bit; split, the frame's critical path is two hops (state -> overland ->
- * forces -> motion), not three.
+ * forces -> motion), not three, and in real time FanFlow(T) and
+ * CraftState(T) both go out at T's release: state -> forces is one hop.
  * The fan speed is this federate's memory, started from
  * InitialConditions.fan_speed_rpm, exactly as lcac-sim's prop_mem.
  * With --craft-count N each craft of the set has its own (prop_craft),
@@ -104,7 +106,6 @@ typedef struct prop_craft {
     lcac_propulsion_memory mem;
     double p_bag_prev_psf;
     double ic_fan_speed_rpm, ic_bag_psf; /* the initial conditions: frame 0 and a reset */
-    lcac_controls controls;              /* of the frame, between its two halves */
 } prop_craft;
 
 typedef struct prop_fed {
@@ -267,17 +268,15 @@ static int publish_thrust(prop_fed *p, int k, long long T, const lcac_wrench *th
 
 /* Frame T of craft k, as lcac_sim_frame's propulsion call, in its two
  * halves (lcac_propulsion_fan_step, then _finish_step): the fan flow needs
- * only the controls and the bag pressure of T - 5, so FanFlow(T) goes out
- * before CraftState(T) is in and overland's frame T does not wait for
- * this federate's hop; the state is needed for the thrust alone.  0, or
- * -1 with err. */
+ * only the fan speed and the bag pressure of T - 5, so FanFlow(T) goes out
+ * at the frame's start, before PilotControls(T) and CraftState(T) are in,
+ * and overland's frame T waits for no hop of this federate's; the
+ * controls and the state are needed for the thrust and the fan lag.  0,
+ * or -1 with err. */
 static int fan_frame(prop_fed *p, int k, long long T, char *err, size_t err_size)
 {
     prop_craft *pc = &p->crafts[k];
     const double dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
-    const lcac_fom_PilotControls *cm = frame_input(p, IN_CONTROLS, k, T, err, err_size);
-    if (!cm)
-        return -1;
     /* at frame 0 and a reset: the initial conditions' bag pressure; at a
      * restore's frame: the saved one */
     if (T > p->run.origin && T != p->restored_tick) {
@@ -287,12 +286,10 @@ static int fan_frame(prop_fed *p, int k, long long T, char *err, size_t err_size
             return -1;
         pc->p_bag_prev_psf = bm->p_bag_psf;
     }
-    controls_from_fom(cm, &pc->controls);
     lcac_fan_flow fan;
-    if (lcac_propulsion_fan_step(&p->craft, &pc->mem, &pc->controls, pc->p_bag_prev_psf, dt_s,
-                                 &fan) != 0) {
-        snprintf(err, err_size, "tick %lld: craft %d: propulsion refused its controls", T,
-                 p->o->craft_id + k);
+    if (lcac_propulsion_fan_step(&p->craft, &pc->mem, pc->p_bag_prev_psf, dt_s, &fan) != 0) {
+        snprintf(err, err_size, "tick %lld: craft %d: propulsion refused the bag pressure %g psf",
+                 T, p->o->craft_id + k, pc->p_bag_prev_psf);
         return -1;
     }
     /* the speed at T, before the finish step advances it */
@@ -303,13 +300,22 @@ static int thrust_frame(prop_fed *p, int k, long long T, char *err, size_t err_s
 {
     prop_craft *pc = &p->crafts[k];
     const double dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
+    const lcac_fom_PilotControls *cm = frame_input(p, IN_CONTROLS, k, T, err, err_size);
+    if (!cm)
+        return -1;
     const lcac_fom_CraftState *sm = frame_input(p, IN_STATE, k, T, err, err_size);
     if (!sm)
         return -1;
+    lcac_controls c;
+    controls_from_fom(cm, &c);
     lcac_craft_state s;
     lcac_fed_state_from_fom(sm, &s);
     lcac_wrench thrust;
-    lcac_propulsion_finish_step(&p->craft, &pc->mem, &pc->controls, &s, &pc->mass, dt_s, &thrust);
+    if (lcac_propulsion_finish_step(&p->craft, &pc->mem, &c, &s, &pc->mass, dt_s, &thrust) != 0) {
+        snprintf(err, err_size, "tick %lld: craft %d: propulsion refused its controls", T,
+                 p->o->craft_id + k);
+        return -1;
+    }
     return publish_thrust(p, k, T, &thrust, err, err_size);
 }
 

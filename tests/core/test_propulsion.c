@@ -238,7 +238,8 @@ static void test_step_flow_before_lag(void **st)
 
 /* The two halves (fan step, then finish step) are the whole step bit for
  * bit, and the fan step changes no memory: the federation publishes the
- * flow before the craft state of the frame is in (federates/propulsion). */
+ * flow before the frame's controls and craft state are in
+ * (federates/propulsion).  Each half refuses what is its own, untouched. */
 static void test_halves_are_the_step(void **st)
 {
     (void)st;
@@ -255,17 +256,30 @@ static void test_halves_are_the_step(void **st)
     lcac_fan_flow f1, f2;
     lcac_wrench w1, w2;
     assert_int_equal(lcac_propulsion_step(&p, &whole, &c, 118.25, &s, &m, 1.0 / 30.0, &f1, &w1), 0);
-    assert_int_equal(lcac_propulsion_fan_step(&p, &halves, &c, 118.25, 1.0 / 30.0, &f2), 0);
+    assert_int_equal(lcac_propulsion_fan_step(&p, &halves, 118.25, 1.0 / 30.0, &f2), 0);
     assert_true(halves.fan_speed_rpm == 1234.5);
-    lcac_propulsion_finish_step(&p, &halves, &c, &s, &m, 1.0 / 30.0, &w2);
+    assert_int_equal(lcac_propulsion_finish_step(&p, &halves, &c, &s, &m, 1.0 / 30.0, &w2), 0);
     assert_memory_equal(&f1, &f2, sizeof f1);
     assert_memory_equal(&w1, &w2, sizeof w1);
     assert_true(whole.fan_speed_rpm == halves.fan_speed_rpm);
-    /* the checks are the fan step's: bad controls refused, *fan untouched */
-    c.lift_throttle = 1.5;
-    lcac_fan_flow untouched = f2;
-    assert_int_equal(lcac_propulsion_fan_step(&p, &halves, &c, 118.25, 1.0 / 30.0, &f2), -1);
-    assert_memory_equal(&f2, &untouched, sizeof f2);
+
+    /* bad controls: the finish step's refusal, memory and thrust untouched */
+    lcac_controls bad = c;
+    bad.lift_throttle = 1.5;
+    const lcac_propulsion_memory before = halves;
+    const lcac_wrench w_before = w2;
+    assert_int_equal(lcac_propulsion_finish_step(&p, &halves, &bad, &s, &m, 1.0 / 30.0, &w2), -1);
+    assert_true(halves.fan_speed_rpm == before.fan_speed_rpm);
+    assert_memory_equal(&w2, &w_before, sizeof w2);
+    /* a bad bag pressure: the fan step's, the flow untouched */
+    const lcac_fan_flow f_before = f2;
+    assert_int_equal(lcac_propulsion_fan_step(&p, &halves, NAN, 1.0 / 30.0, &f2), -1);
+    assert_memory_equal(&f2, &f_before, sizeof f2);
+    /* the whole step refuses either, before it writes anything */
+    lcac_propulsion_memory m2 = {1234.5};
+    assert_int_equal(lcac_propulsion_step(&p, &m2, &bad, 118.25, &s, &m, 1.0 / 30.0, &f2, &w2), -1);
+    assert_true(m2.fan_speed_rpm == 1234.5);
+    assert_memory_equal(&f2, &f_before, sizeof f2);
 }
 
 static lcac_wrench wrench_for(const lcac_controls *c, double u_fps)

@@ -50,19 +50,21 @@ int lcac_propulsion_step(const lcac_craft_params *p, lcac_propulsion_memory *mem
 
 /*
  * lcac_propulsion_step in two halves, for a caller that has the fan flow's
- * inputs before the craft state (the federation: the flow needs only the
- * previous frame's bag pressure, so it goes out before the state of the
- * frame arrives, and overland need not wait for this federate's hop).
- * lcac_propulsion_fan_step: the same checks (-1, *fan untouched) and *fan;
- * mem is not changed.  lcac_propulsion_finish_step: after a fan step of 0
- * with the same controls and dt_s, *thrust and the fan speed advanced.
- * The two in turn compute what lcac_propulsion_step does, bit for bit.
+ * inputs before the frame's controls and craft state (the federation: the
+ * flow needs only the fan speed and the previous frame's bag pressure, so
+ * it goes out at the frame's start, and overland waits for no hop of
+ * this federate's).  lcac_propulsion_fan_step: -1 (*fan untouched) when
+ * p_bag_prev_psf, dt_s or the remembered fan speed is bad (see
+ * lcac_propulsion_step), else *fan; mem is not changed.
+ * lcac_propulsion_finish_step: -1 (mem and *thrust untouched) for bad
+ * controls or dt_s, else *thrust and the fan speed advanced over dt_s.
+ * A fan step and then a finish step of 0 compute what lcac_propulsion_step
+ * does, bit for bit; the step's refusals are the union of theirs.
  */
 int lcac_propulsion_fan_step(const lcac_craft_params *p, const lcac_propulsion_memory *mem,
-                             const lcac_controls *c, double p_bag_prev_psf, double dt_s,
-                             lcac_fan_flow *fan);
-void lcac_propulsion_finish_step(const lcac_craft_params *p, lcac_propulsion_memory *mem,
-                                 const lcac_controls *c, const lcac_craft_state *s,
-                                 const lcac_mass_props *mass, double dt_s, lcac_wrench *thrust);
+                             double p_bag_prev_psf, double dt_s, lcac_fan_flow *fan);
+int lcac_propulsion_finish_step(const lcac_craft_params *p, lcac_propulsion_memory *mem,
+                                const lcac_controls *c, const lcac_craft_state *s,
+                                const lcac_mass_props *mass, double dt_s, lcac_wrench *thrust);
 
 #endif
