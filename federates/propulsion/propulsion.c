@@ -195,12 +195,16 @@ static const void *need(prop_fed *p, int i, int k, char *err, size_t err_size)
 }
 
 /* A frame input of craft k and this tick, within the step's real-time
- * budget (lcac_fed_input_frame_k), or NULL with err naming topic and tick. */
+ * budget (lcac_fed_input_frame_k), or NULL with err naming topic and tick.
+ * The bag pressure is the fan flow's input, which overland waits for
+ * (LCAC_FED_BUDGET_PROPULSION); the controls and the state are the
+ * thrust's, which only motion waits for (LCAC_FED_BUDGET_THRUST). */
 static const void *frame_input(prop_fed *p, int i, int k, long long tick, char *err,
                                size_t err_size)
 {
+    const double budget = i == IN_BAG ? LCAC_FED_BUDGET_PROPULSION : LCAC_FED_BUDGET_THRUST;
     const double budget_end_s =
-        p->release_s + LCAC_FED_BUDGET_PROPULSION * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
+        p->release_s + budget * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
     return lcac_fed_input_frame_k(&p->in[i], k, tick, p->o->mode, budget_end_s, p->o->timeout_s,
                                   err, err_size);
 }

@@ -61,14 +61,19 @@
  * about a millisecond of the release, far inside every budget: the
  * budgets are what a step waits at most when a peer is late (a stalled
  * process, a loaded host), not the frame's latency, and they keep their
- * staging.  Media and visual now wait for the state of their own frame,
- * which arrives just after their release; 0.3 of a period covers the
- * release error of both.
+ * staging.  Media and visual wait for the state of their own frame,
+ * which arrives just after their release, and nothing waits for their
+ * output before the next frame (overland reads TerrainMedia(T - 5) and
+ * the points of a visual tick before T): 0.7 of a period is slack no
+ * other step needs (at 0.3, with 100 craft on 2 busy cores, they were
+ * three quarters of the late inputs: tests/bench/README.md).  Likewise
+ * propulsion's thrust half, whose output only motion (0.8) waits for.
  */
 #define LCAC_FED_BUDGET_SCENARIO 0.20
-#define LCAC_FED_BUDGET_MEDIA 0.30
-#define LCAC_FED_BUDGET_VISUAL 0.30
-#define LCAC_FED_BUDGET_PROPULSION 0.40
+#define LCAC_FED_BUDGET_MEDIA 0.70
+#define LCAC_FED_BUDGET_VISUAL 0.70
+#define LCAC_FED_BUDGET_PROPULSION 0.40 /* its fan flow, for overland */
+#define LCAC_FED_BUDGET_THRUST 0.70     /* propulsion's thrust, for motion alone */
 #define LCAC_FED_BUDGET_OVERLAND 0.60
 #define LCAC_FED_BUDGET_MOTION 0.80
 
