@@ -14,7 +14,8 @@ add_library(lcac_fedrt STATIC
   runtime/fed_run.c
   runtime/fed_rt.c
   runtime/fed_standby.c
-  runtime/fed_rejoin.c)
+  runtime/fed_rejoin.c
+  runtime/fed_world.c)
 target_include_directories(lcac_fedrt PUBLIC runtime)
 target_compile_definitions(lcac_fedrt PRIVATE _POSIX_C_SOURCE=200809L
   LCAC_QOS_SOURCE_FILE="${PROJECT_SOURCE_DIR}/qos/lcac_qos.xml")

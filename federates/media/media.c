@@ -30,6 +30,7 @@
 #include "fed_input.h"
 #include "fed_rejoin.h"
 #include "fed_run.h"
+#include "fed_world.h"
 #include "fom.h"
 #include "ground.h"
 #include "lcac/media.h"
@@ -46,15 +47,8 @@ typedef struct media_craft {
 
 typedef struct media_fed {
     lcac_fed_options opt;      /* the caller's, with this database's terrain hash */
-    lcac_craft_params craft;
-    lcac_terrain_types types;
-    lcac_scenario scenario;
-    int have_scenario;
-    lcac_ground ground;
-    int have_ground;
+    lcac_fed_world w;          /* the craft, the scenario's ground, the state and weight inputs */
     lcac_fed *fed;
-    lcac_fed_input state_in, weight_in;
-    int have_inputs;
     dds_entity_t media_wr, event_wr;
     media_craft *crafts;                             /* opt.craft_count, allocated once */
     lcac_fed_batch batch;                            /* many craft: few packets a frame */
@@ -66,40 +60,11 @@ typedef struct media_fed {
 
 /* ---- set-up ---------------------------------------------------------------- */
 
-static int load_world(media_fed *v, const lcac_fed_options *o, char *err, size_t err_size)
-{
-    if (lcac_load_craft(NULL, &v->craft, err, err_size) != 0 ||
-        lcac_load_types(NULL, &v->types, err, err_size) != 0 ||
-        lcac_load_scenario(o->scenario, &v->types, &v->scenario, err, err_size) != 0)
-        return -1;
-    v->have_scenario = 1;
-    if (lcac_ground_build(&v->scenario, &v->ground, err, err_size) != 0)
-        return -1;
-    v->have_ground = 1;
-    v->opt = *o;
-    v->opt.terrain_hash = lcac_terrain_hash(&v->ground.terrain);
-    return 0;
-}
-
 static int open_io(media_fed *v, char *err, size_t err_size)
 {
-    const int craft = v->opt.craft_id;
-    if (lcac_fed_input_init(&v->state_in, v->fed, &lcac_fom_CraftState_desc,
-                            LCAC_TOPIC_CRAFT_STATE, "lcac::forces_owned_primary",
-                            sizeof(lcac_fom_CraftState), offsetof(lcac_fom_CraftState, tick),
-                            offsetof(lcac_fom_CraftState, craft_id), craft, lcac_fed_validate_state, err,
-                            err_size) != 0)
+    if (lcac_fed_world_inputs(&v->w, v->fed, v->opt.craft_id, err, err_size) != 0)
         return -1;
-    if (lcac_fed_input_init(&v->weight_in, v->fed, &lcac_fom_WeightBalance_desc,
-                            LCAC_TOPIC_WEIGHT_BALANCE, "lcac::static_data",
-                            sizeof(lcac_fom_WeightBalance), offsetof(lcac_fom_WeightBalance, tick),
-                            offsetof(lcac_fom_WeightBalance, craft_id), craft, lcac_fed_validate_weight, err,
-                            err_size) != 0) {
-        lcac_fed_input_fini(&v->state_in);
-        return -1;
-    }
-    v->have_inputs = 1;
-    lcac_fed_batch_init(&v->batch, v->state_in.reader, v->ncraft);
+    lcac_fed_batch_init(&v->batch, v->w.state_in.reader, v->ncraft);
     lcac_fed_batch_writers(&v->batch, 1);
     v->media_wr = lcac_fed_open_writer(v->fed, &lcac_fom_TerrainMedia_desc, LCAC_TOPIC_TERRAIN_MEDIA,
                               "lcac::state_30hz", err, err_size);
@@ -117,7 +82,7 @@ static int wait_weight(media_fed *v, char *err, size_t err_size)
 {
     for (int k = 0; k < v->ncraft; k++) {
         const lcac_fom_WeightBalance *w =
-            lcac_fed_input_static_k(&v->weight_in, k, v->opt.timeout_s, err, err_size);
+            lcac_fed_input_static_k(&v->w.weight_in, k, v->opt.timeout_s, err, err_size);
         if (!w)
             return -1;
         memcpy(v->crafts[k].gc_offset_body_ft, w->gc_offset_body_ft,
@@ -131,7 +96,7 @@ static int wait_weight(media_fed *v, char *err, size_t err_size)
 
 static void report_counters(media_fed *v)
 {
-    lcac_fed_input *const ins[] = {&v->state_in, &v->weight_in};
+    lcac_fed_input *const ins[] = {&v->w.state_in, &v->w.weight_in};
     lcac_fed_inputs_report(v->fed, ins, 2, 0);
 }
 
@@ -186,7 +151,7 @@ static int publish_event(media_fed *v, int k, long long T, size_t volume, bool r
     memset(&ev, 0, sizeof ev);
     ev.craft_id = v->opt.craft_id + k;
     ev.tick = T;
-    snprintf(ev.volume, sizeof ev.volume, "%.48s", v->ground.features.collisions[volume].name);
+    snprintf(ev.volume, sizeof ev.volume, "%.48s", v->w.ground.features.collisions[volume].name);
     ev.reached = reached;
     const dds_return_t rc = dds_write(v->event_wr, &ev);
     if (rc != DDS_RETCODE_OK) {
@@ -230,7 +195,7 @@ static int media_craft_frame(media_fed *v, int k, long long T, double budget_end
 {
     char why[256];
     const lcac_fom_CraftState *m =
-        lcac_fed_input_frame_k(&v->state_in, k, T, v->opt.mode, budget_end_s, v->opt.timeout_s,
+        lcac_fed_input_frame_k(&v->w.state_in, k, T, v->opt.mode, budget_end_s, v->opt.timeout_s,
                                why, sizeof why);
     if (!m) {
         if (lcac_fed_should_stop(v->fed))
@@ -240,7 +205,7 @@ static int media_craft_frame(media_fed *v, int k, long long T, double budget_end
     }
     lcac_craft_state s;
     lcac_fed_state_from_fom(m, &s);
-    if (lcac_media_step(&v->ground.terrain, &v->ground.features, &s,
+    if (lcac_media_step(&v->w.ground.terrain, &v->w.ground.features, &s,
                         v->crafts[k].gc_offset_body_ft, T, &v->sample) != 0) {
         snprintf(err, err_size, "tick %lld: %zu features within %.0f ft of the craft, at most %d",
                  T, v->sample.n_features_total, LCAC_INFLUENCE_RADIUS_FT,
@@ -329,7 +294,7 @@ static const lcac_fed_rejoin_reader media_readers[] = {{"overland", overland_nee
 static int rejoin(media_fed *v, lcac_fed_run *run, long long *first, char *err, size_t err_size)
 {
     lcac_fed_rejoin_place place;
-    if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
+    if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->w.scenario),
                               media_readers, sizeof media_readers / sizeof media_readers[0],
                               v->opt.timeout_s, &place, err, err_size) != 0)
         return -1;
@@ -338,7 +303,7 @@ static int rejoin(media_fed *v, lcac_fed_run *run, long long *first, char *err, 
     c->n_reached = 0; /* as at the run's first frame */
     if (S > run->origin) {
         const long long prev = S - LCAC_FRAME_TICKS;
-        const lcac_fom_CraftState *m = lcac_fed_input_wait(&v->state_in, prev, v->opt.timeout_s);
+        const lcac_fom_CraftState *m = lcac_fed_input_wait(&v->w.state_in, prev, v->opt.timeout_s);
         if (!m) {
             snprintf(err, err_size, "rejoin at tick %lld: state(%lld) not in motion's history "
                      "within %.1f s", S, prev, v->opt.timeout_s);
@@ -346,7 +311,7 @@ static int rejoin(media_fed *v, lcac_fed_run *run, long long *first, char *err, 
         }
         lcac_craft_state s;
         lcac_fed_state_from_fom(m, &s);
-        if (lcac_media_step(&v->ground.terrain, &v->ground.features, &s, c->gc_offset_body_ft,
+        if (lcac_media_step(&v->w.ground.terrain, &v->w.ground.features, &s, c->gc_offset_body_ft,
                             prev, &v->sample) != 0) {
             snprintf(err, err_size, "rejoin: tick %lld: too many features", prev);
             return -1;
@@ -373,7 +338,7 @@ static int run(media_fed *v, char *err, size_t err_size)
         if (lcac_fed_wait_all_joined(v->fed, v->opt.timeout_s, err, err_size) != 0 ||
             wait_weight(v, err, err_size) != 0)
             return -1;
-        if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
+        if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->w.scenario),
                                v->opt.timeout_s, err, err_size) != 0)
             return lcac_fed_should_stop(v->fed) ? 0 : -1;
         lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
@@ -412,7 +377,7 @@ int lcac_media_federate(const lcac_fed_options *o, char *err, size_t err_size)
     }
     v->ncraft = o->craft_count > 0 ? o->craft_count : 1;
     v->crafts = calloc((size_t)v->ncraft, sizeof *v->crafts);
-    int rc = v->crafts ? load_world(v, o, err, err_size) : -1;
+    int rc = v->crafts ? lcac_fed_world_load(&v->w, o, &v->opt, err, err_size) : -1;
     if (!v->crafts)
         snprintf(err, err_size, "out of memory");
     if (rc == 0) {
@@ -423,16 +388,10 @@ int lcac_media_federate(const lcac_fed_options *o, char *err, size_t err_size)
         rc = open_io(v, err, err_size);
     if (rc == 0)
         rc = run(v, err, err_size);
-    if (v->have_inputs) {
-        lcac_fed_input_fini(&v->weight_in);
-        lcac_fed_input_fini(&v->state_in);
-    }
+    lcac_fed_world_close_inputs(&v->w);
     if (v->fed)
         lcac_fed_resign(v->fed);
-    if (v->have_ground)
-        lcac_ground_free(&v->ground);
-    if (v->have_scenario)
-        lcac_scenario_free(&v->scenario);
+    lcac_fed_world_free(&v->w);
     free(v->crafts);
     free(v);
     return rc;

@@ -27,6 +27,7 @@
 #include "fed_input.h"
 #include "fed_rejoin.h"
 #include "fed_run.h"
+#include "fed_world.h"
 #include "fom.h"
 #include "ground.h"
 #include "lcac/visual.h"
@@ -41,15 +42,8 @@ typedef struct visual_craft {
 
 typedef struct visual_fed {
     lcac_fed_options opt;      /* the caller's, with this database's terrain hash */
-    lcac_craft_params craft;
-    lcac_terrain_types types;
-    lcac_scenario scenario;
-    int have_scenario;
-    lcac_ground ground;
-    int have_ground;
+    lcac_fed_world w;          /* the craft, the scenario's ground, the state and weight inputs */
     lcac_fed *fed;
-    lcac_fed_input state_in, weight_in;
-    int have_inputs;
     dds_entity_t points_wr;
     visual_craft *crafts;      /* opt.craft_count, allocated once */
     lcac_fed_batch batch;      /* many craft: a frame's points in few packets (fed_batch.h) */
@@ -58,40 +52,11 @@ typedef struct visual_fed {
 
 /* ---- set-up ---------------------------------------------------------------- */
 
-static int load_world(visual_fed *v, const lcac_fed_options *o, char *err, size_t err_size)
-{
-    if (lcac_load_craft(NULL, &v->craft, err, err_size) != 0 ||
-        lcac_load_types(NULL, &v->types, err, err_size) != 0 ||
-        lcac_load_scenario(o->scenario, &v->types, &v->scenario, err, err_size) != 0)
-        return -1;
-    v->have_scenario = 1;
-    if (lcac_ground_build(&v->scenario, &v->ground, err, err_size) != 0)
-        return -1;
-    v->have_ground = 1;
-    v->opt = *o;
-    v->opt.terrain_hash = lcac_terrain_hash(&v->ground.terrain);
-    return 0;
-}
-
 static int open_io(visual_fed *v, char *err, size_t err_size)
 {
-    const int craft = v->opt.craft_id;
-    if (lcac_fed_input_init(&v->state_in, v->fed, &lcac_fom_CraftState_desc,
-                            LCAC_TOPIC_CRAFT_STATE, "lcac::forces_owned_primary",
-                            sizeof(lcac_fom_CraftState), offsetof(lcac_fom_CraftState, tick),
-                            offsetof(lcac_fom_CraftState, craft_id), craft, lcac_fed_validate_state, err,
-                            err_size) != 0)
+    if (lcac_fed_world_inputs(&v->w, v->fed, v->opt.craft_id, err, err_size) != 0)
         return -1;
-    if (lcac_fed_input_init(&v->weight_in, v->fed, &lcac_fom_WeightBalance_desc,
-                            LCAC_TOPIC_WEIGHT_BALANCE, "lcac::static_data",
-                            sizeof(lcac_fom_WeightBalance), offsetof(lcac_fom_WeightBalance, tick),
-                            offsetof(lcac_fom_WeightBalance, craft_id), craft, lcac_fed_validate_weight, err,
-                            err_size) != 0) {
-        lcac_fed_input_fini(&v->state_in);
-        return -1;
-    }
-    v->have_inputs = 1;
-    lcac_fed_batch_init(&v->batch, v->state_in.reader, v->ncraft);
+    lcac_fed_batch_init(&v->batch, v->w.state_in.reader, v->ncraft);
     lcac_fed_batch_writers(&v->batch, 1);
     v->points_wr = lcac_fed_open_writer(v->fed, &lcac_fom_TerrainPoints_desc,
                                         LCAC_TOPIC_TERRAIN_POINTS, "lcac::points_50hz", err,
@@ -106,7 +71,7 @@ static int wait_weight(visual_fed *v, char *err, size_t err_size)
 {
     for (int k = 0; k < v->ncraft; k++) {
         const lcac_fom_WeightBalance *w =
-            lcac_fed_input_static_k(&v->weight_in, k, v->opt.timeout_s, err, err_size);
+            lcac_fed_input_static_k(&v->w.weight_in, k, v->opt.timeout_s, err, err_size);
         if (!w)
             return -1;
         memcpy(v->crafts[k].gc_offset_body_ft, w->gc_offset_body_ft,
@@ -120,7 +85,7 @@ static int wait_weight(visual_fed *v, char *err, size_t err_size)
 
 static void report_counters(visual_fed *v)
 {
-    lcac_fed_input *const ins[] = {&v->state_in, &v->weight_in};
+    lcac_fed_input *const ins[] = {&v->w.state_in, &v->w.weight_in};
     lcac_fed_inputs_report(v->fed, ins, 2, 0);
 }
 
@@ -153,7 +118,7 @@ static int visual_craft_frame(visual_fed *v, int k, long long t, int first, doub
     visual_craft *c = &v->crafts[k];
     char why[256];
     const lcac_fom_CraftState *m =
-        lcac_fed_input_frame_k(&v->state_in, k, T, v->opt.mode, budget_end_s, v->opt.timeout_s,
+        lcac_fed_input_frame_k(&v->w.state_in, k, T, v->opt.mode, budget_end_s, v->opt.timeout_s,
                                why, sizeof why);
     if (!m) {
         if (lcac_fed_should_stop(v->fed))
@@ -165,10 +130,10 @@ static int visual_craft_frame(visual_fed *v, int k, long long t, int first, doub
     lcac_fed_state_from_fom(m, &s);
     if (first)
         lcac_visual_frame_all(&c->points, t, &s, c->gc_offset_body_ft, lcac_ground_alt_ft,
-                              &v->ground);
+                              &v->w.ground);
     else
         lcac_visual_frame(&c->points, t, &s, c->gc_offset_body_ft, lcac_ground_alt_ft,
-                          &v->ground);
+                          &v->w.ground);
     return publish_points(v, k, t, err, err_size);
 }
 
@@ -249,7 +214,7 @@ static int rebuild_points(visual_fed *v, const lcac_fed_rejoin_place *p, char *e
         t = p->fresh; /* every row measured afresh there (a RESET, or the start) */
     for (; t < p->tick; t += LCAC_VISUAL_TICKS) {
         const long long T = t / LCAC_FRAME_TICKS * LCAC_FRAME_TICKS;
-        const lcac_fom_CraftState *m = lcac_fed_input_wait(&v->state_in, T, v->opt.timeout_s);
+        const lcac_fom_CraftState *m = lcac_fed_input_wait(&v->w.state_in, T, v->opt.timeout_s);
         if (!m) {
             snprintf(err, err_size, "rejoin at tick %lld: state(%lld) not in motion's history "
                      "within %.1f s", p->tick, T, v->opt.timeout_s);
@@ -259,10 +224,10 @@ static int rebuild_points(visual_fed *v, const lcac_fed_rejoin_place *p, char *e
         lcac_fed_state_from_fom(m, &s);
         if (t == p->fresh)
             lcac_visual_frame_all(&c->points, t, &s, c->gc_offset_body_ft, lcac_ground_alt_ft,
-                                  &v->ground);
+                                  &v->w.ground);
         else
             lcac_visual_frame(&c->points, t, &s, c->gc_offset_body_ft, lcac_ground_alt_ft,
-                              &v->ground);
+                              &v->w.ground);
     }
     return 0;
 }
@@ -271,7 +236,7 @@ static int rebuild_points(visual_fed *v, const lcac_fed_rejoin_place *p, char *e
 static int rejoin(visual_fed *v, lcac_fed_run *run, long long *first, char *err, size_t err_size)
 {
     lcac_fed_rejoin_place place;
-    if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
+    if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->w.scenario),
                               visual_readers, sizeof visual_readers / sizeof visual_readers[0],
                               v->opt.timeout_s, &place, err, err_size) != 0)
         return -1;
@@ -299,7 +264,7 @@ static int run(visual_fed *v, char *err, size_t err_size)
         if (lcac_fed_wait_all_joined(v->fed, v->opt.timeout_s, err, err_size) != 0 ||
             wait_weight(v, err, err_size) != 0)
             return -1;
-        if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->scenario),
+        if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->w.scenario),
                                v->opt.timeout_s, err, err_size) != 0)
             return lcac_fed_should_stop(v->fed) ? 0 : -1;
         lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
@@ -341,7 +306,7 @@ int lcac_visual_federate(const lcac_fed_options *o, char *err, size_t err_size)
     }
     v->ncraft = o->craft_count > 0 ? o->craft_count : 1;
     v->crafts = calloc((size_t)v->ncraft, sizeof *v->crafts);
-    int rc = v->crafts ? load_world(v, o, err, err_size) : -1;
+    int rc = v->crafts ? lcac_fed_world_load(&v->w, o, &v->opt, err, err_size) : -1;
     if (!v->crafts)
         snprintf(err, err_size, "out of memory");
     if (rc == 0) {
@@ -352,16 +317,10 @@ int lcac_visual_federate(const lcac_fed_options *o, char *err, size_t err_size)
         rc = open_io(v, err, err_size);
     if (rc == 0)
         rc = run(v, err, err_size);
-    if (v->have_inputs) {
-        lcac_fed_input_fini(&v->weight_in);
-        lcac_fed_input_fini(&v->state_in);
-    }
+    lcac_fed_world_close_inputs(&v->w);
     if (v->fed)
         lcac_fed_resign(v->fed);
-    if (v->have_ground)
-        lcac_ground_free(&v->ground);
-    if (v->have_scenario)
-        lcac_scenario_free(&v->scenario);
+    lcac_fed_world_free(&v->w);
     free(v->crafts);
     free(v);
     return rc;
