@@ -40,7 +40,6 @@
 /* One craft of the set: its GC offset and the collision volumes it
  * reached at the previous frame. */
 typedef struct media_craft {
-    double gc_offset_body_ft[3];
     size_t reached[LCAC_MAX_COLLISIONS];
     size_t n_reached;
 } media_craft;
@@ -62,7 +61,7 @@ typedef struct media_fed {
 
 static int open_io(media_fed *v, char *err, size_t err_size)
 {
-    if (lcac_fed_world_inputs(&v->w, v->fed, v->opt.craft_id, err, err_size) != 0)
+    if (lcac_fed_world_inputs(&v->w, v->fed, v->opt.craft_id, v->ncraft, err, err_size) != 0)
         return -1;
     lcac_fed_batch_init(&v->batch, v->w.state_in.reader, v->ncraft);
     lcac_fed_batch_writers(&v->batch, 1);
@@ -76,29 +75,10 @@ static int open_io(media_fed *v, char *err, size_t err_size)
     return v->event_wr < 0 ? -1 : 0;
 }
 
-/* The weight and balance in effect (static data, published once and kept
- * for late joiners), waited for up to timeout_s: its GC offset. */
-static int wait_weight(media_fed *v, char *err, size_t err_size)
-{
-    for (int k = 0; k < v->ncraft; k++) {
-        const lcac_fom_WeightBalance *w =
-            lcac_fed_input_static_k(&v->w.weight_in, k, v->opt.timeout_s, err, err_size);
-        if (!w)
-            return -1;
-        memcpy(v->crafts[k].gc_offset_body_ft, w->gc_offset_body_ft,
-               sizeof v->crafts[k].gc_offset_body_ft);
-    }
-    return 0;
-}
 
 
 /* ---- the loop -------------------------------------------------------------- */
 
-static void report_counters(media_fed *v)
-{
-    lcac_fed_input *const ins[] = {&v->w.state_in, &v->w.weight_in};
-    lcac_fed_inputs_report(v->fed, ins, 2, 0);
-}
 
 /* TerrainMedia(T) from the sample: the feature sequence points into
  * v->features (no allocation per frame; _release false, Cyclone only reads it). */
@@ -206,7 +186,7 @@ static int media_craft_frame(media_fed *v, int k, long long T, double budget_end
     lcac_craft_state s;
     lcac_fed_state_from_fom(m, &s);
     if (lcac_media_step(&v->w.ground.terrain, &v->w.ground.features, &s,
-                        v->crafts[k].gc_offset_body_ft, T, &v->sample) != 0) {
+                        v->w.gc_offset_body_ft[k], T, &v->sample) != 0) {
         snprintf(err, err_size, "tick %lld: %zu features within %.0f ft of the craft, at most %d",
                  T, v->sample.n_features_total, LCAC_INFLUENCE_RADIUS_FT,
                  LCAC_MAX_FEATURES_PER_STEP);
@@ -291,8 +271,9 @@ static const lcac_fed_rejoin_reader media_readers[] = {{"overland", overland_nee
 /* --rejoin: the place in the run, and the one memory of the previous
  * incarnation, the collision volumes reached at frame S - 5, rebuilt by
  * stepping state(S - 5) again (media is a pure function of the state). */
-static int rejoin(media_fed *v, lcac_fed_run *run, long long *first, char *err, size_t err_size)
+static int rejoin(void *ctx, lcac_fed_run *run, long long *first, char *err, size_t err_size)
 {
+    media_fed *v = ctx;
     lcac_fed_rejoin_place place;
     if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->w.scenario),
                               media_readers, sizeof media_readers / sizeof media_readers[0],
@@ -311,8 +292,8 @@ static int rejoin(media_fed *v, lcac_fed_run *run, long long *first, char *err, 
         }
         lcac_craft_state s;
         lcac_fed_state_from_fom(m, &s);
-        if (lcac_media_step(&v->w.ground.terrain, &v->w.ground.features, &s, c->gc_offset_body_ft,
-                            prev, &v->sample) != 0) {
+        if (lcac_media_step(&v->w.ground.terrain, &v->w.ground.features, &s,
+                            v->w.gc_offset_body_ft[0], prev, &v->sample) != 0) {
             snprintf(err, err_size, "rejoin: tick %lld: too many features", prev);
             return -1;
         }
@@ -330,19 +311,10 @@ static int run(media_fed *v, char *err, size_t err_size)
 {
     lcac_fed_run run;
     long long first = 0;
-    if (v->opt.rejoin) {
-        if (wait_weight(v, err, err_size) != 0 || rejoin(v, &run, &first, err, err_size) != 0)
-            return lcac_fed_should_stop(v->fed) ? 0 : -1;
-    } else {
-        lcac_fed_set_state(v->fed, lcac_fom_READY, 0);
-        if (lcac_fed_wait_all_joined(v->fed, v->opt.timeout_s, err, err_size) != 0 ||
-            wait_weight(v, err, err_size) != 0)
-            return -1;
-        if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->w.scenario),
-                               v->opt.timeout_s, err, err_size) != 0)
-            return lcac_fed_should_stop(v->fed) ? 0 : -1;
-        lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
-    }
+    const int started =
+        lcac_fed_world_start(&v->w, v->fed, &v->opt, &run, rejoin, v, &first, err, err_size);
+    if (started != 0)
+        return started > 0 ? 0 : -1;
     lcac_fed_run_set_hooks(&run, &media_hooks, v);
     /* the frames to the run's end (fed_run.h); a reset forgets the
      * collision volumes reached, as at frame 0 */
@@ -357,7 +329,7 @@ static int run(media_fed *v, char *err, size_t err_size)
             return -1;
         if (rc > 0)
             break; /* asked to stop */
-        report_counters(v);
+        lcac_fed_world_report(&v->w, v->fed);
         lcac_fed_set_state(v->fed, lcac_fom_RUNNING, T);
         if (lcac_fed_poll_peers(v->fed, err, err_size) != 0) {
             lcac_fed_set_state(v->fed, lcac_fom_REFUSED, T);

@@ -37,7 +37,6 @@
 /* One craft of the set: its 15 points (each with its tick) and GC offset. */
 typedef struct visual_craft {
     lcac_visual_points points;
-    double gc_offset_body_ft[3];
 } visual_craft;
 
 typedef struct visual_fed {
@@ -54,7 +53,7 @@ typedef struct visual_fed {
 
 static int open_io(visual_fed *v, char *err, size_t err_size)
 {
-    if (lcac_fed_world_inputs(&v->w, v->fed, v->opt.craft_id, err, err_size) != 0)
+    if (lcac_fed_world_inputs(&v->w, v->fed, v->opt.craft_id, v->ncraft, err, err_size) != 0)
         return -1;
     lcac_fed_batch_init(&v->batch, v->w.state_in.reader, v->ncraft);
     lcac_fed_batch_writers(&v->batch, 1);
@@ -65,29 +64,10 @@ static int open_io(visual_fed *v, char *err, size_t err_size)
     return v->points_wr < 0 ? -1 : 0;
 }
 
-/* The weight and balance in effect (static data, published once and kept
- * for late joiners), waited for up to timeout_s: its GC offset. */
-static int wait_weight(visual_fed *v, char *err, size_t err_size)
-{
-    for (int k = 0; k < v->ncraft; k++) {
-        const lcac_fom_WeightBalance *w =
-            lcac_fed_input_static_k(&v->w.weight_in, k, v->opt.timeout_s, err, err_size);
-        if (!w)
-            return -1;
-        memcpy(v->crafts[k].gc_offset_body_ft, w->gc_offset_body_ft,
-               sizeof v->crafts[k].gc_offset_body_ft);
-    }
-    return 0;
-}
 
 
 /* ---- the loop -------------------------------------------------------------- */
 
-static void report_counters(visual_fed *v)
-{
-    lcac_fed_input *const ins[] = {&v->w.state_in, &v->w.weight_in};
-    lcac_fed_inputs_report(v->fed, ins, 2, 0);
-}
 
 static int publish_points(visual_fed *v, int k, long long t, char *err, size_t err_size)
 {
@@ -129,10 +109,10 @@ static int visual_craft_frame(visual_fed *v, int k, long long t, int first, doub
     lcac_craft_state s;
     lcac_fed_state_from_fom(m, &s);
     if (first)
-        lcac_visual_frame_all(&c->points, t, &s, c->gc_offset_body_ft, lcac_ground_alt_ft,
+        lcac_visual_frame_all(&c->points, t, &s, v->w.gc_offset_body_ft[k], lcac_ground_alt_ft,
                               &v->w.ground);
     else
-        lcac_visual_frame(&c->points, t, &s, c->gc_offset_body_ft, lcac_ground_alt_ft,
+        lcac_visual_frame(&c->points, t, &s, v->w.gc_offset_body_ft[k], lcac_ground_alt_ft,
                           &v->w.ground);
     return publish_points(v, k, t, err, err_size);
 }
@@ -223,18 +203,19 @@ static int rebuild_points(visual_fed *v, const lcac_fed_rejoin_place *p, char *e
         lcac_craft_state s;
         lcac_fed_state_from_fom(m, &s);
         if (t == p->fresh)
-            lcac_visual_frame_all(&c->points, t, &s, c->gc_offset_body_ft, lcac_ground_alt_ft,
+            lcac_visual_frame_all(&c->points, t, &s, v->w.gc_offset_body_ft[0], lcac_ground_alt_ft,
                                   &v->w.ground);
         else
-            lcac_visual_frame(&c->points, t, &s, c->gc_offset_body_ft, lcac_ground_alt_ft,
+            lcac_visual_frame(&c->points, t, &s, v->w.gc_offset_body_ft[0], lcac_ground_alt_ft,
                               &v->w.ground);
     }
     return 0;
 }
 
 /* --rejoin: the place in the run (fed_rejoin.h) and the points rebuilt. */
-static int rejoin(visual_fed *v, lcac_fed_run *run, long long *first, char *err, size_t err_size)
+static int rejoin(void *ctx, lcac_fed_run *run, long long *first, char *err, size_t err_size)
 {
+    visual_fed *v = ctx;
     lcac_fed_rejoin_place place;
     if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->w.scenario),
                               visual_readers, sizeof visual_readers / sizeof visual_readers[0],
@@ -256,21 +237,12 @@ static int run(visual_fed *v, char *err, size_t err_size)
 {
     lcac_fed_run run;
     long long first = 0;
-    if (v->opt.rejoin) {
-        if (wait_weight(v, err, err_size) != 0 || rejoin(v, &run, &first, err, err_size) != 0)
-            return lcac_fed_should_stop(v->fed) ? 0 : -1;
-    } else {
-        lcac_fed_set_state(v->fed, lcac_fom_READY, 0);
-        if (lcac_fed_wait_all_joined(v->fed, v->opt.timeout_s, err, err_size) != 0 ||
-            wait_weight(v, err, err_size) != 0)
-            return -1;
-        if (lcac_fed_run_start(&run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->w.scenario),
-                               v->opt.timeout_s, err, err_size) != 0)
-            return lcac_fed_should_stop(v->fed) ? 0 : -1;
-        lcac_fed_set_state(v->fed, lcac_fom_RUNNING, 0);
-        for (int k = 0; k < v->ncraft; k++)
-            lcac_visual_points_init(&v->crafts[k].points);
-    }
+    const int started =
+        lcac_fed_world_start(&v->w, v->fed, &v->opt, &run, rejoin, v, &first, err, err_size);
+    if (started != 0)
+        return started > 0 ? 0 : -1;
+    for (int k = 0; !v->opt.rejoin && k < v->ncraft; k++)
+        lcac_visual_points_init(&v->crafts[k].points);
     lcac_fed_run_set_hooks(&run, &visual_hooks, v);
     /* visual ticks t = 0, 3, 6, ... below the run's end (fed_run.h): a
      * reset's tick is one of them, and starts the points afresh */
@@ -285,7 +257,7 @@ static int run(visual_fed *v, char *err, size_t err_size)
             return -1;
         if (rc > 0)
             break; /* asked to stop */
-        report_counters(v);
+        lcac_fed_world_report(&v->w, v->fed);
         lcac_fed_set_state(v->fed, lcac_fom_RUNNING, t);
         if (lcac_fed_poll_peers(v->fed, err, err_size) != 0) {
             lcac_fed_set_state(v->fed, lcac_fom_REFUSED, t);
