@@ -135,7 +135,8 @@ static void usage(FILE *f)
             "                    craft flies the scenario; N > 1: trajectory-craft-ID.csv\n"
             "  --rt-priority N   every federate but the recorder at SCHED_FIFO priority N\n"
             "                    (1..98), memory locked (needs root or CAP_SYS_NICE; threads\n"
-            "                    hosting: the recorder's thread too)\n"
+            "                    hosting: the recorder's thread too); as processes scenario,\n"
+            "                    media and weight at N - 1, below the frame's critical path\n"
             "  --spin-us US      real time: each federate spins the last US microseconds\n"
             "                    (0..1000) before a release instead of sleeping them\n"
             "  --help            this text\n"
@@ -362,6 +363,15 @@ static char **environ_with_uri(char *uri_assignment)
     return env;
 }
 
+/* With --rt-priority P: the roles run at P - 1, below the frame's critical
+ * path (motion, overland, propulsion) and the 50 Hz visual.  Measured in
+ * tests/bench/README.md (state -> forces p50 0.70 -> 0.36 ms). */
+static int rt_below_path(const char *role)
+{
+    return strcmp(role, "scenario") == 0 || strcmp(role, "media") == 0 ||
+           strcmp(role, "weight") == 0;
+}
+
 static int spawn_child(const options *o, child *c, const char *program, const char *logs_dir,
                        const char *host_roles)
 {
@@ -415,10 +425,20 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
         argv[n++] = (char *)o->solver;
     }
     /* the recorder is off the critical path: its SQLite work stays below
-     * the federates' (in one lcac-host its thread shares their setting) */
+     * the federates' (in one lcac-host its thread shares their setting);
+     * the steps whose output no one waits for before the next frame
+     * (scenario: the controls feed only propulsion's thrust; media; weight)
+     * one priority below those of state -> forces and of the 50 Hz visual,
+     * so that at a release the critical path runs first */
+    char rt_lower[16];
     if (o->rt_priority && (host_roles || strcmp(c->role, "recorder") != 0)) {
         argv[n++] = "--rt-priority";
         argv[n++] = (char *)o->rt_priority;
+        const int p = atoi(o->rt_priority);
+        if (!host_roles && p > 1 && rt_below_path(c->role)) {
+            snprintf(rt_lower, sizeof rt_lower, "%d", p - 1);
+            argv[n - 1] = rt_lower;
+        }
     }
     if (o->spin_us && (host_roles || strcmp(c->role, "recorder") != 0)) {
         argv[n++] = "--spin-us";

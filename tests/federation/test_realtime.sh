@@ -15,7 +15,11 @@
 #     lockstep tests prove equal to the federation's); with no late input,
 #     the whole CSV; after it, the hover stays within 0.1 ft of it;
 #   - the summary reports late inputs, missed deadlines and the period
-#     error (p50, p99, max) of every federate; printed here.
+#     error (p50, p99, max) of every federate; printed here;
+#   - as root the run is made with --rt-priority 20, and each federate's log
+#     says it runs at SCHED_FIFO 20 (motion, overland, propulsion, visual:
+#     the critical path and the 50 Hz visual) or 19 (scenario, media,
+#     weight: below it); the recorder at neither.
 # Run serially (RUN_SERIAL): timing is the point.
 #     bash tests/federation/test_realtime.sh LCAC_FEDERATION LCAC_SIM
 set -uo pipefail
@@ -29,9 +33,10 @@ command -v sqlite3 >/dev/null || { echo "FAIL: sqlite3 is not installed (deploy/
 domain=119
 
 timed sim "$sim" --scenario hover --out "$work/lockstep.csv" --quiet || fail "lcac-sim hover"
-dir="$work/rt"
+dir="$work/rt" rt=()
+[ "$(id -u)" = 0 ] && rt=(--rt-priority 20)
 if timed realtime "$fed" --scenario hover --mode realtime --out "$dir" --timeout 120 \
-     --domain $domain --exercise "realtime-$$"; then
+     --domain $domain --exercise "realtime-$$" "${rt[@]}"; then
   pass "the 20 s real-time run completed"
 else
   fail "the real-time run failed"; tail -5 "$work/realtime.out"
@@ -85,4 +90,18 @@ for role in scenario visual media propulsion overland motion; do
     || fail "$role's report is incomplete"
 done
 sed -n '/^real time/,$p' "$dir/summary.txt"
+
+# the priorities, as root
+if [ ${#rt[@]} -gt 0 ]; then
+  for spec in motion:20 overland:20 propulsion:20 visual:20 scenario:19 media:19 weight:19; do
+    role=${spec%:*} want=${spec#*:}
+    got=$(sed -n 's/.*SCHED_FIFO priority \([0-9]*\).*/\1/p' "$dir/logs/$role.log" | head -1)
+    [ "$got" = "$want" ] && pass "$role ran at SCHED_FIFO $want" \
+      || fail "$role: SCHED_FIFO '${got:-none}', expected $want"
+  done
+  grep -q "SCHED_FIFO" "$dir/logs/recorder.log" && fail "the recorder ran at SCHED_FIFO" \
+    || pass "the recorder at ordinary scheduling"
+else
+  echo "SKIP: the SCHED_FIFO priorities (not root)"
+fi
 lib_finish
