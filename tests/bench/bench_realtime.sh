@@ -29,8 +29,9 @@
 #                p50/p99.  Motion computes state(T) in frame T-5 and
 #                publishes it at T's release (federates/motion/motion.c),
 #                and overland, released at T too, computes forces(T) as
-#                soon as state(T) and fan flow(T) are in: CraftState(T) ->
-#                propulsion -> FanFlow(T) -> overland, 2 hops + 2 steps.
+#                soon as state(T) and fan flow(T) are in; propulsion
+#                publishes FanFlow(T) (from BagPressure(T-5) alone) at its
+#                release of T, so it is one hop: CraftState(T) -> overland.
 #                (Before, motion published state(T) at the end of frame
 #                T-5's chain and overland waited for T's release: 32.8 ms.)
 #   release->forces  OverlandForces(T).ts - schedule(T), schedule(T) = START's
