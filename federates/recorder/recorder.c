@@ -869,10 +869,9 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
         if (taken > 0)
             last_sample = now;
         /* one transaction per 50 ms, not per frame or per idle poll: a
-         * lockstep run at thousands of frames a second committed about as
-         * often (each commit a WAL append), the recorder's largest cost
-         * after the inserts; what is held is committed within 50 ms and
-         * at the end */
+         * lockstep run at thousands of frames a second would commit about
+         * as often, each commit a WAL append; what is held is committed
+         * within 50 ms and at the end */
         if (r.in_txn && now - committed_at >= REC_COMMIT_S) {
             if (recorder_commit(&r, err, err_size) != 0) {
                 rc = -1;
