@@ -18,9 +18,10 @@
 #     and every federate's memory (pressures, fan speed, points) was reset;
 #   - the same in real time, up to the first late input if any;
 #   - the instructor's console: lcac-instructor freeze, run and reset sent
-#     to a running lockstep hover of 200 s (6000 frames: on an idle machine
-#     the 1800 frames of beach could end before a new console process had
-#     joined and its reset was scheduled); every frame federate reports FROZEN at
+#     to a running lockstep hover of 1000 s (30,000 frames: a shorter run
+#     could end before a new console process had joined and its reset was
+#     scheduled; beach's 1800 frames did on an idle machine, and 200 s did
+#     once lockstep ran 2,000 frames/s); every frame federate reports FROZEN at
 #     one tick, and the CSV is lcac-sim's up to the reset's tick (read from
 #     the recording) and lcac-sim's from 0 after it.
 #     bash tests/federation/test_freeze_reset.sh LCAC_FEDERATION LCAC_SIM SCENARIO_FILE LCAC_INSTRUCTOR
@@ -118,11 +119,11 @@ for mode in lockstep realtime; do
   [ "$first" = "$reset_tick" ] && pass "$mode: the reset's row is tick $reset_tick" || fail "$mode: row after the reset has tick $first"
 done
 
-# ---- the instructor's console, on a running lockstep hover of 200 s -------
-ex="console-$$" dir="$work/console" long="$work/hover_200.yaml"
-sed -e 's/^duration_s:.*/duration_s: 200/' -e 's/^name:.*/name: hover_200/' \
+# ---- the instructor's console, on a running lockstep hover of 1000 s -------
+ex="console-$$" dir="$work/console" long="$work/hover_1000.yaml"
+sed -e 's/^duration_s:.*/duration_s: 1000/' -e 's/^name:.*/name: hover_1000/' \
   "$(dirname "$0")/../../deploy/scenarios/hover.yaml" > "$long"
-timed sim-long "$sim" --scenario "$long" --out "$work/beach.csv" --quiet || fail "lcac-sim hover 200 s"
+timed sim-long "$sim" --scenario "$long" --out "$work/beach.csv" --quiet || fail "lcac-sim hover 1000 s"
 "$fed" --scenario "$long" --out "$dir" --timeout 120 --domain $domain --exercise $ex \
   > "$work/console-run.out" 2>&1 &
 run_pid=$!
@@ -142,7 +143,7 @@ timeout 60 "$console" run --wait 20 "${copts[@]}" > "$work/run.out" 2>&1 \
 timeout 60 "$console" reset "${copts[@]}" > "$work/reset.out" 2>&1 \
   && pass "console reset: requested" || fail "console reset: $(cat "$work/reset.out")"
 if wait $run_pid; then
-  pass "console: the 200 s hover run completed"
+  pass "console: the 1000 s hover run completed"
 else
   fail "console: the run failed"; tail -5 "$work/console-run.out"
   for f in "$dir"/logs/*.log; do echo "--- $f"; grep -v "joined\|is RUNNING\|resigned" "$f" | tail -6; done

@@ -12,9 +12,10 @@
 #     byte (the uninterrupted run), 225 ticks later, to the end;
 #   - every frame federate wrote its save file under OUT/saves/midway/;
 #   - from the instructor's console (lcac-instructor save / restore) on a
-#     running lockstep hover of 200 s: the same, at the ticks the recording
-#     shows (6000 frames: on an idle machine beach's 1800 could end before a
-#     second console process had joined and its restore was scheduled).
+#     running lockstep hover of 1000 s: the same, at the ticks the recording
+#     shows (30,000 frames: a shorter run could end before a second console
+#     process had joined and its restore was scheduled; beach's 1800 frames
+#     did on an idle machine, and 200 s did once lockstep ran 2,000 frames/s).
 #     bash tests/federation/test_save_restore.sh LCAC_FEDERATION LCAC_SIM SCENARIO_FILE LCAC_INSTRUCTOR
 set -uo pipefail
 if [ $# -ne 4 ]; then
@@ -66,12 +67,12 @@ for mode in lockstep realtime; do
   [ $mode = lockstep ] && [ $post -ne $((sim_rows - save_tick / 5)) ] && fail "lockstep: only $post rows compared"
 done
 
-# ---- from the console, on a running lockstep hover of 200 s ---------------------
+# ---- from the console, on a running lockstep hover of 1000 s ---------------------
 command -v sqlite3 >/dev/null || { fail "sqlite3 is not installed"; lib_finish; exit 1; }
-ex="save-$$-console" dir="$work/console" long="$work/hover_200.yaml"
-sed -e 's/^duration_s:.*/duration_s: 200/' -e 's/^name:.*/name: hover_200/' \
+ex="save-$$-console" dir="$work/console" long="$work/hover_1000.yaml"
+sed -e 's/^duration_s:.*/duration_s: 1000/' -e 's/^name:.*/name: hover_1000/' \
   "$(dirname "$0")/../../deploy/scenarios/hover.yaml" > "$long"
-timed sim-long "$sim" --scenario "$long" --out "$work/beach.csv" --quiet || fail "lcac-sim hover 200 s"
+timed sim-long "$sim" --scenario "$long" --out "$work/beach.csv" --quiet || fail "lcac-sim hover 1000 s"
 "$fed" --scenario "$long" --out "$dir" --timeout 120 --domain $domain --exercise $ex \
   > "$work/console.out" 2>&1 &
 run=$!
@@ -81,7 +82,7 @@ timeout 60 "$console" save first "${copts[@]}" > "$work/save.out" 2>&1 \
 sleep 0.5
 timeout 60 "$console" restore first "${copts[@]}" > "$work/restore.out" 2>&1 \
   && pass "console: restore requested" || fail "console restore: $(cat "$work/restore.out")"
-wait $run && pass "console: the 200 s hover run completed" || { fail "console: the run failed"; tail -4 "$work/console.out"; }
+wait $run && pass "console: the 1000 s hover run completed" || { fail "console: the run failed"; tail -4 "$work/console.out"; }
 S=$(sqlite3 "$dir/recording.sqlite" "SELECT tick FROM lcac_FederationControl WHERE command=4 AND serial>0")
 R=$(sqlite3 "$dir/recording.sqlite" "SELECT tick FROM lcac_FederationControl WHERE command=5 AND serial>0")
 if [ -n "$S" ] && [ -n "$R" ]; then
