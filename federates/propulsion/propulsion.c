@@ -323,6 +323,19 @@ static int thrust_frame(prop_fed *p, int k, long long T, char *err, size_t err_s
     return publish_thrust(p, k, T, &thrust, err, err_size);
 }
 
+/* One half of frame T (fan_frame or thrust_frame) for craft after craft,
+ * its writes in one batch, sent before the other half waits for input. */
+static int every_craft(prop_fed *p, int (*half)(prop_fed *, int, long long, char *, size_t),
+                       long long T, char *err, size_t err_size)
+{
+    lcac_fed_batch_begin(&p->batch);
+    int rc = 0;
+    for (int k = 0; k < p->ncraft && rc == 0; k++)
+        rc = half(p, k, T, err, err_size);
+    lcac_fed_batch_end(&p->batch);
+    return rc;
+}
+
 /* SAVE before frame tick: every craft's fan speed and the bag pressure
  * frame tick reads, in craft order. */
 static int save_state(void *ctx, FILE *f, long long tick)
@@ -380,22 +393,10 @@ static int run_frames(prop_fed *p, int *refused, char *err, size_t err_size)
         }
         lcac_fed_release_tick(p->f, T);
         p->release_s = lcac_fed_monotonic_s();
-        /* craft after craft, in the same frame: every fan flow, then
-         * every thrust */
-        lcac_fed_batch_begin(&p->batch);
-        for (int k = 0; k < p->ncraft; k++)
-            if (fan_frame(p, k, T, err, err_size) != 0) {
-                lcac_fed_batch_end(&p->batch);
-                return -1;
-            }
-        lcac_fed_batch_end(&p->batch);
-        lcac_fed_batch_begin(&p->batch);
-        for (int k = 0; k < p->ncraft; k++)
-            if (thrust_frame(p, k, T, err, err_size) != 0) {
-                lcac_fed_batch_end(&p->batch);
-                return -1;
-            }
-        lcac_fed_batch_end(&p->batch);
+        /* every craft's fan flow, then every craft's thrust */
+        if (every_craft(p, fan_frame, T, err, err_size) != 0 ||
+            every_craft(p, thrust_frame, T, err, err_size) != 0)
+            return -1;
         report_counters(p);
         lcac_fed_set_state(p->f, lcac_fom_RUNNING, T);
         if (lcac_fed_poll_peers(p->f, err, err_size) != 0) {
