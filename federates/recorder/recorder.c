@@ -20,7 +20,9 @@
  * status tick is the last frame T whose row it holds, which is the
  * launcher's progress.  It is no input of anyone: the others' steps never
  * wait for it, so it must be READY before the scenario starts (the
- * volatile topics keep nothing for a late reader).
+ * volatile topics keep nothing for a late reader).  In lockstep the
+ * scenario holds a frame while the recorder's tick is too far behind
+ * (scenario.c), as the writers keep only the last 64 samples per craft.
  */
 #include "recorder.h"
 
@@ -44,6 +46,7 @@
 #define REC_DRAIN_S 0.5            /* after the last frame: what else is on the way */
 #define REC_IDLE_SLEEP_NS 2000000L /* 2 ms between polls when nothing came */
 #define REC_COMMIT_S 0.05          /* a transaction per 50 ms of frames at most */
+#define REC_STATUS_FRAMES 8        /* the tick published at least every 8 frames */
 #define REC_FEATURE_BYTES 48
 
 enum col_kind { C_I32, C_I64, C_U64, C_F64, C_BOOL, C_STR, C_F64A, C_I32A, C_I64A, C_FEATURES };
@@ -850,7 +853,7 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
 
     int rc = 0;
     double last_sample = lcac_fed_monotonic_s(), done_at = -1.0;
-    long long reported = 0;
+    long long reported = 0, flushed = 0;
     double committed_at = last_sample;
     while (!lcac_fed_should_stop(r.fed)) {
         char peer_err[256];
@@ -882,6 +885,12 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
         if (r.complete > reported) {
             reported = r.complete;
             lcac_fed_set_state(r.fed, lcac_fom_RUNNING, (r.complete - 1) * LCAC_FRAME_TICKS);
+            /* not only every 20 ms: the lockstep scenario waits for this
+             * tick (scenario.c, SCENARIO_RECORDER_LAG_TICKS) */
+            if (r.complete - flushed >= REC_STATUS_FRAMES) {
+                flushed = r.complete;
+                lcac_fed_flush_status(r.fed);
+            }
         }
         if (r.complete == r.frames && done_at < 0.0)
             done_at = now;

@@ -87,6 +87,7 @@
 #define FED_STATUS_TICK_NS INT64_C(20000000) /* a new tick alone goes out at most this often... */
 #define FED_STATUS_WAIT_S 0.005              /* ...or once a wait for an input lasts this long */
 #define FED_WAIT_SLEEP_NS 10000000L          /* lcac_fed_wait_for_roles' poll period */
+#define FED_ROLE_TICK_SLEEP_NS 200000L       /* lcac_fed_wait_role_tick's poll period */
 #define FED_NS_PER_S INT64_C(1000000000)
 
 /* The process-wide stop flag: set by the SIGINT/SIGTERM handler, read by
@@ -890,6 +891,12 @@ void lcac_fed_waited(lcac_fed *f, double waited_s)
         write_status(f);
 }
 
+void lcac_fed_flush_status(lcac_fed *f)
+{
+    if (f && f->status_pending)
+        write_status(f);
+}
+
 void lcac_fed_set_counters(lcac_fed *f, long long late_inputs, long long missed_deadlines,
                            long long rejected_samples)
 {
@@ -1269,6 +1276,55 @@ static size_t missing_roles(const lcac_fed *f, const char *const *roles, size_t 
         missing++;
     }
     return missing;
+}
+
+/* The lowest tick published by a peer of the role in READY or RUNNING,
+ * alive or lost without a resign (starved or stopped past its lease: it
+ * may come back), below min_tick; min_tick when there is none. */
+static long long lowest_role_tick(const lcac_fed *f, const char *role, long long min_tick)
+{
+    long long low = min_tick;
+    for (size_t i = 0; i < f->npeers; i++) {
+        const fed_peer *p = &f->peers[i];
+        if ((p->alive || p->lost) && strcmp(p->role, role) == 0 &&
+            (p->state == lcac_fom_READY || p->state == lcac_fom_RUNNING) && p->tick < low)
+            low = p->tick;
+    }
+    return low;
+}
+
+int lcac_fed_wait_role_tick(lcac_fed *f, const char *role, long long min_tick, double timeout_s,
+                            long long *behind, char *err, size_t err_size)
+{
+    if (!f || !role) {
+        fail_msg(err, err_size, "lcac_fed_wait_role_tick: no federate or no role");
+        return -1;
+    }
+    if (lowest_role_tick(f, role, min_tick) >= min_tick) /* the common case: no poll */
+        return 0;
+    if (!(timeout_s >= 0.0) || !isfinite(timeout_s))
+        timeout_s = 0.0;
+    const int64_t deadline = mono_ns() + (int64_t)(timeout_s * 1e9);
+    const double max_polls_d = timeout_s * 1e9 / (double)FED_ROLE_TICK_SLEEP_NS + 2.0;
+    const long max_polls = max_polls_d < (double)LONG_MAX ? (long)max_polls_d : LONG_MAX;
+    for (long k = 0;; k++) {
+        if (lcac_fed_poll_peers(f, err, err_size) != 0)
+            return -1;
+        const long long low = lowest_role_tick(f, role, min_tick);
+        if (low >= min_tick)
+            return 0;
+        if (lcac_fed_should_stop(f)) {
+            fail_msg(err, err_size, "stopped while waiting for the %s", role);
+            return -1;
+        }
+        if (mono_ns() >= deadline || k + 1 >= max_polls) {
+            if (behind)
+                *behind = low;
+            return 1;
+        }
+        struct timespec ts = {0, FED_ROLE_TICK_SLEEP_NS};
+        nanosleep(&ts, NULL);
+    }
 }
 
 int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, double timeout_s,

@@ -104,6 +104,10 @@ void lcac_fed_set_state(lcac_fed *f, lcac_fom_FederateState state, long long tic
  * fed_rejoin.h reads them). */
 void lcac_fed_waited(lcac_fed *f, double waited_s);
 
+/* A tick set and not yet published goes out now (the recorder's, every few
+ * frames: a lockstep federation waits for it, lcac_fed_wait_role_tick). */
+void lcac_fed_flush_status(lcac_fed *f);
+
 /* The counters carried by the status (late inputs, missed deadlines,
  * rejected samples), published with the next status write (a state change
  * or the heartbeat lcac_fed_poll_peers sends at least once a second). */
@@ -163,6 +167,16 @@ long long lcac_fed_status_rejected(const lcac_fed *f);
  * role counts when its own state is READY or RUNNING. */
 int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, double timeout_s,
                             char *err, size_t err_size);
+
+/* Lockstep flow control: wait (polling peers every 0.2 ms) until every
+ * peer of the role in READY or RUNNING, alive or lost without a resign
+ * (stopped or starved past its lease), has published a tick of at least
+ * min_tick, at most timeout_s.  0 when none is behind (or there is
+ * none), 1 when one still is after timeout_s (*behind its tick), -1 with
+ * lcac_fed_poll_peers' message when a peer is refused or this federate is
+ * told to stop. */
+int lcac_fed_wait_role_tick(lcac_fed *f, const char *role, long long min_tick, double timeout_s,
+                            long long *behind, char *err, size_t err_size);
 
 /* The federation's roles: the eight federates of a run (federates/README.md). */
 #define LCAC_FED_N_ROLES 8

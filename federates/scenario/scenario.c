@@ -29,6 +29,14 @@
 #include "sim.h"
 
 #define SCENARIO_ACK_TIMEOUT DDS_SECS(5)
+/* Lockstep: frame T waits for every recorder to have recorded T - 120
+ * ticks.  The writers keep 64 samples per craft (qos/lcac_qos.xml), at
+ * 50 Hz 192 ticks, so a recorder that falls further behind (300 craft, a
+ * recorder not real time beside SCHED_FIFO federates) loses samples; it
+ * publishes its tick every 8 frames (40 ticks, recorder.c), so one that
+ * keeps up never holds a frame back. */
+#define SCENARIO_RECORDER_LAG_TICKS 120
+#define SCENARIO_WAIT_REPORT_S 2.0 /* a wait for a recorder is logged every 2 s */
 
 /* ---- the federate's parts ---------------------------------------------- */
 
@@ -53,6 +61,7 @@ typedef struct scenario_fed {
     int ncraft;
     lcac_fed_batch batch;    /* many craft: a frame's controls in few packets (fed_batch.h) */
     long long restored_tick; /* a RESTORE's frame: prev from the save; -1 none */
+    int recorders_given_up;  /* a recorder stuck for the timeout (wait_for_recorders) */
 } scenario_fed;
 
 /* Load the scenario and compute its initial conditions (as lcac_sim_init). */
@@ -218,6 +227,33 @@ static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_t
 
 static const lcac_fed_run_hooks scenario_hooks = {save_state, restore_state};
 
+/* Lockstep: hold frame T until the recorders are close enough behind
+ * (SCENARIO_RECORDER_LAG_TICKS).  One stuck for the timeout is logged and
+ * no longer waited for, as one that died: the run goes on without it. */
+static int wait_for_recorders(scenario_fed *s, long long T, char *err, size_t err_size)
+{
+    if (s->o->mode != LCAC_FED_LOCKSTEP || s->recorders_given_up)
+        return 0;
+    const long long need = T - SCENARIO_RECORDER_LAG_TICKS;
+    for (double waited_s = 0.0;; waited_s += SCENARIO_WAIT_REPORT_S) {
+        const double left_s = s->o->timeout_s - waited_s;
+        long long at = -1;
+        const int rc = lcac_fed_wait_role_tick(
+            s->f, "recorder", need, left_s < SCENARIO_WAIT_REPORT_S ? left_s : SCENARIO_WAIT_REPORT_S,
+            &at, err, err_size);
+        if (rc != 1)
+            return rc;
+        if (left_s <= SCENARIO_WAIT_REPORT_S) {
+            lcac_fed_log(s->f, "a recorder is still at tick %lld after %.0f s (tick %lld needs %lld): "
+                         "no longer waited for", at, s->o->timeout_s, T, need);
+            s->recorders_given_up = 1;
+            return 0;
+        }
+        lcac_fed_log(s->f, "waiting %.0f s for a recorder at tick %lld (tick %lld needs %lld)",
+                     waited_s + SCENARIO_WAIT_REPORT_S, at, T, need);
+    }
+}
+
 static int run_frames(scenario_fed *s, int *refused, char *err, size_t err_size)
 {
     s->restored_tick = -1;
@@ -227,6 +263,8 @@ static int run_frames(scenario_fed *s, int *refused, char *err, size_t err_size)
             lcac_fed_run_gate(&s->run, T, lcac_instructor_frozen, &s->instructor);
         if (g == LCAC_FED_END)
             return 0;
+        if (wait_for_recorders(s, T, err, err_size) != 0)
+            return lcac_fed_should_stop(s->f) ? 0 : -1;
         lcac_fed_release_tick(s->f, T);
         const double release_s = lcac_fed_monotonic_s();
         for (int k = 0; k < s->ncraft && T != s->restored_tick; k++)

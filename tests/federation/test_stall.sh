@@ -9,6 +9,9 @@
 #   - for longer than the federates' timeout (8 s): the federation gives up
 #     with a message naming the topic, the tick and motion, and
 #     lcac-federation ends by itself, failed, within a bounded time.
+# And the recorder, nobody's input, stopped for 3 s: the writers keep only
+# their last 64 samples per craft, so the lockstep scenario holds the frames
+# until it catches up (scenario.c), says so, and nothing is lost.
 #     bash tests/federation/test_stall.sh LCAC_FEDERATION LCAC_SIM
 set -uo pipefail
 if [ $# -ne 2 ]; then
@@ -20,11 +23,11 @@ fed=$1 sim=$2
 domain=115
 timed sim "$sim" --scenario beach --out "$work/beach.csv" --quiet || fail "lcac-sim beach"
 
-# motion_pid EXERCISE: the motion federate of that exercise, waited for up to 20 s
-motion_pid() {
+# role_pid ROLE EXERCISE: the federate ROLE of that exercise, waited for up to 20 s
+role_pid() {
   local k pid
   for ((k = 0; k < 200; k++)); do
-    pid=$(pgrep -f "lcac-motion .*--exercise $1( |$)" | head -1)
+    pid=$(pgrep -f "lcac-$1 .*--exercise $2( |$)" | head -1)
     [ -n "$pid" ] && { echo "$pid"; return 0; }
     sleep 0.1
   done
@@ -46,7 +49,7 @@ mkdir -p "$dir"
 "$fed" --scenario beach --out "$dir" --timeout 120 --domain $domain --exercise "$ex" \
   > "$work/short.out" 2>&1 &
 run=$!
-pid=$(motion_pid "$ex") || fail "no motion federate"
+pid=$(role_pid motion "$ex") || fail "no motion federate"
 wait_frames "$work/short.out" || fail "the run did not start"
 kill -STOP "$pid"; sleep 3; kill -CONT "$pid"
 if wait $run; then pass "3 s stall: the run completed after motion went on"; else fail "3 s stall: the run failed"; tail -5 "$work/short.out"; fi
@@ -67,7 +70,7 @@ t0=$(date +%s)
 "$fed" --scenario beach --out "$dir" --timeout 8 --domain $domain --exercise "$ex" \
   > "$work/long.out" 2>&1 &
 run=$!
-pid=$(motion_pid "$ex") || fail "no motion federate"
+pid=$(role_pid motion "$ex") || fail "no motion federate"
 wait_frames "$work/long.out" || fail "the run did not start"
 kill -STOP "$pid"
 wait $run; rc=$?
@@ -79,4 +82,19 @@ t1=$(date +%s)
 msg=$(grep -hE "no lcac_CraftState for tick [0-9]+ within [0-9.]+ s: motion .* stalled or gone" "$dir"/logs/*.log | head -1)
 [ -n "$msg" ] && pass "long stall: the message names the topic, the tick and motion: ${msg#*] }" \
   || fail "long stall: no message naming motion"
+# ---- the recorder stopped for 3 s ------------------------------------------------
+ex="stall-$$-3" dir="$work/recorder"
+mkdir -p "$dir"
+"$fed" --scenario beach --out "$dir" --timeout 120 --domain $domain --exercise "$ex" \
+  > "$work/recorder.out" 2>&1 &
+run=$!
+pid=$(role_pid recorder "$ex") || fail "no recorder federate"
+wait_frames "$work/recorder.out" || fail "the run did not start"
+kill -STOP "$pid"; sleep 3; kill -CONT "$pid"
+if wait $run; then pass "recorder stopped 3 s: the run completed"; else fail "recorder stopped 3 s: the run failed"; tail -5 "$work/recorder.out"; fi
+msg=$(grep -hE "waiting [0-9]+ s for a recorder at tick [0-9]+" "$dir"/logs/scenario.log | head -1)
+[ -n "$msg" ] && pass "recorder stopped 3 s: the scenario held the frames: ${msg#*] }" \
+  || fail "recorder stopped 3 s: the scenario did not wait for the recorder"
+check "recorder stopped 3 s: the CSV equals lcac-sim's byte for byte" \
+  cmp -s "$work/beach.csv" "$dir/trajectory.csv"
 lib_finish
