@@ -47,6 +47,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "cpu_plan.h"
 #include "fed.h"
 #include "fed_run.h"
 #include "fom.h"
@@ -86,6 +87,8 @@ typedef struct options {
     const char *rt_priority; /* --rt-priority N: passed on (not to the recorder); NULL none */
     const char *spin_us;     /* --spin-us US: passed on likewise; NULL none */
     int craft_count;         /* --craft-count: craft 1..N, each federate runs them all */
+    int pin;                 /* --pin: the critical path on a CPU of its own (cpu_plan.h) */
+    char pin_path[LCAC_FED_CPUS_LEN], pin_rest[LCAC_FED_CPUS_LEN]; /* its --cpus lists */
 } options;
 
 typedef struct child {
@@ -107,7 +110,7 @@ static void usage(FILE *f)
             "                       [--pilot scenario|external] [--solver realtime|reference]\n"
             "                       [--standby overland|motion|overland,motion]\n"
             "                       [--craft-count N]\n"
-            "                       [--rt-priority N] [--spin-us US]\n"
+            "                       [--rt-priority N] [--spin-us US] [--pin]\n"
             "\n"
             "Runs the whole LCAC federation (scenario, weight, visual, media, propulsion,\n"
             "overland, motion, recorder) as processes on loopback and leaves in DIR the\n"
@@ -139,6 +142,10 @@ static void usage(FILE *f)
             "                    media and weight at N - 1, below the frame's critical path\n"
             "  --spin-us US      real time: each federate spins the last US microseconds\n"
             "                    (0..1000) before a release instead of sleeping them\n"
+            "  --pin             motion, overland and propulsion (the frame's critical path)\n"
+            "                    on the first CPU this program may use, every other federate\n"
+            "                    on the others (--cpus; threads hosting: each thread; 2 CPUs\n"
+            "                    or more)\n"
             "  --help            this text\n"
             "The scenario's instructor timeline (FREEZE with a hold, RESET) is applied by\n"
             "every federate at the same tick; lcac-instructor sends the same commands to a\n"
@@ -161,10 +168,10 @@ static int parse_args(int argc, char **argv, options *o)
         {"pilot", required_argument, NULL, 'p'},    {"solver", required_argument, NULL, 'S'},
         {"standby", required_argument, NULL, 'B'},  {"rt-priority", required_argument, NULL, 'P'},
         {"spin-us", required_argument, NULL, 'W'},  {"craft-count", required_argument, NULL, 'N'},
-        {NULL, 0, NULL, 0}};
+        {"pin", no_argument, NULL, 'I'},            {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (options){"beach", "lcac-federation-out", "lockstep", (int)(120 + pid % 111), "", 0,
-                   600.0, 0.0, 0, 0, NULL, {0, 0}, NULL, NULL, 1};
+                   600.0, 0.0, 0, 0, NULL, {0, 0}, NULL, NULL, 1, 0, "", ""};
     snprintf(o->exercise, sizeof o->exercise, "lcac-%ld", pid);
     int ch;
     while ((ch = getopt_long(argc, argv, "s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
@@ -243,6 +250,7 @@ static int parse_args(int argc, char **argv, options *o)
             o->spin_us = optarg;
             break;
         }
+        case 'I': o->pin = 1; break;
         case 's': o->scenario = optarg; break;
         case 'o': o->out = optarg; break;
         case 'r': o->reverse = 1; break;
@@ -296,6 +304,12 @@ static int parse_args(int argc, char **argv, options *o)
     }
     if (o->solver && o->threads) {
         fprintf(stderr, "lcac-federation: --solver needs --hosting processes\n");
+        return -1;
+    }
+    char pin_err[160];
+    if (o->pin && lcac_cpu_plan(o->pin_path, sizeof o->pin_path, o->pin_rest, sizeof o->pin_rest,
+                                pin_err, sizeof pin_err) != 0) {
+        fprintf(stderr, "lcac-federation: %s\n", pin_err);
         return -1;
     }
     return 0;
@@ -444,6 +458,12 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
         argv[n++] = "--spin-us";
         argv[n++] = (char *)o->spin_us;
     }
+    if (o->pin && host_roles) {
+        argv[n++] = "--pin"; /* lcac-host: each thread its CPUs */
+    } else if (o->pin) {
+        argv[n++] = "--cpus";
+        argv[n++] = (char *)(lcac_cpu_plan_on_path(c->role, c->standby) ? o->pin_path : o->pin_rest);
+    }
     if (host_roles || strcmp(c->role, "recorder") == 0) {
         argv[n++] = "--db";
         argv[n++] = db;
@@ -580,9 +600,10 @@ static void write_summary(const options *o, long long frames, child *kids, int n
     double last[40] = {0}, pmax[4];
     const long long rows = csv_facts(csv, last, pmax);
     fprintf(f, "scenario %s, mode %s, domain %d, exercise %s, order %s, rt-priority %s, "
-            "spin-us %s\n", o->scenario, o->mode, o->domain, o->exercise,
+            "spin-us %s, pin %s%s%s\n", o->scenario, o->mode, o->domain, o->exercise,
             o->reverse ? "reversed" : "as listed", o->rt_priority ? o->rt_priority : "none",
-            o->spin_us ? o->spin_us : "0");
+            o->spin_us ? o->spin_us : "0", o->pin ? o->pin_path : "none", o->pin ? "/" : "",
+            o->pin ? o->pin_rest : "");
     fprintf(f, "frames: %lld expected, %lld in %s; wall time %.2f s\n", frames,
             rows < 0 ? 0 : rows, csv_name, wall_s);
     if (o->craft_count > 1) {

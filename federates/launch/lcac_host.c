@@ -17,6 +17,7 @@
 
 #include "fed_args.h"
 #include "media.h"
+#include "cpu_plan.h"
 #include "motion.h"
 #include "overland.h"
 #include "propulsion.h"
@@ -68,7 +69,10 @@ static const char extra_usage[] =
     "                          (scenario, weight, visual, media, propulsion, overland, motion,\n"
     "                          recorder)\n"
     "  --db FILE, --csv FILE   the recorder's recording and CSV\n"
-    "  --pilot external        the scenario federate publishes no PilotControls\n";
+    "  --pilot external        the scenario federate publishes no PilotControls\n"
+    "  --pin                   motion, overland and propulsion on the first CPU this\n"
+    "                          process may use, the other federates on the others\n"
+    "                          (cpu_plan.h; each thread's --cpus)\n";
 
 /* Fill h for role (the common options in base).  0, or -1 for an unknown role. */
 static int setup(hosted *h, const lcac_fed_options *base, const char *role, size_t len,
@@ -104,10 +108,17 @@ int main(int argc, char **argv)
         fprintf(stderr, "lcac-host: an option needs a value (try --help)\n");
         return 2;
     }
+    const int pin = lcac_fed_take_flag(&argc, argv, "--pin");
     lcac_fed_options base;
     const int args = lcac_fed_parse_args(argc, argv, "host", extra_usage, &base);
     if (args != 0)
         return args > 0 ? 0 : 2;
+    char pin_path[LCAC_FED_CPUS_LEN], pin_rest[LCAC_FED_CPUS_LEN], pin_err[160];
+    if (pin && lcac_cpu_plan(pin_path, sizeof pin_path, pin_rest, sizeof pin_rest, pin_err,
+                             sizeof pin_err) != 0) {
+        fprintf(stderr, "lcac-host: %s\n", pin_err);
+        return 2;
+    }
     if (pilot && strcmp(pilot, "external") != 0 && strcmp(pilot, "scenario") != 0) {
         fprintf(stderr, "lcac-host: --pilot: scenario or external, got '%s'\n", pilot);
         return 2;
@@ -124,6 +135,9 @@ int main(int argc, char **argv)
         if (n == MAX_THREADS || setup(&hosts[n], &base, p, len, db, csv,
                                          pilot && strcmp(pilot, "external") == 0) != 0)
             return 2;
+        if (pin) /* the thread's own: Cyclone's threads follow whichever joins first */
+            snprintf(hosts[n].o.cpus, sizeof hosts[n].o.cpus, "%s",
+                     lcac_cpu_plan_on_path(hosts[n].o.role, 0) ? pin_path : pin_rest);
         n++;
         p += len + (comma ? 1 : 0);
     }

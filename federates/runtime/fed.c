@@ -286,6 +286,8 @@ static void print_usage(FILE *out, const char *prog, const char *role, const cha
             "                          (needs root or CAP_SYS_NICE; default: ordinary)\n"
             "      --spin-us US        real time: spin the last US microseconds (0..%d) before\n"
             "                          each release instead of sleeping them (default: 0)\n"
+            "      --cpus LIST         run on these CPUs only, as taskset lists them: 1, 0-3,\n"
+            "                          0,2-3 (default: any)\n"
             "  -R, --rejoin            restarted in the middle of a lockstep run: skip START's\n"
             "                          handshake and catch up from the peers (media, visual)\n"
             "  -q, --quiet             no log on stderr\n"
@@ -312,6 +314,7 @@ static void usage_error(const char *prog, const char *fmt, ...)
 /* getopt values of the long options that have no short one */
 #define OPT_RT_PRIORITY 1000
 #define OPT_SPIN_US 1001
+#define OPT_CPUS 1002
 
 static int parse_long(const char *s, long lo, long hi, long *out)
 {
@@ -418,7 +421,8 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
         {"quiet", no_argument, NULL, 'q'},        {"help", no_argument, NULL, 'h'},
         {"save-dir", required_argument, NULL, 'S'}, {"rejoin", no_argument, NULL, 'R'},
         {"rt-priority", required_argument, NULL, OPT_RT_PRIORITY},
-        {"spin-us", required_argument, NULL, OPT_SPIN_US},        {NULL, 0, NULL, 0}};
+        {"spin-us", required_argument, NULL, OPT_SPIN_US},
+        {"cpus", required_argument, NULL, OPT_CPUS},              {NULL, 0, NULL, 0}};
     const char *prog = (argc > 0 && argv && argv[0]) ? argv[0] : "lcac-federate";
     if (!o)
         return -1;
@@ -551,6 +555,19 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
             }
             o->spin_us = (int)v;
             break;
+        case OPT_CPUS: {
+            char why[160];
+            if (lcac_fed_cpus_check(optarg, why, sizeof why) != 0) {
+                usage_error(prog, "%s: %s", label, why);
+                return -1;
+            }
+            if (copy_bounded(o->cpus, sizeof o->cpus, optarg) != 0) {
+                usage_error(prog, "%s: the CPU list must be under %zu characters", label,
+                            sizeof o->cpus);
+                return -1;
+            }
+            break;
+        }
         case 'R':
             o->rejoin = 1;
             break;
@@ -767,8 +784,9 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
     char rt_warning[200] = "";
     /* before the participant: Cyclone's threads, made with it, inherit
      * the scheduling (fed_rt.h) */
-    if (o->rt_priority > 0 &&
-        lcac_fed_rt_apply(o->rt_priority, err, err_size, rt_warning, sizeof rt_warning) != 0) {
+    if ((o->rt_priority > 0 &&
+         lcac_fed_rt_apply(o->rt_priority, err, err_size, rt_warning, sizeof rt_warning) != 0) ||
+        (o->cpus[0] && lcac_fed_cpus_apply(o->cpus, err, err_size) != 0)) {
         fed_free(f);
         return NULL;
     }
@@ -797,6 +815,8 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
     if (o->rt_priority > 0)
         lcac_fed_log(f, "SCHED_FIFO priority %d%s%s", o->rt_priority, rt_warning[0] ? "; " : "",
                      rt_warning);
+    if (o->cpus[0])
+        lcac_fed_log(f, "on CPUs %s", o->cpus);
     return f;
 }
 

@@ -29,3 +29,17 @@ int lcac_fed_take_option(int *argc, char **argv, const char *opt, const char **v
     }
     return 0;
 }
+
+int lcac_fed_take_flag(int *argc, char **argv, const char *opt)
+{
+    for (int i = 1; i < *argc; i++) {
+        if (strcmp(argv[i], "--") == 0)
+            return 0;
+        if (strcmp(argv[i], opt) == 0) {
+            memmove(&argv[i], &argv[i + 1], (size_t)(*argc - i) * sizeof *argv);
+            (*argc)--;
+            return 1;
+        }
+    }
+    return 0;
+}

@@ -10,4 +10,7 @@
  * terminated): 1 found (*value set), 0 not there, -1 given without a value. */
 int lcac_fed_take_option(int *argc, char **argv, const char *opt, const char **value);
 
+/* Take the flag "--opt" out of argv: 1 found, 0 not there. */
+int lcac_fed_take_flag(int *argc, char **argv, const char *opt);
+
 #endif

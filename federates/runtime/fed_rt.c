@@ -9,6 +9,7 @@
 #include <sched.h>
 #include <stdio.h>
 #include <string.h>
+#include <stdlib.h>
 #include <sys/mman.h>
 
 int lcac_fed_rt_apply(int priority, char *err, size_t err_size, char *warning,
@@ -40,5 +41,74 @@ int lcac_fed_rt_apply(int priority, char *err, size_t err_size, char *warning,
     if (mlockall(flags) != 0)
         snprintf(warning, warning_size, "mlockall: %s (memory not locked: page faults may "
                  "delay a frame; needs CAP_IPC_LOCK or ulimit -l)", strerror(errno));
+    return 0;
+}
+
+/* One CPU number at *s, 0..LCAC_FED_CPU_MAX; s advanced past it. */
+static int cpu_number(const char **s, int *cpu)
+{
+    if (**s < '0' || **s > '9')
+        return -1;
+    char *end;
+    const long v = strtol(*s, &end, 10);
+    if (v > LCAC_FED_CPU_MAX)
+        return -1;
+    *cpu = (int)v;
+    *s = end;
+    return 0;
+}
+
+/* list -> set: comma-separated CPUs and ranges LO-HI, LO <= HI. */
+static int cpus_parse(const char *list, cpu_set_t *set)
+{
+    CPU_ZERO(set);
+    const char *s = list;
+    if (!s || !*s)
+        return -1;
+    for (;;) {
+        int lo, hi;
+        if (cpu_number(&s, &lo) != 0)
+            return -1;
+        hi = lo;
+        if (*s == '-') {
+            s++;
+            if (cpu_number(&s, &hi) != 0 || hi < lo)
+                return -1;
+        }
+        for (int c = lo; c <= hi; c++)
+            CPU_SET(c, set);
+        if (*s == '\0')
+            return 0;
+        if (*s++ != ',')
+            return -1;
+    }
+}
+
+int lcac_fed_cpus_check(const char *list, char *err, size_t err_size)
+{
+    cpu_set_t set;
+    if (cpus_parse(list, &set) == 0)
+        return 0;
+    snprintf(err, err_size, "not a list of CPUs 0..%d such as 1, 0-3 or 0,2-3: '%s'",
+             LCAC_FED_CPU_MAX, list ? list : "");
+    return -1;
+}
+
+int lcac_fed_cpus_apply(const char *list, char *err, size_t err_size)
+{
+    cpu_set_t set;
+    if (cpus_parse(list, &set) != 0) {
+        char why[160];
+        lcac_fed_cpus_check(list, why, sizeof why);
+        snprintf(err, err_size, "--cpus: %s", why);
+        return -1;
+    }
+    /* the thread, as the priority: federates of one lcac-host set their own */
+    const int rc = pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+    if (rc != 0) {
+        snprintf(err, err_size, "--cpus %s: %s (none of them a CPU this process may use? "
+                 "see nproc, taskset -p)", list, strerror(rc));
+        return -1;
+    }
     return 0;
 }

@@ -1,6 +1,6 @@
 /*
  * fed_rt.h - opt-in real-time scheduling of a federate's thread
- * (--rt-priority N, --spin-us US; issue 6, "Benchmarks").
+ * (--rt-priority N, --spin-us US, --cpus LIST; issue 6, "Benchmarks").
  *
  * On a shared, loaded host a frame's release is late by however long the
  * kernel keeps the woken thread off a core (ms under a load of 7 on 2
@@ -19,6 +19,8 @@
 #include <stddef.h>
 
 #define LCAC_FED_RT_PRIORITY_MAX 98 /* 99 is left to the kernel's own threads */
+#define LCAC_FED_CPUS_LEN 64        /* a --cpus list, terminator included */
+#define LCAC_FED_CPU_MAX 1023       /* the highest CPU number a list may name */
 #define LCAC_FED_SPIN_US_MAX 1000
 
 /*
@@ -29,5 +31,20 @@
  */
 int lcac_fed_rt_apply(int priority, char *err, size_t err_size, char *warning,
                       size_t warning_size);
+
+/*
+ * --cpus LIST: the CPUs the federate runs on, as taskset(1) lists them
+ * ("1", "0-3", "0,2-3").  On a host with few cores the frame's critical
+ * path (motion, overland, propulsion) runs faster on a core of its own:
+ * its hops wake a thread on the same core instead of a halted one, and
+ * nothing off the path preempts it (lcac-federation --pin).  Applied, like
+ * the priority, before the participant, so Cyclone's threads inherit it.
+ *
+ * lcac_fed_cpus_check: 0 for a well-formed list, else -1 with a message.
+ * lcac_fed_cpus_apply: the calling thread to those CPUs; 0, or -1 with a
+ * message (a bad list, or one naming no CPU this process may use).
+ */
+int lcac_fed_cpus_check(const char *list, char *err, size_t err_size);
+int lcac_fed_cpus_apply(const char *list, char *err, size_t err_size);
 
 #endif

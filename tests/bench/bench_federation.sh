@@ -3,8 +3,9 @@
 # loopback against the transport's own limit (issue 6, "Benchmarks").
 #
 # Runs the scenario in lockstep REPEAT times in each hosting (eight processes;
-# eight threads of one lcac-host), and Cyclone's ddsperf ping/pong in the same
-# run, and prints a table.  A benchmark, not a test: it prints figures and
+# the eight processes with lcac-federation --pin, the critical path on a CPU
+# of its own; eight threads of one lcac-host), and Cyclone's ddsperf
+# ping/pong in the same run, and prints a table.  A benchmark, not a test: it prints figures and
 # exits 0 unless a run could not be made at all.
 #
 # What each figure is (from the run's recording.sqlite, every sample's writer
@@ -54,14 +55,18 @@
 #
 # Usage: bash tests/bench/bench_federation.sh [--scenario S] [--repeat N]
 #          [--short S] [--out DIR] [--ddsperf-seconds S] [--timeout S]
+#          [--rt-priority N]
+# --rt-priority N runs the federations at SCHED_FIFO priority N
+# (lcac-federation --rt-priority: the critical path at N, the others at
+# N - 1, the recorder not real time; needs root or CAP_SYS_NICE).
 # --timeout bounds each federation run (default 30 s; beach takes about 6 s,
 # a run whose recorder lost a sample waits the whole 30 s); --short is the
 # short scenario of the marginal CPU (default hover, 600 frames).  The whole
 # benchmark takes about REPEAT x (2 runs + 2 ddsperf) x 10 s + 2 short runs.
 # The federation is $LCAC_BUILD/federates/lcac-federation (default build/).
-# Domains 80..93 (this benchmark's: 79+i processes, 82+i threads, 86 and 87
-# the short runs, 87+i and 90+i ddsperf), partitions bench-fed-PID-*,
-# loopback only.
+# Domains 60..63 and 80..93 (this benchmark's: 79+i processes, 82+i threads,
+# 59+i pinned, 86, 87 and 63 the short runs, 87+i and 90+i ddsperf),
+# partitions bench-fed-PID-*, loopback only.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -70,7 +75,7 @@ root=$(cd "$here/../.." && pwd)
 usage() {
   sed -n '/^# Usage:/,/^# Domains/p' "$0" | sed 's/^# \{0,1\}//'
 }
-scenario=beach short=hover repeat=3 out= dsecs=5 fedtimeout=30
+scenario=beach short=hover repeat=3 out= dsecs=5 fedtimeout=30 rt=()
 while [ $# -gt 0 ]; do
   case $1 in
     --scenario) scenario=${2:?--scenario needs a name}; shift 2 ;;
@@ -79,6 +84,7 @@ while [ $# -gt 0 ]; do
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --ddsperf-seconds) dsecs=${2:?--ddsperf-seconds needs seconds}; shift 2 ;;
     --timeout) fedtimeout=${2:?--timeout needs seconds}; shift 2 ;;
+    --rt-priority) rt=(--rt-priority "${2:?--rt-priority needs a priority}"); shift 2 ;;
     --help|-h) usage; exit 0 ;;
     *) echo "bench_federation: unknown option '$1' (--help)" >&2; exit 2 ;;
   esac
@@ -97,11 +103,13 @@ export CYCLONEDDS_URI="file://$root/deploy/cyclonedds/loopback.xml"
 # measure LABEL HOSTING I DOMAIN SCENARIO: one lockstep run; appends a row to
 # $out/runs.txt (LABEL is its first column).
 measure() {
-  local label=$1 hosting=$2 i=$3 dom=$4 scen=$5 load cpu
+  local label=$1 hosting=$2 i=$3 dom=$4 scen=$5 load cpu pin=()
   local dir="$out/$label-$i"
+  case $label in pinned|pin-short) pin=(--pin) ;; esac
   load=$(bench_load)
   ( timeout $((fedtimeout + 30)) "$fed" --scenario "$scen" --mode lockstep --hosting "$hosting" \
       --out "$dir" --domain "$dom" --exercise "bench-fed-$$-$label-$i" --timeout "$fedtimeout" \
+      "${rt[@]}" "${pin[@]}" \
       >"$out/$label-$i.log" 2>&1
     echo $? >"$out/$label-$i.rc"; times >"$out/$label-$i.times" )
   local rc note=ok
@@ -151,12 +159,13 @@ measure() {
                    h, i, f, (f - 1) / (s / 1e9), q[1], q[2], n, e, d / f, c / f * 1e6, lead, l, note, c }' >>"$out/runs.txt"
 }
 
-echo "bench_federation: $scenario in lockstep, $repeat runs per hosting, ddsperf ${dsecs} s; $(nproc) cores; results in $out"
+echo "bench_federation: $scenario in lockstep, $repeat runs per hosting, ddsperf ${dsecs} s; $(nproc) cores; rt-priority ${rt[1]:-none}; results in $out"
 : >"$out/runs.txt"; : >"$out/ddsperf.txt"
 for i in $(seq 1 "$repeat"); do
   # interleaved, so a change in the machine's load falls on both hostings
   measure processes processes "$i" $((79 + i)) "$scenario"
   measure threads threads "$i" $((82 + i)) "$scenario"
+  [ "$(nproc)" -ge 2 ] && measure pinned processes "$i" $((59 + i)) "$scenario"
   l=$(bench_load)
   echo "processes $i $(bench_ddsperf $((87 + i)) "$dsecs" "$out/ddsperf-$i.out") $l" >>"$out/ddsperf.txt"
   l=$(bench_load)
@@ -167,6 +176,7 @@ done
 # totals over the difference of their frames
 measure proc-short processes 1 86 "$short"
 measure thr-short threads 1 87 "$short"
+[ "$(nproc)" -ge 2 ] && measure pin-short processes 1 63 "$short"
 
 echo
 echo "every run (times in us; CPU/frame = user+sys of the whole process tree / frames; load = 1-min load average at its start):"
@@ -185,7 +195,7 @@ hops=2
 # marginal HOSTING: (median CPU s of the long runs - CPU s of the short run) /
 # (frames long - frames short), in us; empty when it cannot be had
 marginal() {
-  local s=proc-short; [ "$1" = threads ] && s=thr-short
+  local s=proc-short; [ "$1" = threads ] && s=thr-short; [ "$1" = pinned ] && s=pin-short
   local cl fl cs fs
   cl=$(col "$1" 14 "$out/runs.txt") fl=$(col "$1" 3 "$out/runs.txt")
   cs=$(col $s 14 "$out/runs.txt") fs=$(col $s 3 "$out/runs.txt")
@@ -196,8 +206,8 @@ echo
 echo "medians over the runs (hops on the critical path: $hops; ddsperf between processes p50 $dp50 us, p99 $dp99 us; in one process p50 $dl50 us):"
 printf "%-9s %9s %7s %9s %9s %8s %7s %8s %6s %7s %s\n" hosting frames/s target "frame p50" "frame p99" samples \
   "deliv/f" "CPU/f us" load ratio "ratio (ddsperf in one process)"
-for h in processes threads; do
-  [ "$h" = processes ] && target=3000 || target=8000
+for h in processes pinned threads; do
+  [ "$h" = threads ] && target=8000 || target=3000
   fps=$(col $h 4 "$out/runs.txt")
   [ "$fps" = - ] && { echo "$h: no run completed"; continue; }
   f50=$(col $h 5 "$out/runs.txt") f99=$(col $h 6 "$out/runs.txt")
@@ -205,7 +215,7 @@ for h in processes threads; do
       -v d="$(col $h 9 "$out/runs.txt")" -v c="$(col $h 10 "$out/runs.txt")" -v l="$(col $h 12 "$out/runs.txt")" \
       -v dp="$dp50" -v dl="$dl50" -v k=$hops -v m="$(marginal $h)" '
     BEGIN { r = (dp == "-") ? "-" : sprintf("%.1f", f50 / (k * dp))
-            rl = (dl == "-" || h == "processes") ? "" : sprintf("%.1f", f50 / (k * dl))
+            rl = (dl == "-" || h != "threads") ? "" : sprintf("%.1f", f50 / (k * dl))
             printf "%-9s %9.0f %7d %9.1f %9.1f %8d %7.1f %8.1f %6s %7s %s\n", h, fps, t, f50, f99, n, d, c, l, r, rl
             if (m != "") printf "  %s: marginal CPU per frame %s us (beyond start-up, discovery and plots)\n", h, m
             printf "  %s: %.2f x the target (%s); %.0f x real time (30 frames/s)\n", h, fps / t,

@@ -5,10 +5,12 @@
 # Runs the scenario (beach: 60 s, 1800 frames) with --mode realtime REPEAT
 # times in each configuration, interleaved so that a change in the shared
 # machine's load falls on all of them, and prints a table per run and the
-# medians side by side.  The configurations (--configs, default all three):
+# medians side by side.  The configurations (--configs, default all four):
 #   plain    ordinary scheduling (what a federate does by default)
 #   rt       lcac-federation --rt-priority P (SCHED_FIFO, memory locked;
 #            every federate but the recorder, federates/runtime/fed_rt.h)
+#   rt-pin   --rt-priority P --pin: the critical path (motion, overland,
+#            propulsion) on a CPU of its own (federates/launch/cpu_plan.h)
 #   rt-spin  --rt-priority P --spin-us U: the last U us before each release
 #            spun instead of slept
 # A benchmark, not a test: it prints figures and exits 0 unless a run could
@@ -46,13 +48,13 @@
 # than START (a FREEZE or RESET moves the schedule).
 #
 # Usage: bash tests/bench/bench_realtime.sh [--scenario S] [--repeat N]
-#          [--hosting processes|threads] [--out DIR] [--configs "plain rt rt-spin"]
+#          [--hosting processes|threads] [--out DIR] [--configs "plain rt rt-pin rt-spin"]
 #          [--rt-priority P] [--spin-us U]
 # P defaults to 50, U to 100.
 # The federation is $LCAC_BUILD/federates/lcac-federation (default build/).
 # Each run is bounded by the launcher's --timeout (the scenario's length
 # + 60 s) and by timeout(1); beach: about 65 s a run, so the default
-# (3 configurations x 3 repeats) takes about 10 minutes.
+# (4 configurations x 3 repeats) takes about 13 minutes.
 # Domain 125 (the runs in turn), partitions bench-rt-PID-i, loopback only.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -60,7 +62,7 @@ root=$(cd "$here/../.." && pwd)
 . "$here/bench_lib.sh"
 
 usage() { sed -n '/^# Usage:/,/^# Domain/p' "$0" | sed 's/^# \{0,1\}//'; }
-scenario=beach repeat=3 out= hosting=processes configs="plain rt rt-spin" prio=50 spin=100
+scenario=beach repeat=3 out= hosting=processes configs="plain rt rt-pin rt-spin" prio=50 spin=100
 while [ $# -gt 0 ]; do
   case $1 in
     --scenario) scenario=${2:?--scenario needs a name}; shift 2 ;;
@@ -77,7 +79,7 @@ done
 case $repeat in ''|*[!0-9]*) echo "bench_realtime: --repeat '$repeat' is not a count" >&2; exit 2 ;; esac
 [ "$repeat" -ge 1 ] && [ "$repeat" -le 3 ] || { echo "bench_realtime: --repeat must be 1..3" >&2; exit 2; }
 for c in $configs; do
-  case $c in plain|rt|rt-spin) ;; *) echo "bench_realtime: configuration '$c': plain, rt or rt-spin" >&2; exit 2 ;; esac
+  case $c in plain|rt|rt-pin|rt-spin) ;; *) echo "bench_realtime: configuration '$c': plain, rt, rt-pin or rt-spin" >&2; exit 2 ;; esac
 done
 case $prio$spin in ''|*[!0-9]*) echo "bench_realtime: --rt-priority and --spin-us take whole numbers" >&2; exit 2 ;; esac
 case $hosting in processes|threads) ;; *) echo "bench_realtime: --hosting '$hosting': processes or threads" >&2; exit 2 ;; esac
@@ -105,6 +107,7 @@ for cfg in $configs; do
   case $cfg in
     plain) extra=() ;;
     rt) extra=(--rt-priority "$prio") ;;
+    rt-pin) extra=(--rt-priority "$prio" --pin) ;;
     rt-spin) extra=(--rt-priority "$prio" --spin-us "$spin") ;;
   esac
   run=$cfg-$i dir="$out/$cfg-$i" load=$(bench_load)

@@ -22,6 +22,7 @@
  *    in the statistics, and lockstep does not record or sleep;
  *  - --rt-priority puts the joining thread (only) at SCHED_FIFO, or the
  *    join says SCHED_FIFO was refused; a spun release is never early;
+ *  - --cpus puts the joining thread (only) on the CPUs listed;
  *  - every field of a peer's status is range-checked: a bad one is refused
  *    and counted, nothing of it used.
  *
@@ -31,6 +32,7 @@
  * run as separate processes are this program itself started with "child"
  * as its first argument (posix_spawn, then SIGTERM or SIGKILL).
  */
+#define _GNU_SOURCE /* CPU_SET, pthread_getaffinity_np */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -1074,6 +1076,64 @@ static void *rt_thread(void *arg)
     return NULL;
 }
 
+/* --cpus (fed_rt.h): the joining thread, and only it, runs on the CPUs
+ * listed; a list naming no CPU of this process is refused at the join. */
+typedef struct cpus_case {
+    const char *ex, *list;
+    int joined;
+    cpu_set_t set;
+    char err[512];
+} cpus_case;
+
+static void *cpus_thread(void *arg)
+{
+    cpus_case *c = arg;
+    lcac_fed_options o;
+    options(&o, "visual", "vi-cpus", 125, c->ex);
+    snprintf(o.cpus, sizeof o.cpus, "%s", c->list);
+    lcac_fed *f = lcac_fed_join(&o, c->err, sizeof c->err);
+    if (!f)
+        return NULL;
+    c->joined = 1;
+    pthread_getaffinity_np(pthread_self(), sizeof c->set, &c->set);
+    lcac_fed_resign(f);
+    return NULL;
+}
+
+static void cpus_apply_to_the_thread(void **state)
+{
+    (void)state;
+    cpu_set_t mine;
+    assert_int_equal(pthread_getaffinity_np(pthread_self(), sizeof mine, &mine), 0);
+    int last = -1; /* the highest CPU this process may use */
+    for (int k = 0; k < CPU_SETSIZE; k++)
+        if (CPU_ISSET(k, &mine))
+            last = k;
+    assert_true(last >= 0);
+    char ex[LCAC_FED_NAME_LEN], list[16];
+    exercise_name(ex, sizeof ex, "cpus");
+    snprintf(list, sizeof list, "%d", last);
+    cpus_case c = {.ex = ex, .list = list};
+    pthread_t t;
+    assert_int_equal(pthread_create(&t, NULL, cpus_thread, &c), 0);
+    pthread_join(t, NULL);
+    if (!c.joined)
+        fail_msg("the join on CPU %s failed: %s", list, c.err);
+    assert_int_equal(CPU_COUNT(&c.set), 1);
+    assert_true(CPU_ISSET(last, &c.set));
+    cpu_set_t after; /* the main thread kept its CPUs */
+    pthread_getaffinity_np(pthread_self(), sizeof after, &after);
+    assert_true(CPU_EQUAL(&after, &mine));
+
+    cpus_case none = {.ex = ex, .list = "1023"}; /* no such CPU here */
+    if (CPU_ISSET(1023, &mine))
+        return;
+    assert_int_equal(pthread_create(&t, NULL, cpus_thread, &none), 0);
+    pthread_join(t, NULL);
+    assert_int_equal(none.joined, 0);
+    assert_contains(none.err, "--cpus 1023: ");
+}
+
 static void rt_priority_applies_to_the_thread(void **state)
 {
     (void)state;
@@ -1175,6 +1235,11 @@ static void parse_defaults_and_every_option(void **state)
     assert_int_equal(PARSE(&o, "--rt-priority=1", "--spin-us=0"), 0);
     assert_int_equal(o.rt_priority, 1);
     assert_int_equal(o.spin_us, 0);
+    assert_string_equal(o.cpus, ""); /* any CPU unless asked */
+    assert_int_equal(PARSE(&o, "--cpus", "0,2-3,7"), 0);
+    assert_string_equal(o.cpus, "0,2-3,7");
+    assert_int_equal(PARSE(&o, "--cpus=1023"), 0);
+    assert_string_equal(o.cpus, "1023");
 
     /* every long option */
     assert_int_equal(PARSE(&o, "--name", "vis-2", "--domain", "17", "--exercise", "drill",
@@ -1287,6 +1352,14 @@ static void parse_errors_name_the_option(void **state)
         {"--rt-priority", "fifo", "--rt-priority"},
         {"--spin-us", "-1", "--spin-us: the spin must be an integer 0..1000 microseconds"},
         {"--spin-us", "1001", "--spin-us"},
+        {"--cpus", "", "--cpus: not a list of CPUs 0..1023 such as 1, 0-3 or 0,2-3: ''"},
+        {"--cpus", "3-1", "--cpus: not a list of CPUs"},
+        {"--cpus", "1024", "--cpus: not a list of CPUs"},
+        {"--cpus", "0,,1", "--cpus: not a list of CPUs"},
+        {"--cpus", "0,", "--cpus: not a list of CPUs"},
+        {"--cpus", "-1", "--cpus: not a list of CPUs"},
+        {"--cpus", "1-", "--cpus: not a list of CPUs"},
+        {"--cpus", "one", "--cpus: not a list of CPUs"},
         {"--scenario", "", "--scenario"},
         {"--scenario", long_path, "--scenario"},
         {"stray", NULL, "unexpected argument 'stray'"},
@@ -1386,6 +1459,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(control_in_serial_order_and_stop),
         cmocka_unit_test(release_follows_the_schedule),
         cmocka_unit_test(rt_priority_applies_to_the_thread),
+        cmocka_unit_test(cpus_apply_to_the_thread),
     };
     int failed = cmocka_run_group_tests(tests, NULL, NULL);
     /* tear Cyclone down, so a leak checker sees only what we left */

@@ -2,6 +2,9 @@
 # The two hostings give the same run: every federate its own process, and
 # all eight as threads of one lcac-host process (issue 4: "a test shows
 # they give byte-identical lockstep results"), both equal to lcac-sim.
+# With --pin (federates/launch/cpu_plan.h) too: the same CSV, and every
+# federate says it runs where the plan puts it (motion, overland and
+# propulsion on the first CPU the launcher may use, the others on the rest).
 #     bash tests/federation/test_hosting.sh LCAC_FEDERATION LCAC_SIM
 set -uo pipefail
 federation=$1 sim=$2
@@ -12,14 +15,15 @@ check() { # NAME COMMAND...
   local name=$1; shift
   if "$@"; then echo "PASS: $name"; passed=$((passed + 1)); else echo "FAIL: $name"; failed=$((failed + 1)); fi
 }
-run() { # HOSTING DIR DOMAIN
-  local start end
+run() { # HOSTING DIR DOMAIN [LAUNCHER OPTION...]
+  local start end h=$1 d=$2 dom=$3
+  shift 3
   start=$(date +%s.%N)
-  timeout 300 "$federation" --scenario hover --mode lockstep --hosting "$1" --out "$2" \
-    --domain "$3" --exercise "hosting-$$-$1" --timeout 240 >"$2.log" 2>&1
+  timeout 300 "$federation" --scenario hover --mode lockstep --hosting "$h" --out "$d" \
+    --domain "$dom" --exercise "hosting-$$-$h-$dom" --timeout 240 "$@" >"$d.log" 2>&1
   local rc=$?
   end=$(date +%s.%N)
-  echo "time $1 $(echo "$end - $start" | bc) s (exit $rc)"
+  echo "time $h $* $(echo "$end - $start" | bc) s (exit $rc)"
   return $rc
 }
 timeout 120 "$sim" --scenario hover --out "$tmp/sim.csv" --quiet
@@ -28,6 +32,37 @@ check "federation as processes" run processes "$tmp/P" $((200 + $$ % 10))
 check "federation as threads" run threads "$tmp/T" $((211 + $$ % 10))
 check "processes equal lcac-sim byte for byte" cmp "$tmp/sim.csv" "$tmp/P/trajectory.csv"
 check "threads equal processes byte for byte" cmp "$tmp/P/trajectory.csv" "$tmp/T/trajectory.csv"
+# pinned_as_planned DIR: each federate's log says "on CPUs" with the plan's list
+pinned_as_planned() {
+  local cpus first rest r want got ok=0
+  cpus=$(taskset -pc $$ | sed 's/.*: //') # as the launcher sees them (it inherits ours)
+  first=$(python3 -c 'import os; print(min(os.sched_getaffinity(0)))')
+  rest=$(python3 -c '
+import os
+c = sorted(os.sched_getaffinity(0))[1:]
+runs, s = [], c[0]
+for a, b in zip(c, c[1:] + [None]):
+    if b != a + 1:
+        runs.append(str(s) if s == a else "%d-%d" % (s, a)); s = b
+print(",".join(runs))')
+  for r in scenario weight visual media propulsion overland motion recorder; do
+    case $r in motion|overland|propulsion) want=$first ;; *) want=$rest ;; esac
+    got=$(grep -ho "\[$r [a-z]*\] on CPUs [0-9,-]*" "$1"/logs/*.log | head -1 | sed 's/.*on CPUs //')
+    [ "$got" = "$want" ] || { echo "  $r: on CPUs '${got:-?}', the plan says '$want' (of $cpus)"; ok=1; }
+  done
+  return $ok
+}
+if [ "$(python3 -c 'import os; print(len(os.sched_getaffinity(0)))')" -ge 2 ]; then
+  check "processes --pin" run processes "$tmp/PP" $((222 + $$ % 4)) --pin
+  check "threads --pin" run threads "$tmp/TP" $((226 + $$ % 4)) --pin
+  check "processes --pin equal lcac-sim byte for byte" cmp "$tmp/sim.csv" "$tmp/PP/trajectory.csv"
+  check "threads --pin equal lcac-sim byte for byte" cmp "$tmp/sim.csv" "$tmp/TP/trajectory.csv"
+  check "processes --pin: every federate on the plan's CPUs" pinned_as_planned "$tmp/PP"
+  check "threads --pin: every federate on the plan's CPUs" pinned_as_planned "$tmp/TP"
+else
+  taskset -c 0 "$federation" --pin --out "$tmp/one" >"$tmp/one.log" 2>&1
+  check "--pin on one CPU: refused, saying why" grep -q "needs at least 2 CPUs" "$tmp/one.log"
+fi
 for f in "$tmp"/T.log "$tmp"/T/logs/host.log; do
   [ "$failed" -gt 0 ] && [ -f "$f" ] && tail -n 20 "$f"
 done
