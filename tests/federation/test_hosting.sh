@@ -32,27 +32,38 @@ check "federation as processes" run processes "$tmp/P" $((200 + $$ % 10))
 check "federation as threads" run threads "$tmp/T" $((211 + $$ % 10))
 check "processes equal lcac-sim byte for byte" cmp "$tmp/sim.csv" "$tmp/P/trajectory.csv"
 check "threads equal processes byte for byte" cmp "$tmp/P/trajectory.csv" "$tmp/T/trajectory.csv"
+# the CPUs this shell may use (the launcher inherits them), one a line
+my_cpus() {
+  local part list
+  list=$(taskset -pc $$ | sed 's/.*: //')
+  for part in ${list//,/ }; do
+    case $part in *-*) seq "${part%-*}" "${part#*-}" ;; *) echo "$part" ;; esac
+  done | sort -n
+}
+# as_list CPU...: "1-3,5", as taskset and the plan write them
+as_list() {
+  local out= start=$1 prev=$1 c
+  shift
+  for c in "$@" ""; do
+    if [ -n "$c" ] && [ "$c" -eq $((prev + 1)) ]; then prev=$c; continue; fi
+    [ "$start" = "$prev" ] && out="$out${out:+,}$start" || out="$out${out:+,}$start-$prev"
+    start=$c prev=$c
+  done
+  echo "$out"
+}
 # pinned_as_planned DIR: each federate's log says "on CPUs" with the plan's list
 pinned_as_planned() {
   local cpus first rest r want got ok=0
-  cpus=$(taskset -pc $$ | sed 's/.*: //') # as the launcher sees them (it inherits ours)
-  first=$(python3 -c 'import os; print(min(os.sched_getaffinity(0)))')
-  rest=$(python3 -c '
-import os
-c = sorted(os.sched_getaffinity(0))[1:]
-runs, s = [], c[0]
-for a, b in zip(c, c[1:] + [None]):
-    if b != a + 1:
-        runs.append(str(s) if s == a else "%d-%d" % (s, a)); s = b
-print(",".join(runs))')
+  mapfile -t cpus < <(my_cpus)
+  first=${cpus[0]} rest=$(as_list "${cpus[@]:1}")
   for r in scenario weight visual media propulsion overland motion recorder; do
     case $r in motion|overland|propulsion) want=$first ;; *) want=$rest ;; esac
     got=$(grep -ho "\[$r [a-z]*\] on CPUs [0-9,-]*" "$1"/logs/*.log | head -1 | sed 's/.*on CPUs //')
-    [ "$got" = "$want" ] || { echo "  $r: on CPUs '${got:-?}', the plan says '$want' (of $cpus)"; ok=1; }
+    [ "$got" = "$want" ] || { echo "  $r: on CPUs '${got:-?}', the plan says '$want' (of ${cpus[*]})"; ok=1; }
   done
   return $ok
 }
-if [ "$(python3 -c 'import os; print(len(os.sched_getaffinity(0)))')" -ge 2 ]; then
+if [ "$(my_cpus | wc -l)" -ge 2 ]; then
   check "processes --pin" run processes "$tmp/PP" $((222 + $$ % 4)) --pin
   check "threads --pin" run threads "$tmp/TP" $((226 + $$ % 4)) --pin
   check "processes --pin equal lcac-sim byte for byte" cmp "$tmp/sim.csv" "$tmp/PP/trajectory.csv"
