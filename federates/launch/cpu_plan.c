@@ -1,5 +1,5 @@
 /*
- * cpu_plan.c - lcac-federation --pin (cpu_plan.h).
+ * cpu_plan.c - where each federate runs (cpu_plan.h).
  */
 #define _GNU_SOURCE /* sched_getaffinity, CPU_* */
 #include "cpu_plan.h"
@@ -13,6 +13,12 @@ int lcac_cpu_plan_on_path(const char *role, int standby)
 {
     return !standby && (strcmp(role, "motion") == 0 || strcmp(role, "overland") == 0 ||
                         strcmp(role, "propulsion") == 0);
+}
+
+int lcac_cpu_plan_below_path(const char *role)
+{
+    return strcmp(role, "scenario") == 0 || strcmp(role, "media") == 0 ||
+           strcmp(role, "weight") == 0;
 }
 
 /* Append "A" or "A-B" (with a comma after the first) to buf; -1 if it does not fit. */

@@ -1,5 +1,6 @@
 /*
- * cpu_plan.h - lcac-federation --pin: which CPUs each federate runs on.
+ * cpu_plan.h - where each federate runs: lcac-federation --pin (which
+ * CPUs) and --rt-priority (which priority, off the path one lower).
  *
  * On a host with few cores a lockstep frame is bound by its critical path,
  * CraftState(T) -> overland and propulsion -> their forces -> motion
@@ -16,6 +17,13 @@
 
 /* The roles on the critical path's core (a standby is not). */
 int lcac_cpu_plan_on_path(const char *role, int standby);
+
+/* With --rt-priority P, the federate processes that run at P - 1:
+ * nothing waits for their output before the next frame (scenario: the
+ * controls feed only propulsion's thrust; media; weight), so at a release
+ * the critical path runs first.  Measured in tests/bench/README.md (state
+ * -> forces p50 0.70 -> 0.36 ms). */
+int lcac_cpu_plan_below_path(const char *role);
 
 /* From the CPUs this process may use (sched_getaffinity): path gets the
  * first, rest the others, as --cpus lists ("1-3").  0; or -1 with a

@@ -137,9 +137,9 @@ static void usage(FILE *f)
             "                    each federate running all of them (keyed instances); every\n"
             "                    craft flies the scenario; N > 1: trajectory-craft-ID.csv\n"
             "  --rt-priority N   every federate but the recorder at SCHED_FIFO priority N\n"
-            "                    (1..98), memory locked (needs root or CAP_SYS_NICE; threads\n"
-            "                    hosting: the recorder's thread too); as processes scenario,\n"
+            "                    (1..98), memory locked (needs root or CAP_SYS_NICE); scenario,\n"
             "                    media and weight at N - 1, below the frame's critical path\n"
+            "                    (threads hosting: every thread at N, the recorder's too)\n"
             "  --spin-us US      real time: each federate spins the last US microseconds\n"
             "                    (0..1000) before a release instead of sleeping them\n"
             "  --pin             motion, overland and propulsion (the frame's critical path)\n"
@@ -377,15 +377,6 @@ static char **environ_with_uri(char *uri_assignment)
     return env;
 }
 
-/* With --rt-priority P: the roles run at P - 1, below the frame's critical
- * path (motion, overland, propulsion) and the 50 Hz visual.  Measured in
- * tests/bench/README.md (state -> forces p50 0.70 -> 0.36 ms). */
-static int rt_below_path(const char *role)
-{
-    return strcmp(role, "scenario") == 0 || strcmp(role, "media") == 0 ||
-           strcmp(role, "weight") == 0;
-}
-
 static int spawn_child(const options *o, child *c, const char *program, const char *logs_dir,
                        const char *host_roles)
 {
@@ -449,7 +440,7 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
         argv[n++] = "--rt-priority";
         argv[n++] = (char *)o->rt_priority;
         const int p = atoi(o->rt_priority);
-        if (!host_roles && p > 1 && rt_below_path(c->role)) {
+        if (!host_roles && p > 1 && lcac_cpu_plan_below_path(c->role)) {
             snprintf(rt_lower, sizeof rt_lower, "%d", p - 1);
             argv[n - 1] = rt_lower;
         }

@@ -135,7 +135,11 @@ int main(int argc, char **argv)
         if (n == MAX_THREADS || setup(&hosts[n], &base, p, len, db, csv,
                                          pilot && strcmp(pilot, "external") == 0) != 0)
             return 2;
-        if (pin) /* the thread's own: Cyclone's threads follow whichever joins first */
+        /* each thread its CPUs (fed_rt.h); Cyclone's threads follow the
+         * federate whose participant comes first.  The priority stays
+         * one for all: staggered as with processes, the threads hosting
+         * ran 10-15% slower in lockstep (tests/bench/README.md) */
+        if (pin)
             snprintf(hosts[n].o.cpus, sizeof hosts[n].o.cpus, "%s",
                      lcac_cpu_plan_on_path(hosts[n].o.role, 0) ? pin_path : pin_rest);
         n++;
