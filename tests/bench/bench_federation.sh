@@ -4,7 +4,8 @@
 #
 # Runs the scenario in lockstep REPEAT times in each hosting (eight processes;
 # the eight processes with lcac-federation --pin, the critical path on a CPU
-# of its own; eight threads of one lcac-host), and Cyclone's ddsperf
+# of its own; eight threads of one lcac-host; those threads with --pin), and
+# Cyclone's ddsperf
 # ping/pong in the same run, and prints a table.  A benchmark, not a test: it prints figures and
 # exits 0 unless a run could not be made at all.
 #
@@ -64,8 +65,9 @@
 # short scenario of the marginal CPU (default hover, 600 frames).  The whole
 # benchmark takes about REPEAT x (2 runs + 2 ddsperf) x 10 s + 2 short runs.
 # The federation is $LCAC_BUILD/federates/lcac-federation (default build/).
-# Domains 60..63 and 80..93 (this benchmark's: 79+i processes, 82+i threads,
-# 59+i pinned, 86, 87 and 63 the short runs, 87+i and 90+i ddsperf),
+# Domains 60..67 and 80..93 (this benchmark's: 79+i processes, 82+i threads,
+# 59+i pinned, 63+i thr-pinned, 86, 87, 63 and 67 the short runs, 87+i and
+# 90+i ddsperf),
 # partitions bench-fed-PID-*, loopback only.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -105,7 +107,7 @@ export CYCLONEDDS_URI="file://$root/deploy/cyclonedds/loopback.xml"
 measure() {
   local label=$1 hosting=$2 i=$3 dom=$4 scen=$5 load cpu pin=()
   local dir="$out/$label-$i"
-  case $label in pinned|pin-short) pin=(--pin) ;; esac
+  case $label in pinned|pin-short|thr-pinned|thp-short) pin=(--pin) ;; esac
   load=$(bench_load)
   ( timeout $((fedtimeout + 30)) "$fed" --scenario "$scen" --mode lockstep --hosting "$hosting" \
       --out "$dir" --domain "$dom" --exercise "bench-fed-$$-$label-$i" --timeout "$fedtimeout" \
@@ -166,6 +168,7 @@ for i in $(seq 1 "$repeat"); do
   measure processes processes "$i" $((79 + i)) "$scenario"
   measure threads threads "$i" $((82 + i)) "$scenario"
   [ "$(nproc)" -ge 2 ] && measure pinned processes "$i" $((59 + i)) "$scenario"
+  [ "$(nproc)" -ge 2 ] && measure thr-pinned threads "$i" $((63 + i)) "$scenario"
   l=$(bench_load)
   echo "processes $i $(bench_ddsperf $((87 + i)) "$dsecs" "$out/ddsperf-$i.out") $l" >>"$out/ddsperf.txt"
   l=$(bench_load)
@@ -177,6 +180,7 @@ done
 measure proc-short processes 1 86 "$short"
 measure thr-short threads 1 87 "$short"
 [ "$(nproc)" -ge 2 ] && measure pin-short processes 1 63 "$short"
+[ "$(nproc)" -ge 2 ] && measure thp-short threads 1 67 "$short"
 
 echo
 echo "every run (times in us; CPU/frame = user+sys of the whole process tree / frames; load = 1-min load average at its start):"
@@ -195,7 +199,8 @@ hops=2
 # marginal HOSTING: (median CPU s of the long runs - CPU s of the short run) /
 # (frames long - frames short), in us; empty when it cannot be had
 marginal() {
-  local s=proc-short; [ "$1" = threads ] && s=thr-short; [ "$1" = pinned ] && s=pin-short
+  local s
+  case $1 in threads) s=thr-short ;; pinned) s=pin-short ;; thr-pinned) s=thp-short ;; *) s=proc-short ;; esac
   local cl fl cs fs
   cl=$(col "$1" 14 "$out/runs.txt") fl=$(col "$1" 3 "$out/runs.txt")
   cs=$(col $s 14 "$out/runs.txt") fs=$(col $s 3 "$out/runs.txt")
@@ -204,10 +209,10 @@ marginal() {
 }
 echo
 echo "medians over the runs (hops on the critical path: $hops; ddsperf between processes p50 $dp50 us, p99 $dp99 us; in one process p50 $dl50 us):"
-printf "%-9s %9s %7s %9s %9s %8s %7s %8s %6s %7s %s\n" hosting frames/s target "frame p50" "frame p99" samples \
+printf "%-10s %9s %7s %9s %9s %8s %7s %8s %6s %7s %s\n" hosting frames/s target "frame p50" "frame p99" samples \
   "deliv/f" "CPU/f us" load ratio "ratio (ddsperf in one process)"
-for h in processes pinned threads; do
-  [ "$h" = threads ] && target=8000 || target=3000
+for h in processes pinned threads thr-pinned; do
+  case $h in threads|thr-pinned) target=8000 ;; *) target=3000 ;; esac
   fps=$(col $h 4 "$out/runs.txt")
   [ "$fps" = - ] && { echo "$h: no run completed"; continue; }
   f50=$(col $h 5 "$out/runs.txt") f99=$(col $h 6 "$out/runs.txt")
@@ -215,8 +220,8 @@ for h in processes pinned threads; do
       -v d="$(col $h 9 "$out/runs.txt")" -v c="$(col $h 10 "$out/runs.txt")" -v l="$(col $h 12 "$out/runs.txt")" \
       -v dp="$dp50" -v dl="$dl50" -v k=$hops -v m="$(marginal $h)" '
     BEGIN { r = (dp == "-") ? "-" : sprintf("%.1f", f50 / (k * dp))
-            rl = (dl == "-" || h != "threads") ? "" : sprintf("%.1f", f50 / (k * dl))
-            printf "%-9s %9.0f %7d %9.1f %9.1f %8d %7.1f %8.1f %6s %7s %s\n", h, fps, t, f50, f99, n, d, c, l, r, rl
+            rl = (dl == "-" || h !~ /^thr/) ? "" : sprintf("%.1f", f50 / (k * dl))
+            printf "%-10s %9.0f %7d %9.1f %9.1f %8d %7.1f %8.1f %6s %7s %s\n", h, fps, t, f50, f99, n, d, c, l, r, rl
             if (m != "") printf "  %s: marginal CPU per frame %s us (beyond start-up, discovery and plots)\n", h, m
             printf "  %s: %.2f x the target (%s); %.0f x real time (30 frames/s)\n", h, fps / t,
                    (fps >= t) ? "met" : sprintf("short by %.0f frames/s", t - fps), fps / 30 }'
