@@ -12,6 +12,7 @@ packages=(
   iproute2 bc   # tests/deploy: network namespaces and veth links (ip), timings (bc)
   openssl       # deploy/security/make-pki.sh
   time          # tests/bench/bench_fleet.sh: CPU and max RSS of each federate (/usr/bin/time)
+  rt-tests      # tests/bench/bench_realtime.sh: the machine's wake-up floor (cyclictest)
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools g++   # tests/deploy/interop: Fast DDS
 )
 

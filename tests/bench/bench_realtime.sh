@@ -44,6 +44,12 @@
 #                plus the change in motion's publication lag;
 #                release->state = CraftState(T).ts - schedule(T): motion's
 #                wake-up and publication after the release.
+#   wake-up floor  the machine's own: cyclictest (Debian's rt-tests) at 30 Hz,
+#                SCHED_FIFO at the runs' priority, one thread per CPU, 20 s,
+#                before the runs and after them: |wake - timer| p50/p99/max
+#                of a thread that does nothing else.  A federate's release
+#                and a period error are that wake-up and more, so a p99 of
+#                the federation near this floor is the platform's, not ours.
 # release-> figures are left out ("-") if the recording holds a command other
 # than START (a FREEZE or RESET moves the schedule).
 #
@@ -102,6 +108,28 @@ q() { sqlite3 "$1" "$2" | bench_pct; }
 : >"$out/fed.txt"; : >"$out/lat.txt"
 echo "bench_realtime: $scenario in real time, $hosting, $repeat runs of each of: $configs" \
   "(rt-priority $prio, spin $spin us); $(nproc) cores; results in $out"
+# floor LABEL: cyclictest's wake-up latency, a line per CPU, into floor.txt
+floor() {
+  if ! command -v cyclictest >/dev/null; then
+    echo "$1 cyclictest not installed (deploy/install-deps.sh: rt-tests)" >>"$out/floor.txt"; return
+  fi
+  local h="$out/cyclictest-$1.txt"
+  if ! timeout 60 cyclictest -m -p "$prio" -t "$(nproc)" -a -i 33333 -l 600 -q -h 20000 >"$h" 2>&1; then
+    echo "$1 cyclictest failed: $(tail -1 "$h")" >>"$out/floor.txt"; return
+  fi
+  # the histogram: "US COUNT COUNT ..." (one count per thread), then "# Max Latencies: ..."
+  awk -v lab="$1" -v l="$(bench_load)" '
+    /^[0-9]/ { for (c = 2; c <= NF; c++) { n[c] += $c; h[c, $1] = $c }; us[++k] = $1; cols = NF }
+    /^# Max Latencies/ { for (c = 4; c <= NF; c++) mx[c - 2] = $c + 0 }
+    END { for (c = 2; c <= cols; c++) { a = 0; p50 = p99 = "-"
+            for (j = 1; j <= k; j++) { a += h[c, us[j]]
+              if (p50 == "-" && a >= 0.5 * n[c]) p50 = us[j] + 0
+              if (p99 == "-" && a >= 0.99 * n[c]) p99 = us[j] + 0 }
+            printf "%s thread %d: p50 %s us, p99 %s us, max %s us (%d wake-ups, load %s)\n", lab, c - 2, p50, p99, mx[c], n[c], l } }' \
+    "$h" >>"$out/floor.txt"
+}
+: >"$out/floor.txt"
+floor before
 for i in $(seq 1 "$repeat"); do
 for cfg in $configs; do
   case $cfg in
@@ -189,6 +217,10 @@ row() {
   done
   echo
 }
+echo
+floor after
+echo "the machine's wake-up floor (cyclictest, SCHED_FIFO $prio, 30 Hz, 20 s, each CPU):"
+sed 's/^/  /' "$out/floor.txt"
 echo
 echo "medians over the runs (targets: p99 period error < 1 ms, no missed deadline, p99 state->forces < 1 ms):"
 printf "  %-36s" "figure"
