@@ -43,16 +43,23 @@ wait_frames() {
   return 1
 }
 
+# stop_3s ROLE EXERCISE NAME: a lockstep beach run into $work/NAME, its ROLE
+# federate stopped for 3 s once the run is going; the run's exit status
+stop_3s() {
+  local role=$1 ex=$2 name=$3 run pid
+  mkdir -p "$work/$name"
+  "$fed" --scenario beach --out "$work/$name" --timeout 120 --domain $domain --exercise "$ex" \
+    > "$work/$name.out" 2>&1 &
+  run=$!
+  pid=$(role_pid "$role" "$ex") || fail "no $role federate"
+  wait_frames "$work/$name.out" || fail "the run did not start"
+  kill -STOP "$pid"; sleep 3; kill -CONT "$pid"
+  wait $run || { tail -5 "$work/$name.out"; return 1; }
+}
+
 # ---- a 3 s stall --------------------------------------------------------------
-ex="stall-$$-1" dir="$work/short"
-mkdir -p "$dir"
-"$fed" --scenario beach --out "$dir" --timeout 120 --domain $domain --exercise "$ex" \
-  > "$work/short.out" 2>&1 &
-run=$!
-pid=$(role_pid motion "$ex") || fail "no motion federate"
-wait_frames "$work/short.out" || fail "the run did not start"
-kill -STOP "$pid"; sleep 3; kill -CONT "$pid"
-if wait $run; then pass "3 s stall: the run completed after motion went on"; else fail "3 s stall: the run failed"; tail -5 "$work/short.out"; fi
+dir="$work/short"
+if stop_3s motion "stall-$$-1" short; then pass "3 s stall: the run completed after motion went on"; else fail "3 s stall: the run failed"; fi
 grep -h "deadline missed" "$dir"/logs/*.log | grep -q "lcac_CraftState.*from motion" \
   && pass "3 s stall: a missed deadline on lcac_CraftState from motion was reported" \
   || fail "3 s stall: no missed deadline reported on lcac_CraftState"
@@ -83,15 +90,8 @@ msg=$(grep -hE "no lcac_CraftState for tick [0-9]+ within [0-9.]+ s: motion .* s
 [ -n "$msg" ] && pass "long stall: the message names the topic, the tick and motion: ${msg#*] }" \
   || fail "long stall: no message naming motion"
 # ---- the recorder stopped for 3 s ------------------------------------------------
-ex="stall-$$-3" dir="$work/recorder"
-mkdir -p "$dir"
-"$fed" --scenario beach --out "$dir" --timeout 120 --domain $domain --exercise "$ex" \
-  > "$work/recorder.out" 2>&1 &
-run=$!
-pid=$(role_pid recorder "$ex") || fail "no recorder federate"
-wait_frames "$work/recorder.out" || fail "the run did not start"
-kill -STOP "$pid"; sleep 3; kill -CONT "$pid"
-if wait $run; then pass "recorder stopped 3 s: the run completed"; else fail "recorder stopped 3 s: the run failed"; tail -5 "$work/recorder.out"; fi
+dir="$work/recorder"
+if stop_3s recorder "stall-$$-3" recorder; then pass "recorder stopped 3 s: the run completed"; else fail "recorder stopped 3 s: the run failed"; fi
 msg=$(grep -hE "waiting [0-9]+ s for a recorder at tick [0-9]+" "$dir"/logs/scenario.log | head -1)
 [ -n "$msg" ] && pass "recorder stopped 3 s: the scenario held the frames: ${msg#*] }" \
   || fail "recorder stopped 3 s: the scenario did not wait for the recorder"
