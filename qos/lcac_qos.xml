@@ -60,10 +60,12 @@
       base of forces_owned (CraftState, OverlandForces, BagPressure).
        - reliable: lockstep needs every frame's input;
        - writers keep_last 64 (over two seconds of frames per craft, for
-         repairs and late joiners); readers keep_all: nothing waits for a
-         passive reader such as the recorder, so one that falls behind the
-         lockstep federation by more than 64 frames on a busy host must not
-         lose the oldest (every reader takes all it holds at each poll);
+         repairs and late joiners); readers keep_all: no step waits for a
+         passive reader such as the recorder, so what it holds must not be
+         overwritten (every reader takes all it holds at each poll); a
+         reader more than 64 samples behind the writer loses the oldest,
+         so in lockstep the scenario holds a frame while a recorder is
+         more than 120 ticks behind (federates/scenario/scenario.c);
        - transient local, the writer keeping its last 64 frames per craft: a
          reader that matches late (a federate that starts after its source,
          or whose discovery is slower) still gets every frame from tick 0,
