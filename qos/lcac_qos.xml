@@ -65,7 +65,8 @@
          overwritten (every reader takes all it holds at each poll); a
          reader more than 64 samples behind the writer loses the oldest,
          so in lockstep the scenario holds a frame while a recorder is
-         more than 120 ticks behind (federates/scenario/scenario.c);
+         more than 180 ticks behind (federates/scenario/scenario.c;
+         the 50 Hz writers' 64 samples are 192 ticks);
        - transient local, the writer keeping its last 64 frames per craft: a
          reader that matches late (a federate that starts after its source,
          or whose discovery is slower) still gets every frame from tick 0,

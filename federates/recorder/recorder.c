@@ -886,7 +886,7 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
             reported = r.complete;
             lcac_fed_set_state(r.fed, lcac_fom_RUNNING, (r.complete - 1) * LCAC_FRAME_TICKS);
             /* not only every 20 ms: the lockstep scenario waits for this
-             * tick (scenario.c, SCENARIO_RECORDER_LAG_TICKS) */
+             * tick (scenario.c, LCAC_FED_RECORDER_LAG_TICKS) */
             if (r.complete - flushed >= REC_STATUS_FRAMES) {
                 flushed = r.complete;
                 lcac_fed_flush_status(r.fed);

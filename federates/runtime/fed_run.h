@@ -77,6 +77,17 @@
 #define LCAC_FED_BUDGET_OVERLAND 0.60
 #define LCAC_FED_BUDGET_MOTION 0.80
 
+/* Lockstep: the scenario holds frame T until every recorder has recorded
+ * tick T - LCAC_FED_RECORDER_LAG_TICKS (scenario.c).  No step needs the
+ * recorder, but the writers keep only their last 64 samples per craft
+ * (qos/lcac_qos.xml: 320 ticks of a 30 Hz topic, 192 of TerrainPoints), and
+ * a recorder further behind loses samples.  180 leaves two frames for
+ * writers ahead of the scenario (test_qos.c checks it against the shipped
+ * profiles).  The more lag allowed, the fewer frames held: 240 with a
+ * 128-sample TerrainPoints history held 4.5 frames of 1,800 a run against
+ * 9.5 at 120, but cost 0.3 MB per craft (tests/bench/README.md). */
+#define LCAC_FED_RECORDER_LAG_TICKS 180
+
 enum lcac_fed_gate {
     LCAC_FED_GO = 0,    /* run this tick's step */
     LCAC_FED_RESET = 1, /* re-initialise to the initial conditions, then run it as frame 0 */

@@ -29,13 +29,11 @@
 #include "sim.h"
 
 #define SCENARIO_ACK_TIMEOUT DDS_SECS(5)
-/* Lockstep: frame T waits for every recorder to have recorded T - 120
- * ticks.  The writers keep 64 samples per craft (qos/lcac_qos.xml), at
- * 50 Hz 192 ticks, so a recorder that falls further behind (300 craft, a
- * recorder not real time beside SCHED_FIFO federates) loses samples; it
- * publishes its tick every 8 frames (40 ticks, recorder.c), so one that
- * keeps up never holds a frame back. */
-#define SCENARIO_RECORDER_LAG_TICKS 120
+/* Lockstep: frame T waits for every recorder to have recorded tick
+ * T - LCAC_FED_RECORDER_LAG_TICKS (fed_run.h): a recorder further behind
+ * (300 craft, a recorder not real time beside SCHED_FIFO federates) would
+ * lose samples.  It publishes its tick every 8 frames (40 ticks,
+ * recorder.c), so one that keeps up never holds a frame back. */
 #define SCENARIO_WAIT_REPORT_S 2.0 /* a wait for a recorder is logged every 2 s */
 
 /* ---- the federate's parts ---------------------------------------------- */
@@ -228,13 +226,13 @@ static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_t
 static const lcac_fed_run_hooks scenario_hooks = {save_state, restore_state};
 
 /* Lockstep: hold frame T until the recorders are close enough behind
- * (SCENARIO_RECORDER_LAG_TICKS).  One stuck for the timeout is logged and
+ * (LCAC_FED_RECORDER_LAG_TICKS).  One stuck for the timeout is logged and
  * no longer waited for, as one that died: the run goes on without it. */
 static int wait_for_recorders(scenario_fed *s, long long T, char *err, size_t err_size)
 {
     if (s->o->mode != LCAC_FED_LOCKSTEP || s->recorders_given_up)
         return 0;
-    const long long need = T - SCENARIO_RECORDER_LAG_TICKS;
+    const long long need = T - LCAC_FED_RECORDER_LAG_TICKS;
     for (double waited_s = 0.0;; waited_s += SCENARIO_WAIT_REPORT_S) {
         const double left_s = s->o->timeout_s - waited_s;
         long long at = -1;

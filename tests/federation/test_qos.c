@@ -28,8 +28,10 @@
 
 #include <cmocka.h>
 
+#include "fed_run.h"
 #include "lcac.h"
 #include "qos.h"
+#include "sim.h"
 
 #ifndef LCAC_QOS_FILE_PATH
 #error "LCAC_QOS_FILE_PATH must name qos/lcac_qos.xml"
@@ -927,6 +929,41 @@ static dds_qos_t *shipped(void **state, const char *profile, enum lcac_qos_entit
     return q;
 }
 
+/* The lag the lockstep scenario allows a recorder (fed_run.h) fits what
+ * every periodic writer keeps per craft, in its history and for late
+ * joiners, with two frames to spare for writers ahead of the scenario: a
+ * recorder that far behind loses nothing. */
+static void test_shipped_histories_hold_the_recorder_lag(void **state)
+{
+    static const struct {
+        const char *profile;
+        int ticks_per_sample;
+    } periodic[] = {
+        {"lcac::state_30hz", LCAC_FRAME_TICKS},
+        {"lcac::points_50hz", 3},
+        {"lcac::forces_owned_primary", LCAC_FRAME_TICKS},
+        {"lcac::forces_owned_standby", LCAC_FRAME_TICKS},
+        {"lcac::forces_owned_takeover", LCAC_FRAME_TICKS},
+    };
+    const long need = LCAC_FED_RECORDER_LAG_TICKS + 2 * LCAC_FRAME_TICKS;
+    for (size_t i = 0; i < sizeof periodic / sizeof periodic[0]; i++) {
+        dds_qos_t *q = shipped(state, periodic[i].profile, LCAC_QOS_WRITER);
+        dds_history_kind_t kind, ds_kind;
+        int32_t depth, ds_depth, max_samples, max_instances, max_per_instance;
+        dds_duration_t cleanup;
+        assert_true(dds_qget_history(q, &kind, &depth));
+        assert_true(dds_qget_durability_service(q, &cleanup, &ds_kind, &ds_depth, &max_samples,
+                                                &max_instances, &max_per_instance));
+        dds_delete_qos(q);
+        if (kind != DDS_HISTORY_KEEP_LAST || (long)depth * periodic[i].ticks_per_sample < need)
+            fail_msg("%s writer: history %d samples of %d ticks, under the %ld the recorder's lag "
+                     "needs", periodic[i].profile, depth, periodic[i].ticks_per_sample, need);
+        if (ds_kind != DDS_HISTORY_KEEP_LAST || (long)ds_depth * periodic[i].ticks_per_sample < need)
+            fail_msg("%s writer: durability history %d samples, under the %ld ticks the recorder's "
+                     "lag needs", periodic[i].profile, ds_depth, need);
+    }
+}
+
 /* Periodic profiles: a finite deadline of 2 to 3 periods, the same offered and requested. */
 static void test_shipped_deadlines(void **state)
 {
@@ -1209,6 +1246,7 @@ int main(void)
     };
     const struct CMUnitTest shipped_file[] = {
         cmocka_unit_test(test_shipped_deadlines),
+        cmocka_unit_test(test_shipped_histories_hold_the_recorder_lag),
         cmocka_unit_test(test_shipped_liveliness_and_reliability),
         cmocka_unit_test(test_shipped_durability),
         cmocka_unit_test(test_shipped_status_lease),
