@@ -1298,6 +1298,36 @@ static size_t missing_roles(const lcac_fed *f, const char *const *roles, size_t 
     return missing;
 }
 
+/* A wait that polls every period_ns for at most timeout_s (one not >= 0
+ * or not finite: 0), bounded in count as well as in time: the polls the
+ * timeout holds, plus two. */
+typedef struct poll_bound {
+    double timeout_s;
+    int64_t deadline_ns;
+    long max_polls, period_ns;
+} poll_bound;
+
+static poll_bound poll_bound_of(double timeout_s, long period_ns)
+{
+    poll_bound b;
+    b.timeout_s = (timeout_s >= 0.0 && isfinite(timeout_s)) ? timeout_s : 0.0;
+    b.deadline_ns = mono_ns() + (int64_t)(b.timeout_s * 1e9);
+    const double max_polls = b.timeout_s * 1e9 / (double)period_ns + 2.0;
+    b.max_polls = max_polls < (double)LONG_MAX ? (long)max_polls : LONG_MAX;
+    b.period_ns = period_ns;
+    return b;
+}
+
+/* 1 when poll k (from 0) was the last the bound allows; else sleeps a period. */
+static int poll_bound_over(const poll_bound *b, long k)
+{
+    if (mono_ns() >= b->deadline_ns || k + 1 >= b->max_polls)
+        return 1;
+    struct timespec ts = {0, b->period_ns};
+    nanosleep(&ts, NULL);
+    return 0;
+}
+
 /* The lowest tick published by a peer of the role in READY or RUNNING,
  * alive or lost without a resign (starved or stopped past its lease: it
  * may come back), below min_tick; min_tick when there is none. */
@@ -1322,11 +1352,7 @@ int lcac_fed_wait_role_tick(lcac_fed *f, const char *role, long long min_tick, d
     }
     if (lowest_role_tick(f, role, min_tick) >= min_tick) /* the common case: no poll */
         return 0;
-    if (!(timeout_s >= 0.0) || !isfinite(timeout_s))
-        timeout_s = 0.0;
-    const int64_t deadline = mono_ns() + (int64_t)(timeout_s * 1e9);
-    const double max_polls_d = timeout_s * 1e9 / (double)FED_ROLE_TICK_SLEEP_NS + 2.0;
-    const long max_polls = max_polls_d < (double)LONG_MAX ? (long)max_polls_d : LONG_MAX;
+    const poll_bound b = poll_bound_of(timeout_s, FED_ROLE_TICK_SLEEP_NS);
     for (long k = 0;; k++) {
         if (lcac_fed_poll_peers(f, err, err_size) != 0)
             return -1;
@@ -1337,13 +1363,11 @@ int lcac_fed_wait_role_tick(lcac_fed *f, const char *role, long long min_tick, d
             fail_msg(err, err_size, "stopped while waiting for the %s", role);
             return -1;
         }
-        if (mono_ns() >= deadline || k + 1 >= max_polls) {
+        if (poll_bound_over(&b, k)) {
             if (behind)
                 *behind = low;
             return 1;
         }
-        struct timespec ts = {0, FED_ROLE_TICK_SLEEP_NS};
-        nanosleep(&ts, NULL);
     }
 }
 
@@ -1354,12 +1378,7 @@ int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, dou
         fail_msg(err, err_size, "lcac_fed_wait_for_roles: no federate or no roles");
         return -1;
     }
-    if (!(timeout_s >= 0.0) || !isfinite(timeout_s))
-        timeout_s = 0.0;
-    const int64_t deadline = mono_ns() + (int64_t)(timeout_s * 1e9);
-    /* bounded in count as well as in time: one poll per 10 ms, plus one */
-    const double max_polls_d = timeout_s * 1e9 / (double)FED_WAIT_SLEEP_NS + 2.0;
-    const long max_polls = max_polls_d < (double)LONG_MAX ? (long)max_polls_d : LONG_MAX;
+    const poll_bound b = poll_bound_of(timeout_s, FED_WAIT_SLEEP_NS);
     char missing[256];
     for (long k = 0;; k++) {
         if (lcac_fed_poll_peers(f, err, err_size) != 0)
@@ -1370,12 +1389,10 @@ int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, dou
             fail_msg(err, err_size, "stopped while waiting for roles: %s", missing);
             return -1;
         }
-        if (mono_ns() >= deadline || k + 1 >= max_polls) {
-            fail_msg(err, err_size, "roles not READY after %.1f s: %s", timeout_s, missing);
+        if (poll_bound_over(&b, k)) {
+            fail_msg(err, err_size, "roles not READY after %.1f s: %s", b.timeout_s, missing);
             return -1;
         }
-        struct timespec ts = {0, FED_WAIT_SLEEP_NS};
-        nanosleep(&ts, NULL);
     }
 }
 

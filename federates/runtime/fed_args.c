@@ -5,6 +5,13 @@
 
 #include <string.h>
 
+/* Take argv[i .. i + used) out of argv, the NULL that ends it kept. */
+static void drop_args(int *argc, char **argv, int i, int used)
+{
+    memmove(&argv[i], &argv[i + used], (size_t)(*argc - i - used + 1) * sizeof *argv);
+    *argc -= used;
+}
+
 int lcac_fed_take_option(int *argc, char **argv, const char *opt, const char **value)
 {
     const size_t len = strlen(opt);
@@ -23,8 +30,7 @@ int lcac_fed_take_option(int *argc, char **argv, const char *opt, const char **v
         } else {
             continue;
         }
-        memmove(&argv[i], &argv[i + used], (size_t)(*argc - i - used + 1) * sizeof *argv);
-        *argc -= used;
+        drop_args(argc, argv, i, used);
         return 1;
     }
     return 0;
@@ -36,8 +42,7 @@ int lcac_fed_take_flag(int *argc, char **argv, const char *opt)
         if (strcmp(argv[i], "--") == 0)
             return 0;
         if (strcmp(argv[i], opt) == 0) {
-            memmove(&argv[i], &argv[i + 1], (size_t)(*argc - i) * sizeof *argv);
-            (*argc)--;
+            drop_args(argc, argv, i, 1);
             return 1;
         }
     }
