@@ -37,8 +37,8 @@
 #include "load.h"
 #include "sim.h"
 
-/* One craft of the set: its GC offset and the collision volumes it
- * reached at the previous frame. */
+/* One craft of the set: the collision volumes it reached at the previous
+ * frame (its GC offset is the world's, fed_world.h). */
 typedef struct media_craft {
     size_t reached[LCAC_MAX_COLLISIONS];
     size_t n_reached;
@@ -75,10 +75,7 @@ static int open_io(media_fed *v, char *err, size_t err_size)
     return v->event_wr < 0 ? -1 : 0;
 }
 
-
-
 /* ---- the loop -------------------------------------------------------------- */
-
 
 /* TerrainMedia(T) from the sample: the feature sequence points into
  * v->features (no allocation per frame; _release false, Cyclone only reads it). */

@@ -8,8 +8,8 @@
 #include <pthread.h>
 #include <sched.h>
 #include <stdio.h>
-#include <string.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/mman.h>
 
 int lcac_fed_rt_apply(int priority, char *err, size_t err_size, char *warning,

@@ -34,7 +34,8 @@
 #include "load.h"
 #include "sim.h"
 
-/* One craft of the set: its 15 points (each with its tick) and GC offset. */
+/* One craft of the set: its 15 points, each with its tick (its GC offset
+ * is the world's, fed_world.h). */
 typedef struct visual_craft {
     lcac_visual_points points;
 } visual_craft;
@@ -64,10 +65,7 @@ static int open_io(visual_fed *v, char *err, size_t err_size)
     return v->points_wr < 0 ? -1 : 0;
 }
 
-
-
 /* ---- the loop -------------------------------------------------------------- */
-
 
 static int publish_points(visual_fed *v, int k, long long t, char *err, size_t err_size)
 {

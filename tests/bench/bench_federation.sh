@@ -5,9 +5,9 @@
 # Runs the scenario in lockstep REPEAT times in each hosting (eight processes;
 # the eight processes with lcac-federation --pin, the critical path on a CPU
 # of its own; eight threads of one lcac-host; those threads with --pin), and
-# Cyclone's ddsperf
-# ping/pong in the same run, and prints a table.  A benchmark, not a test: it prints figures and
-# exits 0 unless a run could not be made at all.
+# Cyclone's ddsperf ping/pong in the same run, and prints a table.  A
+# benchmark, not a test: it prints figures and exits 0 unless a run could
+# not be made at all.
 #
 # What each figure is (from the run's recording.sqlite, every sample's writer
 # source timestamp, CLOCK_REALTIME ns):
@@ -63,12 +63,11 @@
 # --timeout bounds each federation run (default 30 s; beach takes about 6 s,
 # a run whose recorder lost a sample waits the whole 30 s); --short is the
 # short scenario of the marginal CPU (default hover, 600 frames).  The whole
-# benchmark takes about REPEAT x (2 runs + 2 ddsperf) x 10 s + 2 short runs.
+# benchmark takes about REPEAT x (4 runs + 2 ddsperf) x 10 s + 4 short runs.
 # The federation is $LCAC_BUILD/federates/lcac-federation (default build/).
 # Domains 60..67 and 80..93 (this benchmark's: 79+i processes, 82+i threads,
 # 59+i pinned, 63+i thr-pinned, 86, 87, 63 and 67 the short runs, 87+i and
-# 90+i ddsperf),
-# partitions bench-fed-PID-*, loopback only.
+# 90+i ddsperf), partitions bench-fed-PID-*, loopback only.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
