@@ -89,6 +89,7 @@ typedef struct options {
     int craft_count;         /* --craft-count: craft 1..N, each federate runs them all */
     int pin;                 /* --pin: the critical path on a CPU of its own (cpu_plan.h) */
     char pin_path[LCAC_FED_CPUS_LEN], pin_rest[LCAC_FED_CPUS_LEN]; /* its --cpus lists */
+    const char *cpu_latency_us; /* --cpu-latency-us US: passed on to every federate; NULL none */
 } options;
 
 typedef struct child {
@@ -111,6 +112,7 @@ static void usage(FILE *f)
             "                       [--standby overland|motion|overland,motion]\n"
             "                       [--craft-count N]\n"
             "                       [--rt-priority N] [--spin-us US] [--pin]\n"
+            "                       [--cpu-latency-us US]\n"
             "\n"
             "Runs the whole LCAC federation (scenario, weight, visual, media, propulsion,\n"
             "overland, motion, recorder) as processes on loopback and leaves in DIR the\n"
@@ -146,6 +148,9 @@ static void usage(FILE *f)
             "                    on the first CPU this program may use, every other federate\n"
             "                    on the others (--cpus; threads hosting: each thread; 2 CPUs\n"
             "                    or more)\n"
+            "  --cpu-latency-us US  every federate holds the CPUs' wake-up latency at US\n"
+            "                    microseconds (0..%d; 0: idle CPUs poll instead of halting)\n"
+            "                    while it runs (Linux PM QoS, %s; needs root)\n"
             "  --help            this text\n"
             "The scenario's instructor timeline (FREEZE with a hold, RESET) is applied by\n"
             "every federate at the same tick; lcac-instructor sends the same commands to a\n"
@@ -154,7 +159,7 @@ static void usage(FILE *f)
             "$LCAC_FEDERATES_DIR).  With LCAC_URI_DIR set (deploy/security/make-pki.sh's\n"
             "folder) each federate ROLE runs with CYCLONEDDS_URI=file://$LCAC_URI_DIR/ROLE.xml\n"
             "and this program with launcher.xml (DDS Security, one identity each).\n",
-            LCAC_FED_MAX_CRAFT);
+            LCAC_FED_MAX_CRAFT, LCAC_FED_CPU_LATENCY_US_MAX, LCAC_FED_CPU_LATENCY_PATH);
 }
 
 static int parse_args(int argc, char **argv, options *o)
@@ -168,10 +173,11 @@ static int parse_args(int argc, char **argv, options *o)
         {"pilot", required_argument, NULL, 'p'},    {"solver", required_argument, NULL, 'S'},
         {"standby", required_argument, NULL, 'B'},  {"rt-priority", required_argument, NULL, 'P'},
         {"spin-us", required_argument, NULL, 'W'},  {"craft-count", required_argument, NULL, 'N'},
-        {"pin", no_argument, NULL, 'I'},            {NULL, 0, NULL, 0}};
+        {"pin", no_argument, NULL, 'I'},            {"cpu-latency-us", required_argument, NULL, 'L'},
+        {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (options){"beach", "lcac-federation-out", "lockstep", (int)(120 + pid % 111), "", 0,
-                   600.0, 0.0, 0, 0, NULL, {0, 0}, NULL, NULL, 1, 0, "", ""};
+                   600.0, 0.0, 0, 0, NULL, {0, 0}, NULL, NULL, 1, 0, "", "", NULL};
     snprintf(o->exercise, sizeof o->exercise, "lcac-%ld", pid);
     int ch;
     while ((ch = getopt_long(argc, argv, "s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
@@ -248,6 +254,16 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             o->spin_us = optarg;
+            break;
+        }
+        case 'L': {
+            long v = strtol(optarg, &end, 10);
+            if (end == optarg || *end != '\0' || v < 0 || v > LCAC_FED_CPU_LATENCY_US_MAX) {
+                fprintf(stderr, "lcac-federation: --cpu-latency-us: an integer 0..%d, got '%s'\n",
+                        LCAC_FED_CPU_LATENCY_US_MAX, optarg);
+                return -1;
+            }
+            o->cpu_latency_us = optarg;
             break;
         }
         case 'I': o->pin = 1; break;
@@ -393,7 +409,7 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
         fprintf(stderr, "lcac-federation: the log folder's name is too long\n");
         return -1;
     }
-    char *argv[40];
+    char *argv[48];
     int n = 0;
     argv[n++] = (char *)program;
     argv[n++] = "--domain";
@@ -448,6 +464,10 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
     if (o->spin_us && (host_roles || strcmp(c->role, "recorder") != 0)) {
         argv[n++] = "--spin-us";
         argv[n++] = (char *)o->spin_us;
+    }
+    if (o->cpu_latency_us) {
+        argv[n++] = "--cpu-latency-us";
+        argv[n++] = (char *)o->cpu_latency_us;
     }
     if (o->pin && host_roles) {
         argv[n++] = "--pin"; /* lcac-host: each thread its CPUs */
@@ -591,10 +611,11 @@ static void write_summary(const options *o, long long frames, child *kids, int n
     double last[40] = {0}, pmax[4];
     const long long rows = csv_facts(csv, last, pmax);
     fprintf(f, "scenario %s, mode %s, domain %d, exercise %s, order %s, rt-priority %s, "
-            "spin-us %s, pin %s%s%s\n", o->scenario, o->mode, o->domain, o->exercise,
-            o->reverse ? "reversed" : "as listed", o->rt_priority ? o->rt_priority : "none",
-            o->spin_us ? o->spin_us : "0", o->pin ? o->pin_path : "none", o->pin ? "/" : "",
-            o->pin ? o->pin_rest : "");
+            "spin-us %s, pin %s%s%s, cpu-latency-us %s\n", o->scenario, o->mode, o->domain,
+            o->exercise, o->reverse ? "reversed" : "as listed",
+            o->rt_priority ? o->rt_priority : "none", o->spin_us ? o->spin_us : "0",
+            o->pin ? o->pin_path : "none", o->pin ? "/" : "", o->pin ? o->pin_rest : "",
+            o->cpu_latency_us ? o->cpu_latency_us : "none");
     fprintf(f, "frames: %lld expected, %lld in %s; wall time %.2f s\n", frames,
             rows < 0 ? 0 : rows, csv_name, wall_s);
     if (o->craft_count > 1) {

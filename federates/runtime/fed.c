@@ -133,6 +133,7 @@ struct lcac_fed {
     int have_serial;
     int32_t last_serial;             /* the last serial returned */
     int stop;                        /* a STOP command was seen */
+    int cpu_latency_fd;              /* holds --cpu-latency-us (fed_rt.h); -1 none */
     long long control_rejected;      /* control samples refused (control_ok) */
     long long status_rejected;       /* peers' status samples refused (lcac_fed_status_check) */
     unsigned status_reasons_logged;  /* a bit per reason: each logged once */
@@ -288,12 +289,16 @@ static void print_usage(FILE *out, const char *prog, const char *role, const cha
             "                          each release instead of sleeping them (default: 0)\n"
             "      --cpus LIST         run on these CPUs only, as taskset lists them: 1, 0-3,\n"
             "                          0,2-3 (default: any)\n"
+            "      --cpu-latency-us US hold the CPUs' wake-up latency at US microseconds\n"
+            "                          (0..%d; 0: idle CPUs poll, not halt) while running\n"
+            "                          (Linux PM QoS, %s; needs root; default: none)\n"
             "  -R, --rejoin            restarted in the middle of a lockstep run: skip START's\n"
             "                          handshake and catch up from the peers (media, visual)\n"
             "  -q, --quiet             no log on stderr\n"
             "  -h, --help              this help\n",
             prog, role, role, LCAC_FED_MAX_CRAFT, lcac_qos_default_path(),
-            LCAC_FED_RT_PRIORITY_MAX, LCAC_FED_SPIN_US_MAX);
+            LCAC_FED_RT_PRIORITY_MAX, LCAC_FED_SPIN_US_MAX, LCAC_FED_CPU_LATENCY_US_MAX,
+            LCAC_FED_CPU_LATENCY_PATH);
     if (extra_usage && extra_usage[0]) {
         fprintf(out, "\n%s", extra_usage);
         if (extra_usage[strlen(extra_usage) - 1] != '\n')
@@ -315,6 +320,7 @@ static void usage_error(const char *prog, const char *fmt, ...)
 #define OPT_RT_PRIORITY 1000
 #define OPT_SPIN_US 1001
 #define OPT_CPUS 1002
+#define OPT_CPU_LATENCY_US 1003
 
 static int parse_long(const char *s, long lo, long hi, long *out)
 {
@@ -422,7 +428,9 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
         {"save-dir", required_argument, NULL, 'S'}, {"rejoin", no_argument, NULL, 'R'},
         {"rt-priority", required_argument, NULL, OPT_RT_PRIORITY},
         {"spin-us", required_argument, NULL, OPT_SPIN_US},
-        {"cpus", required_argument, NULL, OPT_CPUS},              {NULL, 0, NULL, 0}};
+        {"cpus", required_argument, NULL, OPT_CPUS},
+        {"cpu-latency-us", required_argument, NULL, OPT_CPU_LATENCY_US},
+        {NULL, 0, NULL, 0}};
     const char *prog = (argc > 0 && argv && argv[0]) ? argv[0] : "lcac-federate";
     if (!o)
         return -1;
@@ -568,6 +576,15 @@ int lcac_fed_parse_args(int argc, char **argv, const char *role, const char *ext
             }
             break;
         }
+        case OPT_CPU_LATENCY_US:
+            if (parse_long(optarg, 0, LCAC_FED_CPU_LATENCY_US_MAX, &v) != 0) {
+                usage_error(prog, "%s: the CPU latency must be an integer 0..%d microseconds, "
+                            "got '%s'", label, LCAC_FED_CPU_LATENCY_US_MAX, optarg);
+                return -1;
+            }
+            o->cpu_latency_us = (int)v;
+            o->hold_cpu_latency = 1;
+            break;
         case 'R':
             o->rejoin = 1;
             break;
@@ -710,6 +727,7 @@ static void fed_free(lcac_fed *f)
             lcac_fed_log(f, "dds_delete (participant): %s", dds_strretcode(rc));
     }
     lcac_qos_library_free(f->qos);
+    lcac_fed_cpu_latency_release(f->cpu_latency_fd);
     free(f);
 }
 
@@ -781,12 +799,15 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
     }
     f->opts = *o;
     f->fom_hash = lcac_fom_hash();
+    f->cpu_latency_fd = -1;
     char rt_warning[200] = "";
     /* before the participant: Cyclone's threads, made with it, inherit
      * the scheduling (fed_rt.h) */
     if ((o->rt_priority > 0 &&
          lcac_fed_rt_apply(o->rt_priority, err, err_size, rt_warning, sizeof rt_warning) != 0) ||
-        (o->cpus[0] && lcac_fed_cpus_apply(o->cpus, err, err_size) != 0)) {
+        (o->cpus[0] && lcac_fed_cpus_apply(o->cpus, err, err_size) != 0) ||
+        (o->hold_cpu_latency &&
+         (f->cpu_latency_fd = lcac_fed_cpu_latency_hold(o->cpu_latency_us, err, err_size)) < 0)) {
         fed_free(f);
         return NULL;
     }
@@ -817,6 +838,9 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
                      rt_warning);
     if (o->cpus[0])
         lcac_fed_log(f, "on CPUs %s", o->cpus);
+    if (o->hold_cpu_latency)
+        lcac_fed_log(f, "CPU wake-up latency held at %d us (%s)", o->cpu_latency_us,
+                     LCAC_FED_CPU_LATENCY_PATH);
     return f;
 }
 

@@ -55,12 +55,14 @@ typedef struct lcac_fed_options {
     int rt_priority;                    /* 0: ordinary scheduling; 1..98: SCHED_FIFO (fed_rt.h) */
     int spin_us;                        /* real time: spin this long before a release; default 0 */
     char cpus[LCAC_FED_CPUS_LEN];       /* --cpus LIST (fed_rt.h); "" any CPU */
+    int hold_cpu_latency;               /* --cpu-latency-us given: hold cpu_latency_us (fed_rt.h) */
+    int cpu_latency_us;                 /* the CPUs' wake-up latency held while it runs */
 } lcac_fed_options;
 
 /*
  * Parse the common options (--name, --domain, --exercise, --craft, --craft-count,
  * --mode lockstep|realtime, --qos, --scenario, --timeout, --rt-priority,
- * --spin-us, --cpus, --quiet, --help) into o
+ * --spin-us, --cpus, --cpu-latency-us, --quiet, --help) into o
  * for a federate of role; extra_usage is printed after the common help.
  * Returns 0 to run, 1 when --help was given (usage printed to stdout), -1
  * for a usage error (message on stderr naming the option).

@@ -1,16 +1,20 @@
 /*
- * fed_rt.c - SCHED_FIFO and locked memory for a federate (fed_rt.h).
+ * fed_rt.c - SCHED_FIFO, locked memory, CPUs and the CPU latency request
+ * of a federate (fed_rt.h).
  */
 #define _GNU_SOURCE /* pthread_setschedparam on the calling thread alone */
 #include "fed_rt.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <pthread.h>
 #include <sched.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <unistd.h>
 
 int lcac_fed_rt_apply(int priority, char *err, size_t err_size, char *warning,
                       size_t warning_size)
@@ -111,4 +115,34 @@ int lcac_fed_cpus_apply(const char *list, char *err, size_t err_size)
         return -1;
     }
     return 0;
+}
+
+int lcac_fed_cpu_latency_hold(int latency_us, char *err, size_t err_size)
+{
+    if (latency_us < 0 || latency_us > LCAC_FED_CPU_LATENCY_US_MAX) {
+        snprintf(err, err_size, "--cpu-latency-us %d: microseconds 0..%d", latency_us,
+                 LCAC_FED_CPU_LATENCY_US_MAX);
+        return -1;
+    }
+    const int fd = open(LCAC_FED_CPU_LATENCY_PATH, O_WRONLY | O_CLOEXEC);
+    if (fd < 0) {
+        snprintf(err, err_size, "--cpu-latency-us %d: cannot open %s: %s (needs root)",
+                 latency_us, LCAC_FED_CPU_LATENCY_PATH, strerror(errno));
+        return -1;
+    }
+    /* the kernel takes the request as a binary 32-bit integer */
+    const int32_t value = latency_us;
+    if (write(fd, &value, sizeof value) != (ssize_t)sizeof value) {
+        snprintf(err, err_size, "--cpu-latency-us %d: writing %s: %s", latency_us,
+                 LCAC_FED_CPU_LATENCY_PATH, strerror(errno));
+        close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+void lcac_fed_cpu_latency_release(int fd)
+{
+    if (fd >= 0)
+        close(fd);
 }

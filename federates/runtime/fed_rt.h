@@ -1,6 +1,7 @@
 /*
  * fed_rt.h - opt-in real-time scheduling of a federate's thread
- * (--rt-priority N, --spin-us US, --cpus LIST; issue 6, "Benchmarks").
+ * (--rt-priority N, --spin-us US, --cpus LIST, --cpu-latency-us US;
+ * issue 6, "Benchmarks").
  *
  * On a shared, loaded host a frame's release is late by however long the
  * kernel keeps the woken thread off a core (ms under a load of 7 on 2
@@ -22,6 +23,8 @@
 #define LCAC_FED_CPUS_LEN 64        /* a --cpus list, terminator included */
 #define LCAC_FED_CPU_MAX 1023       /* the highest CPU number a list may name */
 #define LCAC_FED_SPIN_US_MAX 1000
+#define LCAC_FED_CPU_LATENCY_US_MAX 1000000
+#define LCAC_FED_CPU_LATENCY_PATH "/dev/cpu_dma_latency"
 
 /*
  * The calling thread to SCHED_FIFO at priority (1..LCAC_FED_RT_PRIORITY_MAX)
@@ -46,5 +49,25 @@ int lcac_fed_rt_apply(int priority, char *err, size_t err_size, char *warning,
  */
 int lcac_fed_cpus_check(const char *list, char *err, size_t err_size);
 int lcac_fed_cpus_apply(const char *list, char *err, size_t err_size);
+
+/*
+ * --cpu-latency-us US: hold Linux's CPU latency request (PM QoS,
+ * LCAC_FED_CPU_LATENCY_PATH) at US microseconds while the federate runs.
+ * An idle CPU then takes no idle state slower than that to leave; at 0 it
+ * polls instead of halting.  On a virtual machine a halted vCPU is woken
+ * by the hypervisor, tens of microseconds, and every hop of a frame wakes
+ * one (a sample's receive thread, the federate waiting for it): lockstep
+ * in one lcac-host went from about 6,600 to 8,100-9,600 frames/s here
+ * with the request at 0 (tests/bench/README.md).  The price is an idle CPU
+ * that spins (power, and on a VM the host's CPU) for as long as it is held.
+ * The request is the system's, the strictest of all those open wins, and
+ * it ends when the file is closed (by lcac_fed_cpu_latency_release or the
+ * process's exit).  Needs root (the file is the kernel's, mode 0600).
+ *
+ * lcac_fed_cpu_latency_hold: the open file (>= 0) that holds the request,
+ * or -1 with a message in err.
+ */
+int lcac_fed_cpu_latency_hold(int latency_us, char *err, size_t err_size);
+void lcac_fed_cpu_latency_release(int fd);
 
 #endif

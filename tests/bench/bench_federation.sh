@@ -56,10 +56,14 @@
 #
 # Usage: bash tests/bench/bench_federation.sh [--scenario S] [--repeat N]
 #          [--short S] [--out DIR] [--ddsperf-seconds S] [--timeout S]
-#          [--rt-priority N]
+#          [--rt-priority N] [--cpu-latency-us US]
 # --rt-priority N runs the federations at SCHED_FIFO priority N
 # (lcac-federation --rt-priority: the critical path at N, the others at
 # N - 1, the recorder not real time; needs root or CAP_SYS_NICE).
+# --cpu-latency-us US adds two rows to every round: pin-lat (the pinned
+# processes) and thr-lat (the threads), each with lcac-federation
+# --cpu-latency-us US, the CPUs' wake-up latency held at US (0: idle CPUs
+# poll instead of halting; federates/runtime/fed_rt.h; needs root).
 # --timeout bounds each federation run (default 30 s; beach takes about 6 s,
 # a run whose recorder lost a sample waits the whole 30 s); --short is the
 # short scenario of the marginal CPU (default hover, 600 frames).  The whole
@@ -67,7 +71,8 @@
 # The federation is $LCAC_BUILD/federates/lcac-federation (default build/).
 # Domains 60..67 and 80..93 (this benchmark's: 79+i processes, 82+i threads,
 # 59+i pinned, 63+i thr-pinned, 86, 87, 63 and 67 the short runs, 87+i and
-# 90+i ddsperf), partitions bench-fed-PID-*, loopback only.
+# 90+i ddsperf; 72+i pin-lat, 75+i thr-lat), partitions bench-fed-PID-*,
+# loopback only.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -76,7 +81,7 @@ root=$(cd "$here/../.." && pwd)
 usage() {
   sed -n '/^# Usage:/,/^# Domains/p' "$0" | sed 's/^# \{0,1\}//'
 }
-scenario=beach short=hover repeat=3 out= dsecs=5 fedtimeout=30 rt=()
+scenario=beach short=hover repeat=3 out= dsecs=5 fedtimeout=30 rt=() latency=
 while [ $# -gt 0 ]; do
   case $1 in
     --scenario) scenario=${2:?--scenario needs a name}; shift 2 ;;
@@ -86,6 +91,7 @@ while [ $# -gt 0 ]; do
     --ddsperf-seconds) dsecs=${2:?--ddsperf-seconds needs seconds}; shift 2 ;;
     --timeout) fedtimeout=${2:?--timeout needs seconds}; shift 2 ;;
     --rt-priority) rt=(--rt-priority "${2:?--rt-priority needs a priority}"); shift 2 ;;
+    --cpu-latency-us) latency=${2:?--cpu-latency-us needs microseconds}; shift 2 ;;
     --help|-h) usage; exit 0 ;;
     *) echo "bench_federation: unknown option '$1' (--help)" >&2; exit 2 ;;
   esac
@@ -93,6 +99,10 @@ done
 case $repeat in ''|*[!0-9]*) echo "bench_federation: --repeat '$repeat' is not a count" >&2; exit 2 ;; esac
 [ "$repeat" -ge 1 ] && [ "$repeat" -le 3 ] || { echo "bench_federation: --repeat must be 1..3 (3 domains a hosting)" >&2; exit 2; }
 case $dsecs in ''|*[!0-9]*) echo "bench_federation: --ddsperf-seconds '$dsecs' is not whole seconds" >&2; exit 2 ;; esac
+case $latency in *[!0-9]*) echo "bench_federation: --cpu-latency-us '$latency' is not whole microseconds" >&2; exit 2 ;; esac
+if [ -n "$latency" ] && [ ! -w /dev/cpu_dma_latency ]; then
+  echo "bench_federation: --cpu-latency-us needs /dev/cpu_dma_latency writable (root)" >&2; exit 2
+fi
 fed=$(bench_find_fed "$root") || exit 1
 for tool in sqlite3 ddsperf timeout; do
   command -v $tool >/dev/null || { echo "bench_federation: $tool is not installed (deploy/install-deps.sh)" >&2; exit 1; }
@@ -104,13 +114,14 @@ export CYCLONEDDS_URI="file://$root/deploy/cyclonedds/loopback.xml"
 # measure LABEL HOSTING I DOMAIN SCENARIO: one lockstep run; appends a row to
 # $out/runs.txt (LABEL is its first column).
 measure() {
-  local label=$1 hosting=$2 i=$3 dom=$4 scen=$5 load cpu pin=()
+  local label=$1 hosting=$2 i=$3 dom=$4 scen=$5 load cpu pin=() lat=()
   local dir="$out/$label-$i"
-  case $label in pinned|pin-short|thr-pinned|thp-short) pin=(--pin) ;; esac
+  case $label in pinned|pin-short|thr-pinned|thp-short|pin-lat) pin=(--pin) ;; esac
+  case $label in pin-lat|thr-lat) lat=(--cpu-latency-us "$latency") ;; esac
   load=$(bench_load)
   ( timeout $((fedtimeout + 30)) "$fed" --scenario "$scen" --mode lockstep --hosting "$hosting" \
       --out "$dir" --domain "$dom" --exercise "bench-fed-$$-$label-$i" --timeout "$fedtimeout" \
-      "${rt[@]}" "${pin[@]}" \
+      "${rt[@]}" "${pin[@]}" "${lat[@]}" \
       >"$out/$label-$i.log" 2>&1
     echo $? >"$out/$label-$i.rc"; times >"$out/$label-$i.times" )
   local rc note=ok
@@ -160,7 +171,7 @@ measure() {
                    h, i, f, (f - 1) / (s / 1e9), q[1], q[2], n, e, d / f, c / f * 1e6, lead, l, note, c }' >>"$out/runs.txt"
 }
 
-echo "bench_federation: $scenario in lockstep, $repeat runs per hosting, ddsperf ${dsecs} s; $(nproc) cores; rt-priority ${rt[1]:-none}; results in $out"
+echo "bench_federation: $scenario in lockstep, $repeat runs per hosting, ddsperf ${dsecs} s; $(nproc) cores; rt-priority ${rt[1]:-none}; cpu-latency-us ${latency:-none}; results in $out"
 : >"$out/runs.txt"; : >"$out/ddsperf.txt"
 for i in $(seq 1 "$repeat"); do
   # interleaved, so a change in the machine's load falls on both hostings
@@ -168,6 +179,10 @@ for i in $(seq 1 "$repeat"); do
   measure threads threads "$i" $((82 + i)) "$scenario"
   [ "$(nproc)" -ge 2 ] && measure pinned processes "$i" $((59 + i)) "$scenario"
   [ "$(nproc)" -ge 2 ] && measure thr-pinned threads "$i" $((63 + i)) "$scenario"
+  if [ -n "$latency" ]; then
+    [ "$(nproc)" -ge 2 ] && measure pin-lat processes "$i" $((72 + i)) "$scenario"
+    measure thr-lat threads "$i" $((75 + i)) "$scenario"
+  fi
   l=$(bench_load)
   echo "processes $i $(bench_ddsperf $((87 + i)) "$dsecs" "$out/ddsperf-$i.out") $l" >>"$out/ddsperf.txt"
   l=$(bench_load)
@@ -199,7 +214,8 @@ hops=2
 # (frames long - frames short), in us; empty when it cannot be had
 marginal() {
   local s
-  case $1 in threads) s=thr-short ;; pinned) s=pin-short ;; thr-pinned) s=thp-short ;; *) s=proc-short ;; esac
+  case $1 in threads) s=thr-short ;; pinned) s=pin-short ;; thr-pinned) s=thp-short ;;
+    pin-lat|thr-lat) return ;; *) s=proc-short ;; esac # no short run with the request
   local cl fl cs fs
   cl=$(col "$1" 14 "$out/runs.txt") fl=$(col "$1" 3 "$out/runs.txt")
   cs=$(col $s 14 "$out/runs.txt") fs=$(col $s 3 "$out/runs.txt")
@@ -210,8 +226,10 @@ echo
 echo "medians over the runs (hops on the critical path: $hops; ddsperf between processes p50 $dp50 us, p99 $dp99 us; in one process p50 $dl50 us):"
 printf "%-10s %9s %7s %9s %9s %8s %7s %8s %6s %7s %s\n" hosting frames/s target "frame p50" "frame p99" samples \
   "deliv/f" "CPU/f us" load ratio "ratio (ddsperf in one process)"
-for h in processes pinned threads thr-pinned; do
-  case $h in threads|thr-pinned) target=8000 ;; *) target=3000 ;; esac
+rows="processes pinned threads thr-pinned"
+[ -n "$latency" ] && rows="$rows pin-lat thr-lat"
+for h in $rows; do
+  case $h in threads|thr-pinned|thr-lat) target=8000 ;; *) target=3000 ;; esac
   fps=$(col $h 4 "$out/runs.txt")
   [ "$fps" = - ] && { echo "$h: no run completed"; continue; }
   f50=$(col $h 5 "$out/runs.txt") f99=$(col $h 6 "$out/runs.txt")

@@ -5,12 +5,16 @@
 # Runs the scenario (beach: 60 s, 1800 frames) with --mode realtime REPEAT
 # times in each configuration, interleaved so that a change in the shared
 # machine's load falls on all of them, and prints a table per run and the
-# medians side by side.  The configurations (--configs, default all four):
+# medians side by side.  The configurations (--configs, default plain, rt,
+# rt-pin and rt-lat):
 #   plain    ordinary scheduling (what a federate does by default)
 #   rt       lcac-federation --rt-priority P (SCHED_FIFO, memory locked;
 #            every federate but the recorder, federates/runtime/fed_rt.h)
 #   rt-pin   --rt-priority P --pin: the critical path (motion, overland,
 #            propulsion) on a CPU of its own (federates/launch/cpu_plan.h)
+#   rt-lat   --rt-priority P --cpu-latency-us 0: the CPUs' wake-up latency
+#            request held at 0 while the federates run, so idle CPUs poll
+#            instead of halting (federates/runtime/fed_rt.h)
 #   rt-spin  --rt-priority P --spin-us U: the last U us before each release
 #            spun instead of slept
 # A benchmark, not a test: it prints figures and exits 0 unless a run could
@@ -50,17 +54,20 @@
 #                of a thread that does nothing else.  A federate's release
 #                and a period error are that wake-up and more, so a p99 of
 #                the federation near this floor is the platform's, not ours.
+#                Twice each time: with idle CPUs halting (no CPU latency
+#                request, as plain, rt and rt-pin run) and polling (the
+#                request at 0, as rt-lat runs, and cyclictest's own default).
 # release-> figures are left out ("-") if the recording holds a command other
 # than START (a FREEZE or RESET moves the schedule).
 #
 # Usage: bash tests/bench/bench_realtime.sh [--scenario S] [--repeat N]
-#          [--hosting processes|threads] [--out DIR] [--configs "plain rt rt-pin rt-spin"]
+#          [--hosting processes|threads] [--out DIR] [--configs "plain rt rt-pin rt-lat rt-spin"]
 #          [--rt-priority P] [--spin-us U]
 # P defaults to 50, U to 100.
 # The federation is $LCAC_BUILD/federates/lcac-federation (default build/).
 # Each run is bounded by the launcher's --timeout (the scenario's length
 # + 60 s) and by timeout(1); beach: about 65 s a run, so the default
-# (4 configurations x 3 repeats) takes about 13 minutes.
+# (4 configurations x 3 repeats, 4 cyclictest runs) takes about 14 minutes.
 # Domain 125 (the runs in turn), partitions bench-rt-PID-i, loopback only.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -68,7 +75,7 @@ root=$(cd "$here/../.." && pwd)
 . "$here/bench_lib.sh"
 
 usage() { sed -n '/^# Usage:/,/^# Domain/p' "$0" | sed 's/^# \{0,1\}//'; }
-scenario=beach repeat=3 out= hosting=processes configs="plain rt rt-pin rt-spin" prio=50 spin=100
+scenario=beach repeat=3 out= hosting=processes configs="plain rt rt-pin rt-lat" prio=50 spin=100
 while [ $# -gt 0 ]; do
   case $1 in
     --scenario) scenario=${2:?--scenario needs a name}; shift 2 ;;
@@ -85,7 +92,7 @@ done
 case $repeat in ''|*[!0-9]*) echo "bench_realtime: --repeat '$repeat' is not a count" >&2; exit 2 ;; esac
 [ "$repeat" -ge 1 ] && [ "$repeat" -le 3 ] || { echo "bench_realtime: --repeat must be 1..3" >&2; exit 2; }
 for c in $configs; do
-  case $c in plain|rt|rt-pin|rt-spin) ;; *) echo "bench_realtime: configuration '$c': plain, rt, rt-pin or rt-spin" >&2; exit 2 ;; esac
+  case $c in plain|rt|rt-pin|rt-lat|rt-spin) ;; *) echo "bench_realtime: configuration '$c': plain, rt, rt-pin, rt-lat or rt-spin" >&2; exit 2 ;; esac
 done
 case $prio$spin in ''|*[!0-9]*) echo "bench_realtime: --rt-priority and --spin-us take whole numbers" >&2; exit 2 ;; esac
 case $hosting in processes|threads) ;; *) echo "bench_realtime: --hosting '$hosting': processes or threads" >&2; exit 2 ;; esac
@@ -108,13 +115,17 @@ q() { sqlite3 "$1" "$2" | bench_pct; }
 : >"$out/fed.txt"; : >"$out/lat.txt"
 echo "bench_realtime: $scenario in real time, $hosting, $repeat runs of each of: $configs" \
   "(rt-priority $prio, spin $spin us); $(nproc) cores; results in $out"
-# floor LABEL: cyclictest's wake-up latency, a line per CPU, into floor.txt
+# floor LABEL PM_QOS: cyclictest's wake-up latency, a line per CPU, into
+# floor.txt, with the CPU latency request (cyclictest --latency, which it
+# holds at 0 unless told) at PM_QOS us: 0 as rt-lat's federates hold it,
+# 2000000000 (the kernel's "no request") as the other configurations run
 floor() {
   if ! command -v cyclictest >/dev/null; then
     echo "$1 cyclictest not installed (deploy/install-deps.sh: rt-tests)" >>"$out/floor.txt"; return
   fi
   local h="$out/cyclictest-$1.txt"
-  if ! timeout 60 cyclictest -m -p "$prio" -t "$(nproc)" -a -i 33333 -l 600 -q -h 20000 >"$h" 2>&1; then
+  if ! timeout 60 cyclictest -m -p "$prio" -t "$(nproc)" -a -i 33333 -l 600 -q -h 20000 \
+      --latency="$2" >"$h" 2>&1; then
     echo "$1 cyclictest failed: $(tail -1 "$h")" >>"$out/floor.txt"; return
   fi
   # the histogram: "US COUNT COUNT ..." (one count per thread), then "# Max Latencies: ..."
@@ -129,13 +140,15 @@ floor() {
     "$h" >>"$out/floor.txt"
 }
 : >"$out/floor.txt"
-floor before
+floor before-halt 2000000000
+floor before-poll 0
 for i in $(seq 1 "$repeat"); do
 for cfg in $configs; do
   case $cfg in
     plain) extra=() ;;
     rt) extra=(--rt-priority "$prio") ;;
     rt-pin) extra=(--rt-priority "$prio" --pin) ;;
+    rt-lat) extra=(--rt-priority "$prio" --cpu-latency-us 0) ;;
     rt-spin) extra=(--rt-priority "$prio" --spin-us "$spin") ;;
   esac
   run=$cfg-$i dir="$out/$cfg-$i" load=$(bench_load)
@@ -218,8 +231,10 @@ row() {
   echo
 }
 echo
-floor after
-echo "the machine's wake-up floor (cyclictest, SCHED_FIFO $prio, 30 Hz, 20 s, each CPU):"
+floor after-halt 2000000000
+floor after-poll 0
+echo "the machine's wake-up floor (cyclictest, SCHED_FIFO $prio, 30 Hz, 20 s, each CPU; halt: no CPU"
+echo "latency request, idle CPUs halt, as plain, rt and rt-pin run; poll: the request at 0, as rt-lat):"
 sed 's/^/  /' "$out/floor.txt"
 echo
 echo "medians over the runs (targets: p99 period error < 1 ms, no missed deadline, p99 state->forces < 1 ms):"

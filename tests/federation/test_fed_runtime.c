@@ -23,6 +23,9 @@
  *  - --rt-priority puts the joining thread (only) at SCHED_FIFO, or the
  *    join says SCHED_FIFO was refused; a spun release is never early;
  *  - --cpus puts the joining thread (only) on the CPUs listed;
+ *  - --cpu-latency-us holds the kernel's CPU latency request while the
+ *    federate is joined and lets it go at the resign (read back from
+ *    /dev/cpu_dma_latency), or the join says the file was refused;
  *  - every field of a peer's status is range-checked: a bad one is refused
  *    and counted, nothing of it used.
  *
@@ -1134,6 +1137,53 @@ static void cpus_apply_to_the_thread(void **state)
     assert_contains(none.err, "--cpus 1023: ");
 }
 
+/* The kernel's CPU latency request now, us: what LCAC_FED_CPU_LATENCY_PATH
+ * reads back (the strictest request open); -1 when it cannot be read. */
+static long long cpu_latency_now_us(void)
+{
+    FILE *f = fopen(LCAC_FED_CPU_LATENCY_PATH, "rb");
+    int32_t v;
+    const int ok = f && fread(&v, sizeof v, 1, f) == 1;
+    if (f)
+        fclose(f);
+    return ok ? v : -1;
+}
+
+/* --cpu-latency-us (fed_rt.h): held from the join to the resign.  No other
+ * test of this suite asks for one, and federation_hosting (which does)
+ * runs alone (RUN_SERIAL), so the request read back is ours. */
+static void cpu_latency_held_while_joined(void **state)
+{
+    (void)state;
+    char ex[LCAC_FED_NAME_LEN], err[512];
+    exercise_name(ex, sizeof ex, "latency");
+    lcac_fed_options o;
+    options(&o, "visual", "vi-latency", 125, ex);
+    o.hold_cpu_latency = 1;
+    o.cpu_latency_us = 11;
+    const long long before = cpu_latency_now_us();
+    lcac_fed *f = lcac_fed_join(&o, err, sizeof err);
+    if (before < 0) { /* not root: the file cannot be opened, and the join says so */
+        assert_null(f);
+        assert_contains(err, "--cpu-latency-us 11: cannot open /dev/cpu_dma_latency");
+        print_message("the CPU latency request is not permitted here: %s\n", err);
+        return;
+    }
+    if (!f)
+        fail_msg("the join with --cpu-latency-us 11 failed: %s", err);
+    const long long held = cpu_latency_now_us();
+    lcac_fed_resign(f);
+    const long long after = cpu_latency_now_us();
+    print_message("CPU latency request: %lld us before, %lld joined, %lld after the resign\n",
+                  before, held, after);
+    assert_true(held == (before < 11 ? before : 11));
+    assert_true(after == before);
+
+    o.cpu_latency_us = 1000001; /* past the limit: refused before the file is touched */
+    assert_null(lcac_fed_join(&o, err, sizeof err));
+    assert_contains(err, "--cpu-latency-us 1000001: microseconds 0..1000000");
+}
+
 static void rt_priority_applies_to_the_thread(void **state)
 {
     (void)state;
@@ -1240,6 +1290,12 @@ static void parse_defaults_and_every_option(void **state)
     assert_string_equal(o.cpus, "0,2-3,7");
     assert_int_equal(PARSE(&o, "--cpus=1023"), 0);
     assert_string_equal(o.cpus, "1023");
+    assert_int_equal(o.hold_cpu_latency, 0); /* no request unless asked */
+    assert_int_equal(PARSE(&o, "--cpu-latency-us", "0"), 0);
+    assert_int_equal(o.hold_cpu_latency, 1);
+    assert_int_equal(o.cpu_latency_us, 0);
+    assert_int_equal(PARSE(&o, "--cpu-latency-us=1000000"), 0);
+    assert_int_equal(o.cpu_latency_us, 1000000);
 
     /* every long option */
     assert_int_equal(PARSE(&o, "--name", "vis-2", "--domain", "17", "--exercise", "drill",
@@ -1352,6 +1408,10 @@ static void parse_errors_name_the_option(void **state)
         {"--rt-priority", "fifo", "--rt-priority"},
         {"--spin-us", "-1", "--spin-us: the spin must be an integer 0..1000 microseconds"},
         {"--spin-us", "1001", "--spin-us"},
+        {"--cpu-latency-us", "-1",
+         "--cpu-latency-us: the CPU latency must be an integer 0..1000000 microseconds"},
+        {"--cpu-latency-us", "1000001", "--cpu-latency-us"},
+        {"--cpu-latency-us", "poll", "--cpu-latency-us"},
         {"--cpus", "", "--cpus: not a list of CPUs 0..1023 such as 1, 0-3 or 0,2-3: ''"},
         {"--cpus", "3-1", "--cpus: not a list of CPUs"},
         {"--cpus", "1024", "--cpus: not a list of CPUs"},
@@ -1460,6 +1520,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(release_follows_the_schedule),
         cmocka_unit_test(rt_priority_applies_to_the_thread),
         cmocka_unit_test(cpus_apply_to_the_thread),
+        cmocka_unit_test(cpu_latency_held_while_joined),
     };
     int failed = cmocka_run_group_tests(tests, NULL, NULL);
     /* tear Cyclone down, so a leak checker sees only what we left */

@@ -5,6 +5,8 @@
 # With --pin (federates/launch/cpu_plan.h) too: the same CSV, and every
 # federate says it runs where the plan puts it (motion, overland and
 # propulsion on the first CPU the launcher may use, the others on the rest).
+# With --cpu-latency-us 0 (federates/runtime/fed_rt.h): the same CSV, and
+# every federate says it holds the request; without root, refused, saying why.
 #     bash tests/federation/test_hosting.sh LCAC_FEDERATION LCAC_SIM
 set -uo pipefail
 federation=$1 sim=$2
@@ -73,6 +75,24 @@ if [ "$(my_cpus | wc -l)" -ge 2 ]; then
 else
   taskset -c 0 "$federation" --pin --out "$tmp/one" >"$tmp/one.log" 2>&1
   check "--pin on one CPU: refused, saying why" grep -q "needs at least 2 CPUs" "$tmp/one.log"
+fi
+# latency_held DIR: every federate's log says it holds the CPU latency request
+latency_held() {
+  local r ok=0
+  for r in scenario weight visual media propulsion overland motion recorder; do
+    grep -q "\[$r [a-z]*\] CPU wake-up latency held at 0 us" "$1"/logs/*.log ||
+      { echo "  $r: no 'CPU wake-up latency held at 0 us' in its log"; ok=1; }
+  done
+  return $ok
+}
+if [ -w /dev/cpu_dma_latency ]; then
+  check "processes --cpu-latency-us 0" run processes "$tmp/PL" $((200 + $$ % 10)) --cpu-latency-us 0
+  check "processes --cpu-latency-us 0 equal lcac-sim byte for byte" cmp "$tmp/sim.csv" "$tmp/PL/trajectory.csv"
+  check "processes --cpu-latency-us 0: every federate holds it" latency_held "$tmp/PL"
+else
+  run processes "$tmp/PL" $((200 + $$ % 10)) --cpu-latency-us 0
+  check "--cpu-latency-us without root: refused, saying why" \
+    grep -q "cannot open /dev/cpu_dma_latency" "$tmp"/PL/logs/*.log
 fi
 for f in "$tmp"/T.log "$tmp"/T/logs/host.log; do
   [ "$failed" -gt 0 ] && [ -f "$f" ] && tail -n 20 "$f"
