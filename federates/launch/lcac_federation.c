@@ -162,6 +162,23 @@ static void usage(FILE *f)
             LCAC_FED_MAX_CRAFT, LCAC_FED_CPU_LATENCY_US_MAX, LCAC_FED_CPU_LATENCY_PATH);
 }
 
+/* --NAME's argument, an integer lo..hi, into *v (may be NULL: the text is
+ * passed on as it is); 0, or -1 with a message on stderr. */
+static int integer_option(const char *name, const char *arg, long lo, long hi, long *v)
+{
+    char *end;
+    errno = 0;
+    const long x = strtol(arg, &end, 10);
+    if (end == arg || *end != '\0' || errno == ERANGE || x < lo || x > hi) {
+        fprintf(stderr, "lcac-federation: --%s: an integer %ld..%ld, got '%s'\n", name, lo, hi,
+                arg);
+        return -1;
+    }
+    if (v)
+        *v = x;
+    return 0;
+}
+
 static int parse_args(int argc, char **argv, options *o)
 {
     static const struct option longopts[] = {
@@ -227,45 +244,27 @@ static int parse_args(int argc, char **argv, options *o)
             }
             break;
         case 'N': {
-            long v = strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || v < 1 || v > LCAC_FED_MAX_CRAFT) {
-                fprintf(stderr, "lcac-federation: --craft-count: an integer 1..%d, got '%s'\n",
-                        LCAC_FED_MAX_CRAFT, optarg);
+            long v;
+            if (integer_option("craft-count", optarg, 1, LCAC_FED_MAX_CRAFT, &v) != 0)
                 return -1;
-            }
             o->craft_count = (int)v;
             break;
         }
-        case 'P': {
-            long v = strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || v < 1 || v > LCAC_FED_RT_PRIORITY_MAX) {
-                fprintf(stderr, "lcac-federation: --rt-priority: an integer 1..%d, got '%s'\n",
-                        LCAC_FED_RT_PRIORITY_MAX, optarg);
+        case 'P':
+            if (integer_option("rt-priority", optarg, 1, LCAC_FED_RT_PRIORITY_MAX, NULL) != 0)
                 return -1;
-            }
             o->rt_priority = optarg;
             break;
-        }
-        case 'W': {
-            long v = strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || v < 0 || v > LCAC_FED_SPIN_US_MAX) {
-                fprintf(stderr, "lcac-federation: --spin-us: an integer 0..%d, got '%s'\n",
-                        LCAC_FED_SPIN_US_MAX, optarg);
+        case 'W':
+            if (integer_option("spin-us", optarg, 0, LCAC_FED_SPIN_US_MAX, NULL) != 0)
                 return -1;
-            }
             o->spin_us = optarg;
             break;
-        }
-        case 'L': {
-            long v = strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || v < 0 || v > LCAC_FED_CPU_LATENCY_US_MAX) {
-                fprintf(stderr, "lcac-federation: --cpu-latency-us: an integer 0..%d, got '%s'\n",
-                        LCAC_FED_CPU_LATENCY_US_MAX, optarg);
+        case 'L':
+            if (integer_option("cpu-latency-us", optarg, 0, LCAC_FED_CPU_LATENCY_US_MAX, NULL) != 0)
                 return -1;
-            }
             o->cpu_latency_us = optarg;
             break;
-        }
         case 'I': o->pin = 1; break;
         case 's': o->scenario = optarg; break;
         case 'o': o->out = optarg; break;
@@ -278,11 +277,9 @@ static int parse_args(int argc, char **argv, options *o)
             o->mode = optarg;
             break;
         case 'd': {
-            long v = strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || v < 0 || v > 232) {
-                fprintf(stderr, "lcac-federation: --domain: an integer 0..232, got '%s'\n", optarg);
+            long v;
+            if (integer_option("domain", optarg, 0, 232, &v) != 0)
                 return -1;
-            }
             o->domain = (int)v;
             break;
         }

@@ -36,6 +36,8 @@
 #   marginal CPU/frame  (CPU of a SCENARIO run, median - CPU of the short
 #                run) / (their difference in frames): the fixed costs left out.
 #   ratio        frame p50 / (hops x ddsperf one-way p50), hops = 2 (below).
+#   steal%       the share of CPU time the hypervisor kept from this virtual
+#                machine during the run (/proc/stat, bench_lib.sh).
 #
 # Hops on a frame's critical path: federates/README.md's table gives
 # CraftState(T) -> overland -> OverlandForces(T) -> motion -> CraftState(T+5)
@@ -119,11 +121,14 @@ measure() {
   case $label in pinned|pin-short|thr-pinned|thp-short|pin-lat) pin=(--pin) ;; esac
   case $label in pin-lat|thr-lat) lat=(--cpu-latency-us "$latency") ;; esac
   load=$(bench_load)
+  local mark steal
+  mark=$(bench_cpu_mark)
   ( timeout $((fedtimeout + 30)) "$fed" --scenario "$scen" --mode lockstep --hosting "$hosting" \
       --out "$dir" --domain "$dom" --exercise "bench-fed-$$-$label-$i" --timeout "$fedtimeout" \
       "${rt[@]}" "${pin[@]}" "${lat[@]}" \
       >"$out/$label-$i.log" 2>&1
     echo $? >"$out/$label-$i.rc"; times >"$out/$label-$i.times" )
+  steal=$(bench_steal $mark)
   local rc note=ok
   rc=$(cat "$out/$label-$i.rc")
   if ! sqlite3 "$dir/recording.sqlite" "SELECT 1 FROM lcac_CraftState LIMIT 1" >/dev/null 2>&1; then
@@ -165,10 +170,10 @@ measure() {
   # them from, so they count on both sides
   ncoll=$(sqlite3 "$db" "SELECT count(*) FROM lcac_CollisionEvent" 2>/dev/null || echo 0)
   awk -v h="$label" -v i="$i" -v f="$frames" -v s="$span" -v p="$pct" -v c="$cpu" \
-      -v n="$samples" -v e="$((7 * frames + vt + 2 + ncoll))" -v d="$((frames * (6 + 6 * 2) + vt * 2 + 2 * 4 + ncoll * 2))" -v l="$load" -v lead="$lead" -v note="$note" '
+      -v n="$samples" -v e="$((7 * frames + vt + 2 + ncoll))" -v d="$((frames * (6 + 6 * 2) + vt * 2 + 2 * 4 + ncoll * 2))" -v l="$load" -v lead="$lead" -v note="$note" -v st="$steal" '
     BEGIN { split(p, q, " ")
-            printf "%-10s %d %6d %9.0f %9.1f %9.1f %8d %8d %7.1f %8.1f %6.1f %5s %-6s %7.2f\n",
-                   h, i, f, (f - 1) / (s / 1e9), q[1], q[2], n, e, d / f, c / f * 1e6, lead, l, note, c }' >>"$out/runs.txt"
+            printf "%-10s %d %6d %9.0f %9.1f %9.1f %8d %8d %7.1f %8.1f %6.1f %5s %-6s %7.2f %5s\n",
+                   h, i, f, (f - 1) / (s / 1e9), q[1], q[2], n, e, d / f, c / f * 1e6, lead, l, note, c, st }' >>"$out/runs.txt"
 }
 
 echo "bench_federation: $scenario in lockstep, $repeat runs per hosting, ddsperf ${dsecs} s; $(nproc) cores; rt-priority ${rt[1]:-none}; cpu-latency-us ${latency:-none}; results in $out"
@@ -198,8 +203,8 @@ measure thr-short threads 1 87 "$short"
 
 echo
 echo "every run (times in us; CPU/frame = user+sys of the whole process tree / frames; load = 1-min load average at its start):"
-printf "%-10s %s %6s %9s %9s %9s %8s %8s %7s %8s %6s %5s %-6s %7s\n" hosting run frames frames/s "frame p50" "frame p99" \
-  samples expected "deliv/f" "CPU/f us" "FF<CS%" load launcher "CPU s"
+printf "%-10s %s %6s %9s %9s %9s %8s %8s %7s %8s %6s %5s %-6s %7s %5s\n" hosting run frames frames/s "frame p50" "frame p99" \
+  samples expected "deliv/f" "CPU/f us" "FF<CS%" load launcher "CPU s" steal%
 cat "$out/runs.txt"
 echo
 echo "ddsperf one-way latency (us; half the ping round trip, 12 B):"

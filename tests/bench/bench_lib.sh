@@ -24,6 +24,18 @@ bench_median() {
 # quoted with the load it was measured under.
 bench_load() { cut -d' ' -f1 /proc/loadavg; }
 
+# The CPU time the hypervisor kept from this virtual machine (steal,
+# /proc/stat's 8th CPU column) as a percentage of all CPU time: a run on a
+# host that is busy elsewhere is late by that, whatever this machine's load.
+# bench_cpu_mark prints "STEAL TOTAL" (jiffies, all CPUs) now; bench_steal
+# STEAL TOTAL prints the percentage since that mark.
+bench_cpu_mark() {
+  awk '$1 == "cpu" { t = 0; for (i = 2; i <= 9; i++) t += $i; print $9, t; exit }' /proc/stat
+}
+bench_steal() {
+  bench_cpu_mark | awk -v s0="$1" -v t0="$2" '{ printf "%.1f\n", ($2 > t0) ? 100 * ($1 - s0) / ($2 - t0) : 0 }'
+}
+
 # bench_ddsperf DOMAIN SECONDS OUT [local]: Cyclone's own one-way latency on
 # loopback (ddsperf halves each ping's round trip), 12-byte KS samples.  By
 # default ping and pong are two processes, as the federates are when hosted

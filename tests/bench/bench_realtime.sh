@@ -48,6 +48,9 @@
 #                plus the change in motion's publication lag;
 #                release->state = CraftState(T).ts - schedule(T): motion's
 #                wake-up and publication after the release.
+#   steal        the share of CPU time the hypervisor kept from this virtual
+#                machine during the run (/proc/stat): on a host busy
+#                elsewhere every figure above degrades with it.
 #   wake-up floor  the machine's own: cyclictest (Debian's rt-tests) at 30 Hz,
 #                SCHED_FIFO at the runs' priority, one thread per CPU, 20 s,
 #                before the runs and after them: |wake - timer| p50/p99/max
@@ -151,10 +154,11 @@ for cfg in $configs; do
     rt-lat) extra=(--rt-priority "$prio" --cpu-latency-us 0) ;;
     rt-spin) extra=(--rt-priority "$prio" --spin-us "$spin") ;;
   esac
-  run=$cfg-$i dir="$out/$cfg-$i" load=$(bench_load)
+  run=$cfg-$i dir="$out/$cfg-$i" load=$(bench_load) mark=$(bench_cpu_mark)
   timeout $((bound + 30)) "$fed" --scenario "$scenario" --mode realtime --hosting "$hosting" --out "$dir" \
     --domain $domain --exercise "bench-rt-$$-$cfg-$i" --timeout $bound "${extra[@]}" >"$out/$run.log" 2>&1
   rc=$?
+  steal=$(bench_steal $mark)
   sum="$dir/summary.txt" db="$dir/recording.sqlite"
   if [ ! -s "$sum" ] || ! sqlite3 "$db" "SELECT 1 FROM lcac_CraftState LIMIT 1" >/dev/null 2>&1; then
     echo "bench_realtime: run $run left no summary or recording (exit $rc): $out/$run.log" >&2
@@ -193,7 +197,7 @@ for cfg in $configs; do
     r2f="- - - 0" r2s="- - - 0"
   fi
   frames=$(sqlite3 "$db" "SELECT count(*) FROM $cs")
-  echo "$run $frames $per30 $per50 $s2f $r2f $s2s $r2s $load $rc" >>"$out/lat.txt"
+  echo "$run $frames $per30 $per50 $s2f $r2f $s2s $r2s $load $rc $steal" >>"$out/lat.txt"
 done
 done
 
@@ -204,12 +208,13 @@ printf "%-9s %-10s %11s %8s %8s %8s %6s %7s %5s\n" run federate "period ms" "err
 awk '{ printf "%-9s %-10s %11s %8s %8s %8s %6s %7s %5s\n", $1, $2, $3, $4, $5, $6, $7, $8, $9 }' "$out/fed.txt"
 echo
 echo "from the recording (us): period error |interval - period| of CraftState (30 Hz) and TerrainPoints (50 Hz); latencies"
-printf "%-9s %6s | %-22s | %-22s | %-13s | %-13s | %-13s | %-13s | %5s %s\n" run frames "30 Hz p50 p99 max" "50 Hz p50 p99 max" \
-  "state->forces" "release->forc" "state->state" "release->stat" load exit
+echo "(steal: the % of CPU time the hypervisor kept from this machine during the run, /proc/stat)"
+printf "%-9s %6s | %-22s | %-22s | %-13s | %-13s | %-13s | %-13s | %5s %4s %s\n" run frames "30 Hz p50 p99 max" "50 Hz p50 p99 max" \
+  "state->forces" "release->forc" "state->state" "release->stat" load exit steal
 awk 'function f(x) { return x == "-" ? "-" : sprintf("%.0f", x) }
-     { printf "%-9s %6s | %6s %7s %7s | %6s %7s %7s | %6s %6s | %6s %6s | %6s %6s | %6s %6s | %5s %s\n",
+     { printf "%-9s %6s | %6s %7s %7s | %6s %7s %7s | %6s %6s | %6s %6s | %6s %6s | %6s %6s | %5s %4s %s\n",
        $1, $2, f($3), f($4), f($5), f($7), f($8), f($9), f($11), f($12), f($15), f($16), f($19), f($20),
-       f($23), f($24), $27, $28 }' "$out/lat.txt"
+       f($23), f($24), $27, $28, $29 }' "$out/lat.txt"
 
 # medians over the runs of one configuration: med CFG COLUMN (lat.txt),
 # fmed CFG FEDERATE COLUMN (fed.txt); runs are named CFG-I
@@ -256,6 +261,11 @@ row "release(T) -> state(T) p50/p99 us" lat 23 24
 printf "  %-36s" "load (1-min average), median"
 for cfg in $configs; do
   printf " %24s" "$(awk -v g="$cfg" '{ k = $1; sub(/-[0-9]+$/, "", k) } k == g { print $27 }' "$out/lat.txt" | bench_median)"
+done
+echo
+printf "  %-36s" "hypervisor steal % of CPU, median"
+for cfg in $configs; do
+  printf " %24s" "$(awk -v g="$cfg" '{ k = $1; sub(/-[0-9]+$/, "", k) } k == g { print $29 }' "$out/lat.txt" | bench_median)"
 done
 echo
 printf "  %-36s" "missed deadlines, all runs"
