@@ -38,6 +38,10 @@
 #   ratio        frame p50 / (hops x ddsperf one-way p50), hops = 2 (below).
 #   steal%       the share of CPU time the hypervisor kept from this virtual
 #                machine during the run (/proc/stat, bench_lib.sh).
+#   lcac-sim ms  the machine's speed in each round: the wall time of one
+#                lcac-sim beach run (the same 1,800 frames in one thread, no
+#                DDS; bench_calibrate).  This machine's windows differ by 2x
+#                and more in it, and the federation's figures move with it.
 #
 # Hops on a frame's critical path: federates/README.md's table gives
 # CraftState(T) -> overland -> OverlandForces(T) -> motion -> CraftState(T+5)
@@ -177,7 +181,7 @@ measure() {
 }
 
 echo "bench_federation: $scenario in lockstep, $repeat runs per hosting, ddsperf ${dsecs} s; $(nproc) cores; rt-priority ${rt[1]:-none}; cpu-latency-us ${latency:-none}; results in $out"
-: >"$out/runs.txt"; : >"$out/ddsperf.txt"
+: >"$out/runs.txt"; : >"$out/ddsperf.txt"; : >"$out/calibrate.txt"
 for i in $(seq 1 "$repeat"); do
   # interleaved, so a change in the machine's load falls on both hostings
   measure processes processes "$i" $((79 + i)) "$scenario"
@@ -192,6 +196,7 @@ for i in $(seq 1 "$repeat"); do
   echo "processes $i $(bench_ddsperf $((87 + i)) "$dsecs" "$out/ddsperf-$i.out") $l" >>"$out/ddsperf.txt"
   l=$(bench_load)
   echo "local $i $(bench_ddsperf $((90 + i)) "$dsecs" "$out/ddsperf-local-$i.out" local) $l" >>"$out/ddsperf.txt"
+  echo "$i $(bench_calibrate "$root" "$out/lcac-sim-$i.csv") $(bench_load)" >>"$out/calibrate.txt"
 done
 # one run of a short scenario per hosting: the CPU a frame costs beyond the
 # fixed costs (start-up, discovery, plots) is the difference of the two CPU
@@ -210,6 +215,11 @@ echo
 echo "ddsperf one-way latency (us; half the ping round trip, 12 B):"
 printf "%-9s %s %8s %8s %5s\n" between run p50 p99 load
 awk '{ printf "%-9s %s %8s %8s %5s\n", $1, $2, $3, $4, $5 }' "$out/ddsperf.txt"
+
+echo
+echo "the machine's speed (lcac-sim beach, 1,800 frames in one thread, wall ms; the same work each round):"
+awk '{ printf "  round %s: %s ms (load %s)\n", $1, $2, $3 }' "$out/calibrate.txt"
+echo "  median: $(cut -d' ' -f2 "$out/calibrate.txt" | bench_median) ms"
 
 col() { awk -v h="$1" -v c="$2" '$1 == h { print $c }' "$3" | bench_median; }
 dp50=$(col processes 3 "$out/ddsperf.txt") dp99=$(col processes 4 "$out/ddsperf.txt")

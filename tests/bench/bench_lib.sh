@@ -63,6 +63,20 @@ bench_ddsperf() {
   echo "$(cut -d' ' -f1 <<<"$lines" | bench_median) $(cut -d' ' -f2 <<<"$lines" | bench_median)"
 }
 
+# bench_calibrate ROOT OUT: the machine's speed now, as the wall time in ms of
+# one lcac-sim beach run (1,800 frames of the whole model in one thread, no
+# DDS, its CSV to OUT): the same work every time, so a slower window of a
+# shared virtual machine shows here as it shows in the federation's figures.
+# Prints "-" when lcac-sim is not built.
+bench_calibrate() {
+  local sim=${LCAC_BUILD:-$1/build}/core/lcac-sim t0 t1
+  [ -x "$sim" ] || { echo "-"; return; }
+  t0=$(date +%s%N)
+  timeout 60 "$sim" --scenario beach --out "$2" --quiet || { echo "-"; return; }
+  t1=$(date +%s%N)
+  echo $(( (t1 - t0) / 1000000 ))
+}
+
 # bench_find_fed ROOT: the launcher lcac-federation in $LCAC_BUILD,
 # or in build/ of the repository ROOT.
 bench_find_fed() {

@@ -48,6 +48,8 @@
 #                plus the change in motion's publication lag;
 #                release->state = CraftState(T).ts - schedule(T): motion's
 #                wake-up and publication after the release.
+#   sim ms       the machine's speed just before each run: the wall time of
+#                one lcac-sim beach run (bench_lib.sh bench_calibrate).
 #   steal        the share of CPU time the hypervisor kept from this virtual
 #                machine during the run (/proc/stat): on a host busy
 #                elsewhere every figure above degrades with it.
@@ -154,6 +156,7 @@ for cfg in $configs; do
     rt-lat) extra=(--rt-priority "$prio" --cpu-latency-us 0) ;;
     rt-spin) extra=(--rt-priority "$prio" --spin-us "$spin") ;;
   esac
+  calib=$(bench_calibrate "$root" "$out/lcac-sim-$cfg-$i.csv")
   run=$cfg-$i dir="$out/$cfg-$i" load=$(bench_load) mark=$(bench_cpu_mark)
   timeout $((bound + 30)) "$fed" --scenario "$scenario" --mode realtime --hosting "$hosting" --out "$dir" \
     --domain $domain --exercise "bench-rt-$$-$cfg-$i" --timeout $bound "${extra[@]}" >"$out/$run.log" 2>&1
@@ -197,7 +200,7 @@ for cfg in $configs; do
     r2f="- - - 0" r2s="- - - 0"
   fi
   frames=$(sqlite3 "$db" "SELECT count(*) FROM $cs")
-  echo "$run $frames $per30 $per50 $s2f $r2f $s2s $r2s $load $rc $steal" >>"$out/lat.txt"
+  echo "$run $frames $per30 $per50 $s2f $r2f $s2s $r2s $load $rc $steal $calib" >>"$out/lat.txt"
 done
 done
 
@@ -208,13 +211,14 @@ printf "%-9s %-10s %11s %8s %8s %8s %6s %7s %5s\n" run federate "period ms" "err
 awk '{ printf "%-9s %-10s %11s %8s %8s %8s %6s %7s %5s\n", $1, $2, $3, $4, $5, $6, $7, $8, $9 }' "$out/fed.txt"
 echo
 echo "from the recording (us): period error |interval - period| of CraftState (30 Hz) and TerrainPoints (50 Hz); latencies"
-echo "(steal: the % of CPU time the hypervisor kept from this machine during the run, /proc/stat)"
-printf "%-9s %6s | %-22s | %-22s | %-13s | %-13s | %-13s | %-13s | %5s %4s %s\n" run frames "30 Hz p50 p99 max" "50 Hz p50 p99 max" \
-  "state->forces" "release->forc" "state->state" "release->stat" load exit steal
+echo "(steal: the % of CPU time the hypervisor kept from this machine during the run, /proc/stat; sim ms: the"
+echo "machine's speed just before the run, the wall time of one lcac-sim beach run, bench_lib.sh bench_calibrate)"
+printf "%-9s %6s | %-22s | %-22s | %-13s | %-13s | %-13s | %-13s | %5s %4s %5s %s\n" run frames "30 Hz p50 p99 max" "50 Hz p50 p99 max" \
+  "state->forces" "release->forc" "state->state" "release->stat" load exit steal "sim ms"
 awk 'function f(x) { return x == "-" ? "-" : sprintf("%.0f", x) }
-     { printf "%-9s %6s | %6s %7s %7s | %6s %7s %7s | %6s %6s | %6s %6s | %6s %6s | %6s %6s | %5s %4s %s\n",
+     { printf "%-9s %6s | %6s %7s %7s | %6s %7s %7s | %6s %6s | %6s %6s | %6s %6s | %6s %6s | %5s %4s %5s %s\n",
        $1, $2, f($3), f($4), f($5), f($7), f($8), f($9), f($11), f($12), f($15), f($16), f($19), f($20),
-       f($23), f($24), $27, $28, $29 }' "$out/lat.txt"
+       f($23), f($24), $27, $28, $29, $30 }' "$out/lat.txt"
 
 # medians over the runs of one configuration: med CFG COLUMN (lat.txt),
 # fmed CFG FEDERATE COLUMN (fed.txt); runs are named CFG-I
@@ -266,6 +270,11 @@ echo
 printf "  %-36s" "hypervisor steal % of CPU, median"
 for cfg in $configs; do
   printf " %24s" "$(awk -v g="$cfg" '{ k = $1; sub(/-[0-9]+$/, "", k) } k == g { print $29 }' "$out/lat.txt" | bench_median)"
+done
+echo
+printf "  %-36s" "lcac-sim beach ms (speed), median"
+for cfg in $configs; do
+  printf " %24s" "$(awk -v g="$cfg" '{ k = $1; sub(/-[0-9]+$/, "", k) } k == g { print $30 }' "$out/lat.txt" | bench_median)"
 done
 echo
 printf "  %-36s" "missed deadlines, all runs"
