@@ -126,8 +126,9 @@ int lcac_fed_cpu_latency_hold(int latency_us, char *err, size_t err_size)
     }
     const int fd = open(LCAC_FED_CPU_LATENCY_PATH, O_WRONLY | O_CLOEXEC);
     if (fd < 0) {
-        snprintf(err, err_size, "--cpu-latency-us %d: cannot open %s: %s (needs root)",
-                 latency_us, LCAC_FED_CPU_LATENCY_PATH, strerror(errno));
+        const int denied = errno == EACCES || errno == EPERM;
+        snprintf(err, err_size, "--cpu-latency-us %d: cannot open %s: %s%s", latency_us,
+                 LCAC_FED_CPU_LATENCY_PATH, strerror(errno), denied ? " (needs root)" : "");
         return -1;
     }
     /* the kernel takes the request as a binary 32-bit integer */

@@ -57,8 +57,9 @@ int lcac_fed_cpus_apply(const char *list, char *err, size_t err_size);
  * polls instead of halting.  On a virtual machine a halted vCPU is woken
  * by the hypervisor, tens of microseconds, and every hop of a frame wakes
  * one (a sample's receive thread, the federate waiting for it): lockstep
- * in one lcac-host went from about 6,600 to 8,100-9,600 frames/s here
- * with the request at 0 (tests/bench/README.md).  The price is an idle CPU
+ * in one lcac-host went from 8,363 to 10,695 and from 8,702 to 9,346
+ * frames/s here with the request at 0, at the medians of two benchmark
+ * runs (tests/bench/README.md, "Measured 2026-12-21").  The price is an idle CPU
  * that spins (power, and on a VM the host's CPU) for as long as it is held.
  * The request is the system's, the strictest of all those open wins, and
  * it ends when the file is closed (by lcac_fed_cpu_latency_release or the
