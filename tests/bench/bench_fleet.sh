@@ -27,6 +27,11 @@
 #   rss          the federates' max RSS summed (each federate program runs
 #                under /usr/bin/time through a wrapper in LCAC_FEDERATES_DIR),
 #                MB; mem/craft = (rss(N) - rss(1)) / (N - 1), KB.
+#   sim_ms       the machine's speed just before the run: the wall time of
+#                one lcac-sim beach run (bench_lib.sh bench_calibrate); this
+#                shared machine's slow windows take 2x and more.
+#   steal%       the share of CPU time the hypervisor kept from this virtual
+#                machine during the run (/proc/stat).
 #   per role     each federate process's CPU seconds (user + sys) and max
 #                RSS in MB, from the same /usr/bin/time.
 #
@@ -94,8 +99,8 @@ for r in scenario weight visual media propulsion overland motion recorder; do
 done
 
 declare -A cpu1 rss1
-printf '%-9s %5s %7s %8s %7s %7s %9s %9s %9s %8s %9s  %s\n' mode craft frames frames/s wall late \
-  missed cpu/cf_us marg/cf_us rss_MB mem/craft per-role\ cpu_s/rss_MB
+printf '%-9s %5s %7s %8s %7s %7s %9s %9s %9s %8s %9s %6s %6s  %s\n' mode craft frames frames/s wall late \
+  missed cpu/cf_us marg/cf_us rss_MB mem/craft sim_ms steal% per-role\ cpu_s/rss_MB
 for mode in $modes; do
   for n in $counts; do
     if [ "$mode" = lockstep ]; then secs=$lock_s bound=400
@@ -107,11 +112,14 @@ for mode in $modes; do
     ex=fleet-bench-$$-$mode-$n dir=$work/$mode-$n
     times=$work/$mode-$n.times
     mkdir -p "$times"
+    calib=$(bench_calibrate "$root" "$work/lcac-sim-$mode-$n.csv")
+    mark=$(bench_cpu_mark)
     FLEET_TIMES=$times LCAC_FEDERATES_DIR=$wrap timeout $((bound + 30)) \
       /usr/bin/time -f '%e %U %S %M' -o "$work/$mode-$n.time" \
       "$fed" --scenario "$sc" --mode "$mode" --craft-count "$n" --out "$dir" \
       --domain $domain --exercise "$ex" --timeout "$bound" "${prio[@]}" > "$work/$mode-$n.log" 2>&1
     rc=$?
+    steal=$(bench_steal $mark)
     read -r wall user sys _ < <(tail -1 "$work/$mode-$n.time" 2>/dev/null || echo "- 0 0 0")
     if [ $rc -ne 0 ] || [ ! -s "$dir/summary.txt" ]; then
       printf '%-9s %5s  run failed (exit %s): see %s\n' "$mode" "$n" "$rc" "$work/$mode-$n.log"
@@ -134,8 +142,8 @@ for mode in $modes; do
       marg=$(echo "$cpu ${cpu1[$mode]} $n $frames" | awk '{ printf "%.0f", 1e6 * ($1 - $2) / (($3 - 1) * $4) }')
       mem=$(echo "$rss ${rss1[$mode]} $n" | awk '{ printf "%.0fK", 1024 * ($1 - $2) / ($3 - 1) }')
     else marg=- mem=-; fi
-    printf '%-9s %5s %7s %8s %7.1f %7s %9s %9s %8s %9s %9s  %s\n' "$mode" "$n" "$frames" "$fps" \
-      "$wall" "$late" "$missed" "$cpucf" "$marg" "$rss" "$mem" "$roles"
+    printf '%-9s %5s %7s %8s %7.1f %7s %9s %9s %8s %9s %9s %6s %6s  %s\n' "$mode" "$n" "$frames" "$fps" \
+      "$wall" "$late" "$missed" "$cpucf" "$marg" "$rss" "$mem" "$calib" "$steal" "$roles"
   done
 done
 echo "(load average now $(bench_load); runs kept in ${out:-a temporary folder})"
