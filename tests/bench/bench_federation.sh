@@ -73,9 +73,10 @@
 # --timeout bounds each federation run (default 30 s; beach takes about 6 s,
 # a run whose recorder lost a sample waits the whole 30 s); --short is the
 # short scenario of the marginal CPU (default hover, 600 frames).  The whole
-# benchmark takes about REPEAT x (4 runs + 2 ddsperf) x 10 s + 4 short runs.
+# benchmark takes about REPEAT x (4 runs, 6 with --cpu-latency-us, + 2 ddsperf) x 10 s
+# + 4 short runs.
 # The federation is $LCAC_BUILD/federates/lcac-federation (default build/).
-# Domains 60..67 and 80..93 (this benchmark's: 79+i processes, 82+i threads,
+# Domains 60..67, 73..78 and 80..93 (this benchmark's: 79+i processes, 82+i threads,
 # 59+i pinned, 63+i thr-pinned, 86, 87, 63 and 67 the short runs, 87+i and
 # 90+i ddsperf; 72+i pin-lat, 75+i thr-lat), partitions bench-fed-PID-*,
 # loopback only.
