@@ -26,8 +26,8 @@ add_custom_target(bench COMMAND bench_core COMMAND bench_terrain COMMAND bench_f
 
 # The federation benchmarks (issue 6): shell scripts over lcac-federation,
 # custom targets (never tests): they print figures, bounded in time.
-#   cmake --build build --target bench_federation   # lockstep, both hostings, ddsperf (~2 min)
-#   cmake --build build --target bench_realtime     # 3 x 3 x 60 s in real time (~10 min)
+#   cmake --build build --target bench_federation   # lockstep, both hostings, ddsperf (~3 min)
+#   cmake --build build --target bench_realtime     # 4 x 3 x 60 s in real time (~14 min)
 add_custom_target(bench_federation
   COMMAND ${CMAKE_COMMAND} -E env LCAC_BUILD=${CMAKE_BINARY_DIR}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_federation.sh
