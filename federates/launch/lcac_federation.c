@@ -11,7 +11,8 @@
  * (or reversed), shows the recorder's progress (its FederateStatus tick,
  * read by a status reader of this program's own federate "launcher"),
  * waits for all of them within --timeout (SIGTERM, then SIGKILL, to every
- * child on timeout or on SIGINT/SIGTERM) and leaves in DIR:
+ * child on timeout, on SIGINT/SIGTERM, or when a federate without a hot
+ * standby fails by itself) and leaves in DIR:
  *   trajectory.csv     the recorder's CSV, lcac-sim's columns (--craft-count N
  *                      > 1: trajectory-craft-ID.csv for each craft ID 1..N)
  *   recording.sqlite   every sample of every topic
@@ -90,6 +91,7 @@ typedef struct options {
     int pin;                 /* --pin: the critical path on a CPU of its own (cpu_plan.h) */
     char pin_path[LCAC_FED_CPUS_LEN], pin_rest[LCAC_FED_CPUS_LEN]; /* its --cpus lists */
     const char *cpu_latency_us; /* --cpu-latency-us US: passed on to every federate; NULL none */
+    double input_timeout_s;     /* --input-timeout S, each federate's --timeout; 0: the default */
 } options;
 
 typedef struct child {
@@ -125,6 +127,9 @@ static void usage(FILE *f)
             "  --exercise NAME   the partition (default lcac-PID)\n"
             "  --reverse         start the federates in reverse order\n"
             "  --timeout S       the whole run's bound, seconds (default 600)\n"
+            "  --input-timeout S each federate gives up waiting for an input after S seconds\n"
+            "                    (its --timeout; default the run's bound, at most 60): below\n"
+            "                    the run's bound, a stalled federate is named by the others\n"
             "  --stagger S       wait S seconds between starting two federates (late joiners)\n"
             "  --hosting H       processes (default: one per federate) or threads (all in one\n"
             "                    lcac-host process, one thread each)\n"
@@ -191,10 +196,10 @@ static int parse_args(int argc, char **argv, options *o)
         {"standby", required_argument, NULL, 'B'},  {"rt-priority", required_argument, NULL, 'P'},
         {"spin-us", required_argument, NULL, 'W'},  {"craft-count", required_argument, NULL, 'N'},
         {"pin", no_argument, NULL, 'I'},            {"cpu-latency-us", required_argument, NULL, 'L'},
-        {NULL, 0, NULL, 0}};
+        {"input-timeout", required_argument, NULL, 'J'}, {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (options){"beach", "lcac-federation-out", "lockstep", (int)(120 + pid % 111), "", 0,
-                   600.0, 0.0, 0, 0, NULL, {0, 0}, NULL, NULL, 1, 0, "", "", NULL};
+                   600.0, 0.0, 0, 0, NULL, {0, 0}, NULL, NULL, 1, 0, "", "", NULL, 0.0};
     snprintf(o->exercise, sizeof o->exercise, "lcac-%ld", pid);
     int ch;
     while ((ch = getopt_long(argc, argv, "s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
@@ -298,6 +303,14 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             break;
+        case 'J':
+            o->input_timeout_s = strtod(optarg, &end);
+            if (end == optarg || *end != '\0' || !(o->input_timeout_s > 0.0) ||
+                !isfinite(o->input_timeout_s)) {
+                fprintf(stderr, "lcac-federation: --input-timeout: seconds > 0, got '%s'\n", optarg);
+                return -1;
+            }
+            break;
         case 'h': return 1;
         default: return -1;
         }
@@ -398,7 +411,10 @@ static int spawn_child(const options *o, child *c, const char *program, const ch
     snprintf(craft_count, sizeof craft_count, "%d", o->craft_count);
     snprintf(saves, sizeof saves, "%s/saves", o->out);
     snprintf(domain, sizeof domain, "%d", o->domain);
-    snprintf(timeout, sizeof timeout, "%g", o->timeout_s < 60.0 ? o->timeout_s : 60.0);
+    const double input_timeout_s = o->input_timeout_s > 0.0 ? o->input_timeout_s
+                                   : o->timeout_s < 60.0    ? o->timeout_s
+                                                            : 60.0;
+    snprintf(timeout, sizeof timeout, "%g", input_timeout_s);
     snprintf(db, sizeof db, "%s/recording.sqlite", o->out);
     snprintf(csv, sizeof csv, "%s/trajectory.csv", o->out);
     if (snprintf(log, sizeof log, "%s/%s.log", logs_dir, c->name ? c->name : c->role) >=
@@ -518,6 +534,24 @@ static int reap(child *kids, int n)
         }
     }
     return running;
+}
+
+/* The first federate that ended by itself with a failure (a federate exits
+ * non-zero when it gives up: an input that never came, a refused join) and
+ * whose role has no hot standby to take over from it: its index, or -1.
+ * The run cannot complete without it, so the others are stopped. */
+static int failed_alone(const child *kids, int n, const options *o)
+{
+    for (int i = 0; i < n; i++) {
+        const child *c = &kids[i];
+        if (!c->done || !WIFEXITED(c->status) || WEXITSTATUS(c->status) == 0)
+            continue;
+        const int covered = c->role && ((o->standby[0] && strcmp(c->role, "overland") == 0) ||
+                                        (o->standby[1] && strcmp(c->role, "motion") == 0));
+        if (!covered)
+            return i;
+    }
+    return -1;
 }
 
 static void kill_all(child *kids, int n, int sig)
@@ -917,6 +951,13 @@ int main(int argc, char **argv)
                     last_pct = pct;
                 }
             }
+        }
+        const int gave_up = failed ? -1 : failed_alone(waited, n_waited, &o);
+        if (gave_up >= 0) {
+            const child *c = &waited[gave_up];
+            fprintf(stderr, "\nlcac-federation: %s failed (exit %d): stopping the federates\n",
+                    c->name ? c->name : c->role ? c->role : "lcac-host", WEXITSTATUS(c->status));
+            failed = 1;
         }
         if (failed && kill_at < 0.0) {
             kill_all(waited, n_waited, SIGTERM);

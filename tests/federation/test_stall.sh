@@ -6,9 +6,10 @@
 #     CraftState, say every 2 s that they wait for it from motion (with its
 #     last state and tick), and the run then completes with lcac-sim's CSV
 #     byte for byte: the federation waited, nothing was lost;
-#   - for longer than the federates' timeout (8 s): the federation gives up
-#     with a message naming the topic, the tick and motion, and
-#     lcac-federation ends by itself, failed, within a bounded time.
+#   - for longer than the federates' input timeout (--input-timeout 8, the
+#     run's bound 30 s): the federation gives up with a message naming the
+#     topic, the tick and motion, and lcac-federation ends by itself, failed,
+#     before its own bound (so the federates, not the launcher, gave up).
 # And the recorder, nobody's input, stopped for 3 s: the writers keep only
 # their last 64 samples per craft, so the lockstep scenario holds the frames
 # until it catches up (scenario.c), says so, and nothing is lost.
@@ -74,7 +75,7 @@ check "3 s stall: the CSV equals lcac-sim's byte for byte" cmp -s "$work/beach.c
 ex="stall-$$-2" dir="$work/long"
 mkdir -p "$dir"
 t0=$(date +%s)
-"$fed" --scenario beach --out "$dir" --timeout 8 --domain $domain --exercise "$ex" \
+"$fed" --scenario beach --out "$dir" --timeout 30 --input-timeout 8 --domain $domain --exercise "$ex" \
   > "$work/long.out" 2>&1 &
 run=$!
 pid=$(role_pid motion "$ex") || fail "no motion federate"
@@ -86,6 +87,8 @@ t1=$(date +%s)
 [ $rc -ne 0 ] && pass "long stall: lcac-federation failed (exit $rc) after $((t1 - t0)) s, by itself" \
   || fail "long stall: lcac-federation reported success"
 [ $((t1 - t0)) -le 40 ] && pass "long stall: ended within 40 s" || fail "long stall: took $((t1 - t0)) s"
+! grep -q "timeout after" "$work/long.out" && pass "long stall: the federates gave up, not the launcher's bound" \
+  || fail "long stall: the launcher's own 30 s bound ended it: $(grep "timeout after" "$work/long.out")"
 msg=$(grep -hE "no lcac_CraftState for tick [0-9]+ within [0-9.]+ s: motion .* stalled or gone" "$dir"/logs/*.log | head -1)
 [ -n "$msg" ] && pass "long stall: the message names the topic, the tick and motion: ${msg#*] }" \
   || fail "long stall: no message naming motion"
