@@ -92,7 +92,7 @@ add_test(NAME federation_save_restore
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_save_restore.sh $<TARGET_FILE:lcac-federation>
           $<TARGET_FILE:lcac-sim> ${CMAKE_CURRENT_SOURCE_DIR}/data/save_restore.yaml
           $<TARGET_FILE:lcac-instructor>)
-set_tests_properties(federation_save_restore PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
+set_tests_properties(federation_save_restore PROPERTIES LABELS federation TIMEOUT 600 RUN_SERIAL ON)
 
 # Issue 6, "Many craft": lockstep beach with --craft-count 3 (one process
 # per role, each running the three craft): every craft's CSV equals

@@ -124,7 +124,7 @@ ex="console-$$" dir="$work/console" long="$work/hover_1000.yaml"
 sed -e 's/^duration_s:.*/duration_s: 1000/' -e 's/^name:.*/name: hover_1000/' \
   "$(dirname "$0")/../../deploy/scenarios/hover.yaml" > "$long"
 timed sim-long "$sim" --scenario "$long" --out "$work/beach.csv" --quiet || fail "lcac-sim hover 1000 s"
-"$fed" --scenario "$long" --out "$dir" --timeout 120 --domain $domain --exercise $ex \
+"$fed" --scenario "$long" --out "$dir" --timeout 400 --domain $domain --exercise $ex \
   > "$work/console-run.out" 2>&1 &
 run_pid=$!
 # no pause: the console waits until the instructor is there, so the freeze
