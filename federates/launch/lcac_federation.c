@@ -184,6 +184,20 @@ static int integer_option(const char *name, const char *arg, long lo, long hi, l
     return 0;
 }
 
+/* --NAME's argument, a finite number of seconds > 0, into *v; 0, or -1 with
+ * a message on stderr. */
+static int seconds_option(const char *name, const char *arg, double *v)
+{
+    char *end;
+    const double x = strtod(arg, &end);
+    if (end == arg || *end != '\0' || !(x > 0.0) || !isfinite(x)) {
+        fprintf(stderr, "lcac-federation: --%s: seconds > 0, got '%s'\n", name, arg);
+        return -1;
+    }
+    *v = x;
+    return 0;
+}
+
 static int parse_args(int argc, char **argv, options *o)
 {
     static const struct option longopts[] = {
@@ -297,19 +311,12 @@ static int parse_args(int argc, char **argv, options *o)
             snprintf(o->exercise, sizeof o->exercise, "%s", optarg);
             break;
         case 't':
-            o->timeout_s = strtod(optarg, &end);
-            if (end == optarg || *end != '\0' || !(o->timeout_s > 0.0) || !isfinite(o->timeout_s)) {
-                fprintf(stderr, "lcac-federation: --timeout: seconds > 0, got '%s'\n", optarg);
+            if (seconds_option("timeout", optarg, &o->timeout_s) != 0)
                 return -1;
-            }
             break;
         case 'J':
-            o->input_timeout_s = strtod(optarg, &end);
-            if (end == optarg || *end != '\0' || !(o->input_timeout_s > 0.0) ||
-                !isfinite(o->input_timeout_s)) {
-                fprintf(stderr, "lcac-federation: --input-timeout: seconds > 0, got '%s'\n", optarg);
+            if (seconds_option("input-timeout", optarg, &o->input_timeout_s) != 0)
                 return -1;
-            }
             break;
         case 'h': return 1;
         default: return -1;
@@ -536,19 +543,25 @@ static int reap(child *kids, int n)
     return running;
 }
 
+/* 1 when kids[0..n) hold a hot standby of role, else 0. */
+static int has_standby(const child *kids, int n, const char *role)
+{
+    for (int j = 0; j < n; j++)
+        if (kids[j].standby && role && strcmp(kids[j].role, role) == 0)
+            return 1;
+    return 0;
+}
+
 /* The first federate that ended by itself with a failure (a federate exits
  * non-zero when it gives up: an input that never came, a refused join) and
  * whose role has no hot standby to take over from it: its index, or -1.
  * The run cannot complete without it, so the others are stopped. */
-static int failed_alone(const child *kids, int n, const options *o)
+static int failed_alone(const child *kids, int n)
 {
     for (int i = 0; i < n; i++) {
         const child *c = &kids[i];
-        if (!c->done || !WIFEXITED(c->status) || WEXITSTATUS(c->status) == 0)
-            continue;
-        const int covered = c->role && ((o->standby[0] && strcmp(c->role, "overland") == 0) ||
-                                        (o->standby[1] && strcmp(c->role, "motion") == 0));
-        if (!covered)
+        if (c->done && WIFEXITED(c->status) && WEXITSTATUS(c->status) != 0 &&
+            !has_standby(kids, n, c->role))
             return i;
     }
     return -1;
@@ -952,7 +965,7 @@ int main(int argc, char **argv)
                 }
             }
         }
-        const int gave_up = failed ? -1 : failed_alone(waited, n_waited, &o);
+        const int gave_up = failed ? -1 : failed_alone(waited, n_waited);
         if (gave_up >= 0) {
             const child *c = &waited[gave_up];
             fprintf(stderr, "\nlcac-federation: %s failed (exit %d): stopping the federates\n",
