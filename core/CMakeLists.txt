@@ -14,10 +14,15 @@ add_library(lcac_core STATIC
   src/pressure_reference.c
   src/solver.c
   src/forces.c
+  src/resistance.c
   src/cushion.c
+  src/coupled.c
+  src/overland_input.c
   src/motion.c
   src/weight.c
   src/propulsion.c
+  src/propeller.c
+  src/rudder.c
   src/terrain_analytic.c
   src/trim.c
   src/terrain.c

@@ -47,11 +47,22 @@ enum field_kind { FIELD_NUMBER, FIELD_INT, FIELD_VEC3 };
     X(fan_design_speed_rpm, FIELD_NUMBER)               \
     X(fan_lag_s, FIELD_NUMBER)                          \
     X(fan_min_slope_flow_cfs, FIELD_NUMBER)             \
-    X(prop_max_thrust_lbf, FIELD_NUMBER)                \
-    X(prop_zero_thrust_speed_fps, FIELD_NUMBER)         \
+    X(prop_shaft_power_hp, FIELD_NUMBER)                \
+    X(prop_disc_diameter_ft, FIELD_NUMBER)              \
+    X(prop_efficiency, FIELD_NUMBER)                    \
     X(prop_position_body_ft, FIELD_VEC3)                \
     X(bow_thruster_max_lbf, FIELD_NUMBER)               \
     X(bow_thruster_position_body_ft, FIELD_VEC3)        \
+    X(rudder_area_ft2, FIELD_NUMBER)                    \
+    X(rudder_lift_slope_per_rad, FIELD_NUMBER)          \
+    X(rudder_stall_deg, FIELD_NUMBER)                   \
+    X(rudder_post_stall_lift_fraction, FIELD_NUMBER)    \
+    X(rudder_position_body_ft, FIELD_VEC3)              \
+    X(aero_cda_x_ft2, FIELD_NUMBER)                     \
+    X(aero_cda_y_ft2, FIELD_NUMBER)                     \
+    X(aero_centre_body_ft, FIELD_VEC3)                  \
+    X(skirt_drag_gap_scale_ft, FIELD_NUMBER)            \
+    X(skirt_drag_speed_band_fps, FIELD_NUMBER)          \
     X(gyration_radius_ft, FIELD_VEC3)                   \
     X(gc_height_below_cg_ft, FIELD_NUMBER)              \
     X(pressure_sweeps, FIELD_INT)

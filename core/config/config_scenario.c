@@ -12,9 +12,11 @@
  *                 step_north_ft, step_east_ft}, ...]      optional
  *     weight: {gross_weight_lbf, cg_shift_body_ft}
  *     start: {mode, north_ft, east_ft, heading_deg, speed_fps}
- *     controls: [{t_s, lift_throttle, prop_pitch, bow_thrust, bow_azimuth_deg}, ...]
+ *     controls: [{t_s, lift_throttle, prop_pitch, bow_thrust, bow_azimuth_deg,
+ *                 rudder_deg}, ...]
  *
- * Degrees in the file are radians in the struct.  A feature entry with a
+ * Degrees in the file are radians in the struct, except rudder_deg, which
+ * the controls keep in degrees.  A feature entry with a
  * count stands for that many cylinders (an object, "Objects on the
  * Terrain"), each shifted by the step from the one before; each stands on
  * the terrain, its base Down being minus the terrain's altitude at its
@@ -649,7 +651,8 @@ static int pair_in_range(const lcac_ymap *m, const char *key, const double v[2],
 static int read_keyframe(const lcac_ymap *root, yaml_node_t *seq, size_t i, lcac_scenario *s)
 {
     static const char *const keys[] = {"t_s",        "lift_throttle",   "prop_pitch",
-                                       "bow_thrust", "bow_azimuth_deg", NULL};
+                                       "bow_thrust", "bow_azimuth_deg", "rudder_deg",
+                                       NULL};
     lcac_control_keyframe *kf = &s->keyframes[i];
     lcac_controls *c = &kf->controls;
     double azimuth_deg[2] = {0.0, 0.0};
@@ -660,7 +663,8 @@ static int read_keyframe(const lcac_ymap *root, yaml_node_t *seq, size_t i, lcac
         lcac_ymap_number_opt(&km, "lift_throttle", &c->lift_throttle) != 0 ||
         lcac_ymap_numbers_opt(&km, "prop_pitch", 2, c->prop_pitch) != 0 ||
         lcac_ymap_numbers_opt(&km, "bow_thrust", 2, c->bow_thrust) != 0 ||
-        lcac_ymap_numbers_opt(&km, "bow_azimuth_deg", 2, azimuth_deg) != 0)
+        lcac_ymap_numbers_opt(&km, "bow_azimuth_deg", 2, azimuth_deg) != 0 ||
+        lcac_ymap_number_opt(&km, "rudder_deg", &c->rudder_deg) != 0)
         return -1;
     if (i == 0 && !(kf->t_s >= 0.0))
         return lcac_ymap_fail(&km, "t_s", "the first keyframe must be at t_s >= 0, got %g",
@@ -671,7 +675,8 @@ static int read_keyframe(const lcac_ymap *root, yaml_node_t *seq, size_t i, lcac
                               s->keyframes[i - 1].t_s);
     if (in_range(&km, "lift_throttle", c->lift_throttle, 0.0, 1.0) != 0 ||
         pair_in_range(&km, "prop_pitch", c->prop_pitch, -1.0, 1.0) != 0 ||
-        pair_in_range(&km, "bow_thrust", c->bow_thrust, 0.0, 1.0) != 0)
+        pair_in_range(&km, "bow_thrust", c->bow_thrust, 0.0, 1.0) != 0 ||
+        in_range(&km, "rudder_deg", c->rudder_deg, -LCAC_RUDDER_MAX_DEG, LCAC_RUDDER_MAX_DEG) != 0)
         return -1;
     c->bow_azimuth_rad[0] = azimuth_deg[0] * DEG_TO_RAD;
     c->bow_azimuth_rad[1] = azimuth_deg[1] * DEG_TO_RAD;

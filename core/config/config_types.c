@@ -1,11 +1,14 @@
 /*
  * config_types.c - the terrain-type table (deploy/terrain/types.yaml): the
  * friction coefficient of skirt and hull on each kind of ground (the
- * paper's "Surface Data"), and which kinds are water.
+ * paper's "Surface Data"), the skirt drag coefficient on cushion (the drag
+ * of the skirt's fingers brushing the ground, as a share of the weight at
+ * zero gap; resistance.c has the drag law; a type without the key has
+ * none), and which kinds are water.
  *
  *     types:
- *       - {name: concrete, friction_coef: 0.35}
- *       - {name: water,    friction_coef: 0.0, water: true}
+ *       - {name: concrete, friction_coef: 0.35, skirt_drag_coef: 0.02}
+ *       - {name: water,    friction_coef: 0.0, skirt_drag_coef: 0.0, water: true}
  *
  * A type's index in the table is its number everywhere else (terrain
  * bands, the triangle database, the media topic), so the order of the file
@@ -19,10 +22,12 @@
 
 /* Friction coefficients outside this range are taken for typing errors. */
 #define TYPES_FRICTION_MAX LCAC_FRICTION_COEF_MAX
+/* A skirt drag above half the weight is no ground a craft hovers over. */
+#define TYPES_SKIRT_DRAG_MAX LCAC_SKIRT_DRAG_COEF_MAX
 
 static int read_type(const lcac_ymap *root, yaml_node_t *seq, size_t i, lcac_terrain_types *t)
 {
-    static const char *const keys[] = {"name", "friction_coef", "water", NULL};
+    static const char *const keys[] = {"name", "friction_coef", "skirt_drag_coef", "water", NULL};
     lcac_terrain_type *ty = &t->types[i];
     lcac_ymap m;
     int prev;
@@ -30,6 +35,7 @@ static int read_type(const lcac_ymap *root, yaml_node_t *seq, size_t i, lcac_ter
     if (lcac_ymap_item(root, "types", seq, i, keys, &m) != 0 ||
         lcac_ymap_string(&m, "name", ty->name, sizeof ty->name) != 0 ||
         lcac_ymap_number(&m, "friction_coef", &ty->friction_coef) != 0 ||
+        lcac_ymap_number_opt(&m, "skirt_drag_coef", &ty->skirt_drag_coef) != 0 ||
         lcac_ymap_bool_opt(&m, "water", &ty->is_water) != 0)
         return -1;
     if (ty->name[0] == '\0')
@@ -41,6 +47,9 @@ static int read_type(const lcac_ymap *root, yaml_node_t *seq, size_t i, lcac_ter
     if (!(ty->friction_coef >= 0.0 && ty->friction_coef <= TYPES_FRICTION_MAX))
         return lcac_ymap_fail(&m, "friction_coef", "must be in [0, %g], got %g", TYPES_FRICTION_MAX,
                               ty->friction_coef);
+    if (!(ty->skirt_drag_coef >= 0.0 && ty->skirt_drag_coef <= TYPES_SKIRT_DRAG_MAX))
+        return lcac_ymap_fail(&m, "skirt_drag_coef", "must be in [0, %g], got %g",
+                              TYPES_SKIRT_DRAG_MAX, ty->skirt_drag_coef);
     return 0;
 }
 

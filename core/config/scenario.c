@@ -36,6 +36,7 @@ static void controls_lerp(const lcac_controls *a, const lcac_controls *b, double
     int i;
 
     out->lift_throttle = lerp(a->lift_throttle, b->lift_throttle, f);
+    out->rudder_deg = lerp(a->rudder_deg, b->rudder_deg, f);
     for (i = 0; i < 2; i++) {
         out->prop_pitch[i] = lerp(a->prop_pitch[i], b->prop_pitch[i], f);
         out->bow_thrust[i] = lerp(a->bow_thrust[i], b->bow_thrust[i], f);

@@ -20,7 +20,9 @@ static const char *const columns =
     "p_rps,q_rps,r_rps,p_bag_psf,p_fwd_psf,p_aft_port_psf,p_aft_stbd_psf,q_fan_cfs,"
     "fx_lbf,fy_lbf,fz_lbf,mx_ftlbf,my_ftlbf,mz_ftlbf,"
     "cushion_fz_lbf,jet_fx_lbf,jet_fy_lbf,friction_fx_lbf,friction_fy_lbf,hull_fz_lbf,"
-    "thrust_fx_lbf,thrust_mz_ftlbf,fan_speed_rpm,escape_area_ft2,volume_ft3,"
+    "drag_momentum_fx_lbf,drag_momentum_fy_lbf,drag_profile_fx_lbf,drag_profile_fy_lbf,"
+    "drag_skirt_fx_lbf,drag_skirt_fy_lbf,"
+    "thrust_fx_lbf,thrust_mz_ftlbf,rudder_fy_lbf,fan_speed_rpm,escape_area_ft2,volume_ft3,"
     "q_escape_cfs,water_segments,collisions";
 
 void lcac_csv_header(FILE *f)
@@ -58,8 +60,14 @@ void lcac_csv_row_from_record(const lcac_frame_record *r, struct lcac_csv_row *o
     out->friction_force_lbf[0] = o->friction.force_body_lbf[0];
     out->friction_force_lbf[1] = o->friction.force_body_lbf[1];
     out->hull_fz_lbf = o->hull.force_body_lbf[2];
+    for (int i = 0; i < 2; i++) {
+        out->drag_momentum_lbf[i] = o->drag_momentum.force_body_lbf[i];
+        out->drag_profile_lbf[i] = o->drag_profile.force_body_lbf[i];
+        out->drag_skirt_lbf[i] = o->drag_skirt.force_body_lbf[i];
+    }
     out->thrust_fx_lbf = r->thrust.force_body_lbf[0];
     out->thrust_mz_ftlbf = r->thrust.moment_body_ftlbf[2];
+    out->rudder_fy_lbf = r->rudder.force_body_lbf[1];
     out->fan_speed_rpm = r->fan_speed_rpm;
     double area = 0.0, volume = 0.0, escape = 0.0;
     for (int c = 0; c < LCAC_COMPARTMENTS; c++) {
@@ -102,8 +110,15 @@ void lcac_csv_write_row(FILE *f, const struct lcac_csv_row *w)
     num(f, w->friction_force_lbf[0]);
     num(f, w->friction_force_lbf[1]);
     num(f, w->hull_fz_lbf);
+    for (int i = 0; i < 2; i++)
+        num(f, w->drag_momentum_lbf[i]);
+    for (int i = 0; i < 2; i++)
+        num(f, w->drag_profile_lbf[i]);
+    for (int i = 0; i < 2; i++)
+        num(f, w->drag_skirt_lbf[i]);
     num(f, w->thrust_fx_lbf);
     num(f, w->thrust_mz_ftlbf);
+    num(f, w->rudder_fy_lbf);
     num(f, w->fan_speed_rpm);
     num(f, w->escape_area_ft2);
     num(f, w->volume_ft3);

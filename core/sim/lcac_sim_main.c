@@ -24,6 +24,7 @@ typedef struct options {
     int quiet;
     enum lcac_solver_kind solver;
     int substeps;         /* < 0: not given */
+    int coupled;          /* --solver coupled: the whole craft as one ODE system */
 } options;
 
 static void usage(FILE *f, const lcac_terrain_types *types)
@@ -42,10 +43,12 @@ static void usage(FILE *f, const lcac_terrain_types *types)
             "  --visual feedback|all25\n"
             "                        terrain under the craft: the visual's 15 points weighted\n"
             "                        into 25 (default, as the federation) or all 25 measured\n"
-            "  --solver realtime|reference\n"
+            "  --solver realtime|reference|coupled\n"
             "                        overland's pressure solution: the paper's real-time\n"
             "                        backward step per frame (default, as the federation) or\n"
-            "                        the CVODE reference integrated over the frame\n"
+            "                        the CVODE reference integrated over the frame; coupled:\n"
+            "                        motion, pressures and fans as one ODE system (CVODE\n"
+            "                        BDF), terrain from the database, the yardstick\n"
             "  --substeps N          real-time scheme: backward steps per 30 Hz frame, 1 to %d\n"
             "                        (default 1; 5 is the scheme at 150 Hz)\n"
             "  --quiet               no progress or summary on stderr\n"
@@ -66,7 +69,7 @@ static int parse_args(int argc, char **argv, options *o)
         {"substeps", required_argument, NULL, 'n'},
         {"help", no_argument, NULL, 'h'},           {NULL, 0, NULL, 0}};
     *o = (options){DEFAULT_SCENARIO, "lcac-sim.csv", NULL, NULL, -1.0, LCAC_VISUAL_FEEDBACK, 0,
-                   LCAC_SOLVER_REALTIME, -1};
+                   LCAC_SOLVER_REALTIME, -1, 0};
     int ch;
     while ((ch = getopt_long(argc, argv, "s:o:c:t:d:v:qh", longopts, NULL)) != -1) {
         char *end;
@@ -94,8 +97,10 @@ static int parse_args(int argc, char **argv, options *o)
             }
             break;
         case 'S':
-            if (lcac_solver_parse(optarg, &o->solver) != 0) {
-                fprintf(stderr, "lcac-sim: --solver: expected realtime or reference, got '%s'\n",
+            o->coupled = strcmp(optarg, "coupled") == 0;
+            if (!o->coupled && lcac_solver_parse(optarg, &o->solver) != 0) {
+                fprintf(stderr,
+                        "lcac-sim: --solver: expected realtime, reference or coupled, got '%s'\n",
                         optarg);
                 return -1;
             }
@@ -127,8 +132,9 @@ static int parse_args(int argc, char **argv, options *o)
         fprintf(stderr, "lcac-sim: unexpected argument '%s'\n", argv[optind]);
         return -1;
     }
-    if (o->substeps > 0 && o->solver == LCAC_SOLVER_REFERENCE) {
-        fprintf(stderr, "lcac-sim: --substeps is for the real-time scheme, not --solver reference\n");
+    if (o->substeps > 0 && (o->solver == LCAC_SOLVER_REFERENCE || o->coupled)) {
+        fprintf(stderr, "lcac-sim: --substeps is for the real-time scheme, not --solver %s\n",
+                o->coupled ? "coupled" : "reference");
         return -1;
     }
     return 0;
@@ -179,7 +185,8 @@ static int run(const options *o, const lcac_craft_params *craft, lcac_scenario *
         return 1;
     }
     if (lcac_sim_set_solver(&sim, o->solver, o->substeps > 0 ? o->substeps : 1, err,
-                            sizeof err) != 0) {
+                            sizeof err) != 0 ||
+        (o->coupled && lcac_sim_set_coupled(&sim, err, sizeof err) != 0)) {
         fprintf(stderr, "lcac-sim: %s\n", err);
         lcac_sim_destroy(&sim);
         return 1;

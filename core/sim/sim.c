@@ -13,31 +13,36 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "lcac/overland_input.h"
 #include "lcac/pilot.h"
 #include "lcac/trim.h"
 #include "lcac/vec3.h"
 #include "lcac/weight.h"
 
+/* Visual tick t from s, the frame's state: state(sim->tick), the latest
+ * with tick <= t (the visual dead-reckons from it, visual.h). */
 static void visual_step(lcac_sim *sim, long long t, const lcac_craft_state *s)
 {
     if (sim->visual_mode == LCAC_VISUAL_ALL25) {
-        lcac_visual_all_points(s, sim->mass.gc_offset_body_ft, lcac_ground_alt_ft, &sim->ground,
-                               sim->visual_all25_ft);
-        sim->visual_all25_tick = t;
+        lcac_visual_frame_25(&sim->visual_all25, t, s, sim->tick, sim->mass.gc_offset_body_ft,
+                             lcac_ground_alt_ft, &sim->ground);
         return;
     }
-    lcac_visual_frame(&sim->visual, t, s, sim->mass.gc_offset_body_ft, lcac_ground_alt_ft,
-                      &sim->ground);
+    lcac_visual_frame(&sim->visual, t, s, sim->tick, sim->mass.gc_offset_body_ft,
+                      lcac_ground_alt_ft, &sim->ground);
 }
 
-/* Overland's input stage: the 25 grid heights from what the visual sent. */
+/* Overland's input stage at frame sim->tick: the 25 grid heights from what
+ * the visual sent, brought to the frame's time with state(T) (visual.h). */
 static long long overland_heights(const lcac_sim *sim, double alt_ft[LCAC_GRID_POINTS])
 {
     if (sim->visual_mode == LCAC_VISUAL_ALL25) {
-        memcpy(alt_ft, sim->visual_all25_ft, sizeof sim->visual_all25_ft);
-        return sim->visual_all25_tick;
+        lcac_terrain_feedback_25(&sim->visual_all25, sim->tick, &sim->state,
+                                 sim->mass.gc_offset_body_ft, alt_ft);
+        return sim->visual_all25.tick;
     }
-    lcac_terrain_feedback(&sim->visual, alt_ft);
+    lcac_terrain_feedback(&sim->visual, sim->tick, &sim->state, sim->mass.gc_offset_body_ft,
+                          alt_ft);
     long long newest = 0;
     for (int i = 0; i < LCAC_VISUAL_POINTS; i++)
         newest = sim->visual.tick[i] > newest ? sim->visual.tick[i] : newest;
@@ -158,8 +163,26 @@ int lcac_sim_set_solver(lcac_sim *sim, enum lcac_solver_kind kind, int substeps,
     return -1;
 }
 
+int lcac_sim_set_coupled(lcac_sim *sim, char *err, size_t err_size)
+{
+    lcac_coupled_free(sim->coupled);
+    sim->coupled = lcac_coupled_new();
+    if (sim->coupled == NULL) {
+        snprintf(err, err_size, "cannot create the CVODE memory of the coupled reference");
+        return -1;
+    }
+    lcac_coupled_state *cs = &sim->coupled_state;
+    cs->craft = sim->state;
+    memcpy(cs->p_psf, sim->overland_mem.p_psf, sizeof cs->p_psf);
+    cs->p_bag_psf = sim->overland_mem.p_bag_psf;
+    cs->fan_speed_rpm = sim->prop_mem.fan_speed_rpm;
+    return 0;
+}
+
 void lcac_sim_destroy(lcac_sim *sim)
 {
+    lcac_coupled_free(sim->coupled);
+    sim->coupled = NULL;
     lcac_solver_destroy(&sim->solver);
     lcac_motion_free(sim->motion);
     sim->motion = NULL;
@@ -171,34 +194,73 @@ long long lcac_sim_frame_count(const lcac_scenario *scenario)
     return (long long)floor(scenario->duration_s * LCAC_TICKS_PER_S / LCAC_FRAME_TICKS + 1e-9);
 }
 
-static void overland_input(const lcac_sim *sim, const lcac_fan_flow *fan, lcac_cushion_input *in)
-{
-    in->state = sim->state;
-    memcpy(in->friction_coef, sim->media_prev.friction_coef, sizeof in->friction_coef);
-    in->features = sim->media_prev.features;
-    in->n_features = sim->media_prev.n_features;
-    in->fan = *fan;
-    in->mass = sim->mass;
-    in->dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
-}
-
 long long lcac_sim_overland_input(const lcac_sim *sim, const lcac_fan_flow *fan,
                                   lcac_cushion_input *in)
 {
-    overland_input(sim, fan, in);
-    return overland_heights(sim, in->terrain_alt_ft);
+    double alt_ft[LCAC_GRID_POINTS];
+    const long long newest = overland_heights(sim, alt_ft);
+    lcac_overland_input(&sim->state, alt_ft, &sim->media_prev, &sim->scenario->types, fan,
+                        &sim->mass, (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S, in);
+    return newest;
 }
 
-static int water_stop(const lcac_sim *sim, long long T, char *err, size_t err_size)
+/* Overland(T) reads media(T - 5): water or the database's edge ends the run. */
+static int ground_stop(const lcac_sim *sim, long long T, char *err, size_t err_size)
 {
-    if (sim->media_prev.water_segments == 0)
-        return 0;
-    snprintf(err, err_size,
-             "tick %lld: %d skirt segments over water or off the terrain at N %.1f E %.1f ft; "
-             "the overwater model is outside this project, so the overland run stops here",
-             T, sim->media_prev.water_segments, sim->state.pos_ned_ft[0],
-             sim->state.pos_ned_ft[1]);
-    return -1;
+    return lcac_media_stop_reason(&sim->media_prev, T, sim->state.pos_ned_ft, err, err_size) != 0
+               ? -1
+               : 0;
+}
+
+/* scenario(T): the timeline at T, the pilot acting on state(T - 5). */
+static void frame_controls(const lcac_sim *sim, long long T, lcac_controls *c)
+{
+    const lcac_scenario *sc = sim->scenario;
+    lcac_scenario_controls_at(sc, (double)T / LCAC_TICKS_PER_S, c);
+    if (sc->heading_hold)
+        lcac_pilot_hold_heading(&sim->state_prev, sc->heading_hold_rad, c);
+    if (sc->heading_hold && sc->track_hold)
+        lcac_pilot_hold_track(&sim->state_prev, sc->start_north_ft, sc->start_east_ft,
+                              sc->heading_hold_rad, sim->craft->bow_thruster_max_lbf, c);
+}
+
+/* Frame T of the coupled reference: the media and controls of T held,
+ * the record evaluated at state(T), the whole system integrated to T + 5. */
+static int coupled_frame(lcac_sim *sim, lcac_frame_record *rec, char *err, size_t err_size)
+{
+    const long long T = sim->tick;
+    lcac_media_sample media_now;
+    if (media_step(sim, T, &sim->state, &media_now, err, err_size) != 0 ||
+        lcac_media_stop_reason(&media_now, T, sim->state.pos_ned_ft, err, err_size) != 0)
+        return -1;
+    rec->n_collisions = media_now.n_collisions;
+    memcpy(rec->collisions, media_now.collisions, sizeof rec->collisions);
+    frame_controls(sim, T, &rec->controls);
+    const lcac_coupled_frame f = {sim->craft,         sim->mass,           rec->controls,
+                                  &media_now,         &sim->scenario->types, lcac_ground_alt_ft,
+                                  &sim->ground};
+    lcac_coupled_state *cs = &sim->coupled_state;
+    rec->fan_speed_rpm = cs->fan_speed_rpm;
+    if (lcac_coupled_evaluate(&f, cs, &rec->overland, &rec->thrust, &rec->fan) != LCAC_OK) {
+        snprintf(err, err_size, "tick %lld: the coupled reference refused the state", T);
+        return -1;
+    }
+    rec->visual_tick = T;
+    rec->media_tick = T;
+    rec->water_segments = media_now.water_segments;
+    long steps = 0;
+    if (lcac_coupled_step(sim->coupled, &f, (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S, cs,
+                          &steps) != 0) {
+        snprintf(err, err_size, "tick %lld: the coupled reference (CVODE) failed", T);
+        return -1;
+    }
+    rec->overland.pressure_iterations = (int)steps;
+    sim->media_prev = media_now;
+    sim->state_prev = sim->state;
+    sim->state = cs->craft;
+    sim->prop_mem.fan_speed_rpm = cs->fan_speed_rpm;
+    sim->tick = T + LCAC_FRAME_TICKS;
+    return 0;
 }
 
 int lcac_sim_frame(lcac_sim *sim, lcac_frame_record *rec, char *err, size_t err_size)
@@ -208,7 +270,9 @@ int lcac_sim_frame(lcac_sim *sim, lcac_frame_record *rec, char *err, size_t err_
     memset(rec, 0, sizeof *rec);
     rec->tick = T;
     rec->state = sim->state;
-    if (water_stop(sim, T, err, err_size) != 0)
+    if (sim->coupled)
+        return coupled_frame(sim, rec, err, err_size);
+    if (ground_stop(sim, T, err, err_size) != 0)
         return -1;
 
     lcac_media_sample media_now;
@@ -217,20 +281,14 @@ int lcac_sim_frame(lcac_sim *sim, lcac_frame_record *rec, char *err, size_t err_
     rec->n_collisions = media_now.n_collisions;
     memcpy(rec->collisions, media_now.collisions, sizeof rec->collisions);
 
-    lcac_scenario_controls_at(sim->scenario, (double)T / LCAC_TICKS_PER_S, &rec->controls);
-    const lcac_scenario *sc = sim->scenario;
-    if (sc->heading_hold)
-        lcac_pilot_hold_heading(&sim->state_prev, sc->heading_hold_rad, &rec->controls);
-    if (sc->heading_hold && sc->track_hold)
-        lcac_pilot_hold_track(&sim->state_prev, sc->start_north_ft, sc->start_east_ft,
-                              sc->heading_hold_rad, sim->craft->bow_thruster_max_lbf,
-                              &rec->controls);
+    frame_controls(sim, T, &rec->controls);
     rec->fan_speed_rpm = sim->prop_mem.fan_speed_rpm;
     if (lcac_propulsion_step(sim->craft, &sim->prop_mem, &rec->controls, sim->p_bag_prev_psf,
                              &sim->state, &sim->mass, dt_s, &rec->fan, &rec->thrust) != 0) {
         snprintf(err, err_size, "tick %lld: propulsion refused its controls", T);
         return -1;
     }
+    lcac_rudder_wrench(sim->craft, &rec->controls, &sim->state, &sim->mass, &rec->rudder);
 
     /* overland(T): the visual points with tick < T (tick 0 at T = 0), media(T - 5) */
     lcac_cushion_input in;

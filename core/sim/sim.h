@@ -25,6 +25,7 @@
 #include <stdio.h>
 
 #include "ground.h"
+#include "lcac/coupled.h"
 #include "lcac/craft.h"
 #include "lcac/cushion.h"
 #include "lcac/media.h"
@@ -46,7 +47,8 @@ typedef struct lcac_frame_record {
     lcac_controls controls;        /* controls(T) */
     lcac_fan_flow fan;             /* fan flow(T) */
     double fan_speed_rpm;          /* at T */
-    lcac_wrench thrust;            /* propulsion forces(T) */
+    lcac_wrench thrust;            /* propulsion forces(T), rudders included */
+    lcac_wrench rudder;            /* the rudders' part of thrust (lcac_rudder_wrench) */
     lcac_cushion_output overland;  /* overland(T) */
     long long visual_tick;         /* newest tick of the visual points overland(T) read */
     long long media_tick;          /* tick of the media sample overland(T) read */
@@ -74,10 +76,11 @@ typedef struct lcac_sim {
     lcac_propulsion_memory prop_mem;
     double p_bag_prev_psf;         /* bag pressure(T-5) */
     lcac_media_sample media_prev;  /* media(T-5) */
-    lcac_visual_points visual;     /* the 15 points as measured so far */
-    double visual_all25_ft[LCAC_GRID_POINTS]; /* all-25 mode: the latest measurement */
-    long long visual_all25_tick;
+    lcac_visual_points visual;     /* the 15 points as measured so far, each with its previous */
+    lcac_visual_grid visual_all25; /* all-25 mode: the latest two measurements */
     lcac_solver solver;            /* overland's pressure solution (default: realtime) */
+    lcac_coupled *coupled;         /* the coupled reference in place of the frame; NULL: none */
+    lcac_coupled_state coupled_state;
 } lcac_sim;
 
 /* The initial conditions (what a federation takes from before tick 0). */
@@ -108,6 +111,12 @@ void lcac_sim_destroy(lcac_sim *sim);
  * the default). */
 int lcac_sim_set_solver(lcac_sim *sim, enum lcac_solver_kind kind, int substeps, char *err,
                         size_t err_size);
+
+/* Run the coupled reference (coupled.h) instead of the federation's
+ * frame: the whole craft integrated as one system from the initial
+ * conditions; the frame only samples it for the CSV and steps the pilot's
+ * controls.  Before the first frame.  Returns 0, or -1 with a message. */
+int lcac_sim_set_coupled(lcac_sim *sim, char *err, size_t err_size);
 
 /* The overland input frame sim->tick will use, fan flow given (propulsion
  * makes it within the frame): for replaying or timing the overland step
@@ -149,7 +158,11 @@ struct lcac_csv_row {
     double jet_force_lbf[2];                      /* X, Y */
     double friction_force_lbf[2];                 /* X, Y */
     double hull_fz_lbf;
+    double drag_momentum_lbf[2];                  /* X, Y: the fans' air brought to speed */
+    double drag_profile_lbf[2];                   /* X, Y: hull and superstructure */
+    double drag_skirt_lbf[2];                     /* X, Y: skirt drag on cushion */
     double thrust_fx_lbf, thrust_mz_ftlbf;        /* propulsion */
+    double rudder_fy_lbf;                         /* the rudders' side force, in thrust's */
     double fan_speed_rpm;
     double escape_area_ft2, volume_ft3, q_escape_cfs; /* sums over the compartments, c = 0, 1, 2 */
     int water_segments;

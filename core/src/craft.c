@@ -6,8 +6,9 @@
  * is there and is a finite number, and this check makes sure the numbers
  * make a craft the models can run: densities, pressures, areas, volumes
  * and lengths positive, fractions inside [0, 1], a perfect gas with
- * gamma > 1, and the one relation between values that a 30 Hz frame needs
- * (the friction speed band, below).
+ * gamma > 1, a rudder lift curve an aerofoil can have, and the one
+ * relation between values that a 30 Hz frame needs (the friction speed
+ * band, below).
  *
  * Every message starts "key 'NAME': ", NAME being the field's name, which
  * is also its key in the file; config_craft.c relies on that form to add
@@ -151,16 +152,88 @@ static int starboard_position(char *err, int err_size, const char *key, const do
     return 0;
 }
 
+/* A body-axis position given for the whole craft: every element finite. */
+static int finite_position(char *err, int err_size, const char *key, const double v[3])
+{
+    int i;
+
+    for (i = 0; i < 3; i++)
+        if (finite(err, err_size, key, v[i]))
+            return -1;
+    return 0;
+}
+
+/*
+ * The rudders.  The lift slope cannot exceed thin-aerofoil theory's 2 pi
+ * per rad; the stall must lie within the travel, since the post-stall line
+ * runs from the stall to full travel (LCAC_RUDDER_MAX_DEG).
+ */
+static int check_rudders(const lcac_craft_params *p, char *err, int err_size)
+{
+    const double two_pi = 6.283185307179586;
+
+    if (non_negative(err, err_size, "rudder_area_ft2", p->rudder_area_ft2))
+        return -1;
+    if (!(p->rudder_lift_slope_per_rad > 0.0 && p->rudder_lift_slope_per_rad <= two_pi))
+        return fail(err, err_size, "rudder_lift_slope_per_rad",
+                    "must be in (0, 2 pi] (thin-aerofoil theory's slope is the most)",
+                    p->rudder_lift_slope_per_rad);
+    if (!(p->rudder_stall_deg > 0.0 && p->rudder_stall_deg <= LCAC_RUDDER_MAX_DEG)) {
+        if (err && err_size > 0)
+            snprintf(err, (size_t)err_size,
+                     "key 'rudder_stall_deg': must be in (0, %g] (the rudders' travel), got %g",
+                     LCAC_RUDDER_MAX_DEG, p->rudder_stall_deg);
+        return -1;
+    }
+    if (fraction(err, err_size, "rudder_post_stall_lift_fraction",
+                 p->rudder_post_stall_lift_fraction) ||
+        starboard_position(err, err_size, "rudder_position_body_ft", p->rudder_position_body_ft))
+        return -1;
+    return 0;
+}
+
+/*
+ * Resistance.  The skirt drag's speed band must be at least the friction
+ * band's minimum for the same reason as that band (check_friction), with
+ * the largest skirt drag a terrain type may have in place of mu_max.
+ */
+static int check_resistance(const lcac_craft_params *p, char *err, int err_size)
+{
+    const double band_min = 2.0 * LCAC_SKIRT_DRAG_COEF_MAX * CHECK_G_FTPS2 * CHECK_FRAME_S;
+
+    if (non_negative(err, err_size, "aero_cda_x_ft2", p->aero_cda_x_ft2) ||
+        non_negative(err, err_size, "aero_cda_y_ft2", p->aero_cda_y_ft2) ||
+        finite_position(err, err_size, "aero_centre_body_ft", p->aero_centre_body_ft) ||
+        positive(err, err_size, "skirt_drag_gap_scale_ft", p->skirt_drag_gap_scale_ft))
+        return -1;
+    if (!(p->skirt_drag_speed_band_fps >= band_min && p->skirt_drag_speed_band_fps < 1e300)) {
+        if (err && err_size > 0)
+            snprintf(err, (size_t)err_size,
+                     "key 'skirt_drag_speed_band_fps': must be >= 2 * %g * %g * (1/30) = %.4f "
+                     "ft/s so that skirt drag cannot reverse the velocity in one 30 Hz frame, "
+                     "got %g",
+                     LCAC_SKIRT_DRAG_COEF_MAX, CHECK_G_FTPS2, band_min,
+                     p->skirt_drag_speed_band_fps);
+        return -1;
+    }
+    return 0;
+}
+
 static int check_thrust_and_body(const lcac_craft_params *p, char *err, int err_size)
 {
     int i;
 
-    if (positive(err, err_size, "prop_max_thrust_lbf", p->prop_max_thrust_lbf) ||
-        positive(err, err_size, "prop_zero_thrust_speed_fps", p->prop_zero_thrust_speed_fps) ||
-        starboard_position(err, err_size, "prop_position_body_ft", p->prop_position_body_ft) ||
+    if (positive(err, err_size, "prop_shaft_power_hp", p->prop_shaft_power_hp) ||
+        positive(err, err_size, "prop_disc_diameter_ft", p->prop_disc_diameter_ft))
+        return -1;
+    if (!(p->prop_efficiency > 0.0 && p->prop_efficiency <= 1.0))
+        return fail(err, err_size, "prop_efficiency", "must be in (0, 1]", p->prop_efficiency);
+    if (starboard_position(err, err_size, "prop_position_body_ft", p->prop_position_body_ft) ||
         positive(err, err_size, "bow_thruster_max_lbf", p->bow_thruster_max_lbf) ||
         starboard_position(err, err_size, "bow_thruster_position_body_ft",
                            p->bow_thruster_position_body_ft))
+        return -1;
+    if (check_rudders(p, err, err_size) || check_resistance(p, err, err_size))
         return -1;
     for (i = 0; i < 3; i++)
         if (positive(err, err_size, "gyration_radius_ft", p->gyration_radius_ft[i]))

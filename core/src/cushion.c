@@ -36,7 +36,8 @@ int lcac_cushion_validate(const lcac_cushion_input *in)
 {
     const lcac_mass_props *m = &in->mass;
     if (!lcac_state_is_valid(&in->state) || !lcac_all_finite(in->terrain_alt_ft, LCAC_GRID_POINTS) ||
-        !lcac_all_finite(in->friction_coef, LCAC_SKIRT_SEGMENTS) || !isfinite(in->fan.q_cfs) ||
+        !lcac_all_finite(in->friction_coef, LCAC_SKIRT_SEGMENTS) ||
+        !lcac_all_finite(in->skirt_drag_coef, LCAC_SKIRT_SEGMENTS) || !isfinite(in->fan.q_cfs) ||
         !isfinite(in->fan.dq_dp_cfs_per_psf) || !isfinite(in->fan.p_ref_psf) ||
         !isfinite(m->gross_weight_lbf) || !lcac_all_finite(m->gc_offset_body_ft, 3) ||
         !isfinite(in->dt_s))
@@ -45,7 +46,8 @@ int lcac_cushion_validate(const lcac_cushion_input *in)
         in->fan.dq_dp_cfs_per_psf > 0.0)
         return LCAC_ERR_RANGE;
     for (int i = 0; i < LCAC_SKIRT_SEGMENTS; i++)
-        if (in->friction_coef[i] < 0.0 || in->friction_coef[i] > LCAC_FRICTION_COEF_MAX)
+        if (in->friction_coef[i] < 0.0 || in->friction_coef[i] > LCAC_FRICTION_COEF_MAX ||
+            in->skirt_drag_coef[i] < 0.0 || in->skirt_drag_coef[i] > LCAC_SKIRT_DRAG_COEF_MAX)
             return LCAC_ERR_RANGE;
     if (in->n_features > LCAC_MAX_FEATURES_PER_STEP)
         return LCAC_ERR_TOO_MANY;
@@ -99,12 +101,21 @@ void lcac_cushion_step_finish(const lcac_craft_params *p, lcac_cushion_memory *m
     mem->has_history = 1;
 }
 
-int lcac_cushion_step(const lcac_craft_params *p, lcac_cushion_memory *mem,
-                      const lcac_cushion_input *in, lcac_cushion_output *out)
+void lcac_cushion_input_mid_frame(const lcac_cushion_input *in, lcac_cushion_input *mid)
 {
-    const int rc = lcac_cushion_validate(in);
+    *mid = *in;
+    lcac_state_predict(&in->state, LCAC_FORCE_LEAD_FRAMES * in->dt_s, &mid->state);
+}
+
+int lcac_cushion_step(const lcac_craft_params *p, lcac_cushion_memory *mem,
+                      const lcac_cushion_input *frame_in, lcac_cushion_output *out)
+{
+    const int rc = lcac_cushion_validate(frame_in);
     if (rc != LCAC_OK)
         return rc;
+    lcac_cushion_input mid;
+    lcac_cushion_input_mid_frame(frame_in, &mid);
+    const lcac_cushion_input *in = &mid;
 
     lcac_cushion_geometry_compute(p, in, &out->geom);
 

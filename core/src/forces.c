@@ -22,6 +22,8 @@
  *   hull points below the terrain pushes up with a spring and damper (1/25
  *   of the totals, never pulling), with friction as above using the mean of
  *   the segments' coefficients.
+ * Resistance: momentum, profile and skirt drag (resistance.c), the fifth
+ *   part of the total.
  */
 #include <math.h>
 
@@ -34,8 +36,8 @@ static void wrench_zero(lcac_wrench *w)
     lcac_vec3_set(w->moment_body_ftlbf, 0.0, 0.0, 0.0);
 }
 
-/* Add a body-axes force at r (from the CG, body axes). */
-static void wrench_add(lcac_wrench *w, const double f_body[3], const double r_body[3])
+/* Contract in stages.h. */
+void lcac_wrench_add_force(lcac_wrench *w, const double f_body[3], const double r_body[3])
 {
     double m[3];
     lcac_vec3_cross(m, r_body, f_body);
@@ -51,8 +53,8 @@ static void from_cg(double out[3], const lcac_mass_props *m, double x, double y,
     out[2] = m->gc_offset_body_ft[2] + z;
 }
 
-/* Velocity in NED of the body point r (from the CG). */
-static void point_velocity_ned(const lcac_craft_state *s, const double r[3], double v_ned[3])
+/* Contract in stages.h. */
+void lcac_point_velocity_ned(const lcac_craft_state *s, const double r[3], double v_ned[3])
 {
     double wxr[3], v_body[3];
     lcac_vec3_cross(wxr, s->rate_body_rps, r);
@@ -60,14 +62,17 @@ static void point_velocity_ned(const lcac_craft_state *s, const double r[3], dou
     lcac_mat3_apply(v_ned, s->c_bn, v_body);
 }
 
-/* Horizontal friction (body axes) of magnitude up to mu_load_lbf at r. */
+/* Horizontal friction (body axes) of magnitude up to mag_lbf at r,
+ * opposing the point's NED velocity v as -v / sqrt(|v|^2 + band^2): linear
+ * through zero speed, full beyond the band, which craft.c checks so that
+ * friction cannot reverse the velocity within a frame. */
 static void friction_force(const lcac_craft_params *p, const lcac_craft_state *s,
-                           const double r[3], double mu_load_lbf, double f_body[3])
+                           const double r[3], double mag_lbf, double f_body[3])
 {
     double v[3];
-    point_velocity_ned(s, r, v);
+    lcac_point_velocity_ned(s, r, v);
     const double band = p->friction_speed_band_fps;
-    const double scale = -mu_load_lbf / sqrt(v[0] * v[0] + v[1] * v[1] + band * band);
+    const double scale = -mag_lbf / sqrt(v[0] * v[0] + v[1] * v[1] + band * band);
     const double f_ned[3] = {scale * v[0], scale * v[1], 0.0};
     lcac_mat3_apply_transpose(f_body, s->c_bn, f_ned);
 }
@@ -80,16 +85,17 @@ static void cushion_pressure_forces(const lcac_cushion_input *in,
         double r[3];
         from_cg(r, &in->mass, comp[c].centroid_ft[0], comp[c].centroid_ft[1], 0.0);
         const double f[3] = {0.0, 0.0, -p_psf[c] * comp[c].area_ft2};
-        wrench_add(w, f, r);
+        lcac_wrench_add_force(w, f, r);
     }
 }
 
-static void segment_midpoint(const lcac_segment *seg, const lcac_cushion_input *in, double z,
-                             double r[3])
+/* Contract in stages.h. */
+void lcac_segment_point(const lcac_segment *seg, const lcac_mass_props *m, double z_ft,
+                        double r[3])
 {
     const double x = 0.5 * (lcac_grid_x_ft(seg->a) + lcac_grid_x_ft(seg->b));
     const double y = 0.5 * (lcac_grid_y_ft(seg->a) + lcac_grid_y_ft(seg->b));
-    from_cg(r, &in->mass, x, y, z);
+    from_cg(r, m, x, y, z_ft);
 }
 
 static void jetting_forces(const lcac_craft_params *p, const lcac_cushion_input *in,
@@ -102,8 +108,8 @@ static void jetting_forces(const lcac_craft_params *p, const lcac_cushion_input 
         const double mag = 2.0 * p->discharge_coef * g->escape_area_ft2[i] * (dp > 0.0 ? dp : 0.0);
         const double f[3] = {-mag * skirt[i].outward[0], -mag * skirt[i].outward[1], 0.0};
         double r[3];
-        segment_midpoint(&skirt[i], in, p->skirt_height_ft, r);
-        wrench_add(w, f, r);
+        lcac_segment_point(&skirt[i], &in->mass, p->skirt_height_ft, r);
+        lcac_wrench_add_force(w, f, r);
     }
 }
 
@@ -126,9 +132,9 @@ static void skirt_friction_forces(const lcac_craft_params *p, const lcac_cushion
         const double load = in->mass.gross_weight_lbf * p->skirt_friction_weight_fraction *
                             (skirt[i].length_ft / perimeter_ft) * share;
         double r[3], f[3];
-        segment_midpoint(&skirt[i], in, p->skirt_height_ft, r);
+        lcac_segment_point(&skirt[i], &in->mass, p->skirt_height_ft, r);
         friction_force(p, &in->state, r, in->friction_coef[i] * load, f);
-        wrench_add(w, f, r);
+        lcac_wrench_add_force(w, f, r);
     }
 }
 
@@ -145,7 +151,7 @@ static void hull_contact_forces(const lcac_craft_params *p, const lcac_cushion_i
             continue;
         double r[3], v[3];
         from_cg(r, &in->mass, lcac_grid_x_ft(pt), lcac_grid_y_ft(pt), 0.0);
-        point_velocity_ned(&in->state, r, v);
+        lcac_point_velocity_ned(&in->state, r, v);
         double normal = k * g->hull_depth_ft[pt] + c * v[2];
         if (normal <= 0.0)
             continue;
@@ -154,7 +160,7 @@ static void hull_contact_forces(const lcac_craft_params *p, const lcac_cushion_i
         lcac_mat3_apply_transpose(f_body, in->state.c_bn, up_ned);
         friction_force(p, &in->state, r, mu * normal, f_fric);
         lcac_vec3_accumulate(f_body, f_fric);
-        wrench_add(w, f_body, r);
+        lcac_wrench_add_force(w, f_body, r);
     }
 }
 
@@ -171,10 +177,12 @@ void lcac_cushion_forces(const lcac_craft_params *p, const lcac_cushion_input *i
     jetting_forces(p, in, g, p_psf, &out->jetting);
     skirt_friction_forces(p, in, g, prev_deflection_ft, has_history, &out->friction);
     hull_contact_forces(p, in, g, &out->hull);
+    lcac_resistance_forces(p, in, g, out->flows.fan_cfs, out);
 
-    const lcac_wrench *parts[4] = {&out->cushion, &out->jetting, &out->friction, &out->hull};
+    const lcac_wrench *parts[5] = {&out->cushion, &out->jetting, &out->friction, &out->hull,
+                                   &out->resistance};
     wrench_zero(&out->total);
-    for (int i = 0; i < 4; i++) {
+    for (int i = 0; i < 5; i++) {
         lcac_vec3_accumulate(out->total.force_body_lbf, parts[i]->force_body_lbf);
         lcac_vec3_accumulate(out->total.moment_body_ftlbf, parts[i]->moment_body_ftlbf);
     }

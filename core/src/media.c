@@ -26,6 +26,7 @@
  */
 #include "lcac/media.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #include "lcac/vec3.h"
@@ -86,6 +87,65 @@ static void find_collisions(const lcac_feature_db *features, const lcac_craft_st
     out->n_collisions = n < LCAC_MAX_COLLISIONS ? n : LCAC_MAX_COLLISIONS;
 }
 
+/* The edges of the database within LCAC_EDGE_MARGIN_FT of any of the 25
+ * grid points (all of them without a database). */
+static int footprint_edges(const lcac_terrain_db *t, const lcac_grid_pose *pose)
+{
+    if (!t || t->rows < 2 || t->cols < 2)
+        return LCAC_EDGE_NORTH | LCAC_EDGE_SOUTH | LCAC_EDGE_EAST | LCAC_EDGE_WEST;
+    const double south = t->origin_north_ft + LCAC_EDGE_MARGIN_FT;
+    const double north = t->origin_north_ft + (t->rows - 1) * t->cell_ft - LCAC_EDGE_MARGIN_FT;
+    const double west = t->origin_east_ft + LCAC_EDGE_MARGIN_FT;
+    const double east = t->origin_east_ft + (t->cols - 1) * t->cell_ft - LCAC_EDGE_MARGIN_FT;
+    int edges = 0;
+    for (int k = 0; k < LCAC_GRID_POINTS; k++) {
+        const double n = pose->point_ned_ft[k][0], e = pose->point_ned_ft[k][1];
+        edges |= (n > north ? LCAC_EDGE_NORTH : 0) | (n < south ? LCAC_EDGE_SOUTH : 0) |
+                 (e > east ? LCAC_EDGE_EAST : 0) | (e < west ? LCAC_EDGE_WEST : 0);
+    }
+    return edges;
+}
+
+const char *lcac_media_edges_name(int off_edges, char *buf, size_t buf_size)
+{
+    static const char *const names[4] = {"north", "south", "east", "west"};
+    size_t used = 0;
+    int n = 0;
+    if (buf_size == 0)
+        return buf;
+    buf[0] = '\0';
+    for (int i = 0; i < 4; i++) {
+        if (!(off_edges & (1 << i)) || used >= buf_size)
+            continue;
+        const int w = snprintf(buf + used, buf_size - used, "%s%s", n ? " and " : "", names[i]);
+        used += w > 0 ? (size_t)w : 0;
+        n++;
+    }
+    return buf;
+}
+
+int lcac_media_stop_reason(const lcac_media_sample *m, long long tick,
+                           const double pos_ned_ft[3], char *err, size_t err_size)
+{
+    if (m->off_edges != 0) {
+        char edges[40];
+        snprintf(err, err_size,
+                 "tick %lld: the craft reached the %s edge of the terrain database at N %.1f "
+                 "E %.1f ft: the run ends here, where the terrain ends",
+                 tick, lcac_media_edges_name(m->off_edges, edges, sizeof edges), pos_ned_ft[0],
+                 pos_ned_ft[1]);
+        return LCAC_MEDIA_STOP_OFF_DATABASE;
+    }
+    if (m->water_segments > 0) {
+        snprintf(err, err_size,
+                 "tick %lld: %d skirt segments over water at N %.1f E %.1f ft; the overwater "
+                 "model is outside this project, so the overland run stops here",
+                 tick, m->water_segments, pos_ned_ft[0], pos_ned_ft[1]);
+        return LCAC_MEDIA_STOP_WATER;
+    }
+    return 0;
+}
+
 /*
  * One media frame for state s (its c_bn must be current), the GC at
  * gc_offset_body_ft from the CG.  terrain may be NULL (every segment off
@@ -105,6 +165,7 @@ int lcac_media_step(const lcac_terrain_db *terrain, const lcac_feature_db *featu
     out->tick = tick;
     lcac_grid_pose_compute(&pose, s, gc_offset_body_ft, 0.0, 0.0);
     sample_segments(terrain, &pose, out);
+    out->off_edges = footprint_edges(terrain, &pose);
     out->n_features_total =
         lcac_feature_db_query(features, pose.gc_ned_ft[0], pose.gc_ned_ft[1],
                               LCAC_INFLUENCE_RADIUS_FT, out->features, LCAC_MAX_FEATURES_PER_STEP,

@@ -5,39 +5,66 @@
  * bag, with compressibility and terrain pumping as backward differences
  * over the frame: four equations in the four pressures of the frame's end.
  *
- * The paper solves them one at a time: "for a given equation (not
- * including the bag equation), the solution for the given pressure while
- * holding the intercushion flows constant is reasonably close to the true
- * simultaneous solution", then the bag.  That is lcac_pressures_sweep
- * (pressure_sweeps > 0 in the craft file): per sweep the flows through the
- * seals are evaluated from the latest pressures and held as numbers, each
- * cushion is solved for its own pressure, then the bag.
- *
- * It works while the seals pass little air.  With the brief's seals (edges
- * 0.5 ft above the skirt's, about 14 ft^2 open under each lateral seal at
- * hover, more than the skirt's whole escape area per cushion) it does not:
- * near equal pressures the square root makes a seal's flow far more
- * sensitive to the pressure difference than anything else in a cushion's
- * equation, so a flow held from the previous sweep overshoots and the
- * cushions ring against each other (measured with the hover scenario at
- * 30 Hz: pressures swinging between about 20 and 190 lb/ft^2, the aft ones
- * down to -16 lb/ft^2 with one sweep and -53 with four or ten, never
- * settling;
- * holding the neighbours' pressures instead, Gauss-Seidel, pins every
- * cushion to the others' old values, slows the common heave response 3.5
- * times and makes the hover's heave grow).  So the default
- * (pressure_sweeps = 0) solves the same four equations simultaneously by
- * Newton's method on their 4 x 4 Jacobian - the fixed point the paper's
- * sweeps approximate - which is stable at 30 Hz and costs a few
- * microseconds.  The sweep stays for comparison (issue 6's fidelity study).
- *
- * Each equation is monotone in its own pressure (escape, seal and feed
- * outflows and compressibility grow with it, fan inflow shrinks) and the
- * Jacobian is diagonally dominant, so Newton from the previous frame's
- * pressures converges in a few steps; steps are halved while they do not
- * reduce the residual and kept inside the physical bracket (gauge pressure
- * between -0.9 P_atm and 20 P_atm).  Should Newton not converge, converged
+ * The default (pressure_sweeps = 0 in the craft file) solves them
+ * simultaneously by Newton's method on their 4 x 4 Jacobian.  Each
+ * equation is monotone in its own pressure (escape, seal and feed outflows
+ * and compressibility grow with it, fan inflow shrinks) and the Jacobian
+ * is diagonally dominant, so Newton from the previous frame's pressures
+ * converges in a few steps; steps are halved while they do not reduce the
+ * residual and kept inside the physical bracket (gauge pressure between
+ * -0.9 P_atm and 20 P_atm).  Should Newton not converge, converged
  * Gauss-Seidel sweeps (bracketed scalar roots) finish the job.
+ *
+ * The paper solves the equations one at a time instead: "for a given
+ * equation (not including the bag equation), the solution for the given
+ * pressure while holding the intercushion flows constant is reasonably
+ * close to the true simultaneous solution", then the bag.
+ * pressure_sweeps = N runs N such sweeps.  Holding the seal flows as
+ * numbers works while the seals pass little air; this craft's do not (seal
+ * edges 0.5 ft above the skirt's: at hover 16 ft^2 open under each lateral
+ * seal and 32 under the keel seal, more than a compartment's escape area).
+ * Linearised, with G_o a cushion's own conductance (escape, feed and
+ * compressibility, d(outflow)/dP) and G_s a seal's: a held seal flow is
+ * exact for the common mode, the cushions moving together, whose seal
+ * flows do not change; but it multiplies a difference between cushions by
+ * about -2 G_s / G_o per sweep, and near equal pressures the square root
+ * makes G_s / G_o 30 to 60.  The sweep diverged: in the hover at 30 Hz the
+ * pressures swung between -16 and 192 lb/ft^2 with one sweep, about -80
+ * and 210 with 2, 4 or 20, and the craft sank.
+ * Holding the neighbours' pressures instead (Gauss-Seidel) damps the
+ * differences but pins each cushion to the others' old values, so the
+ * common mode moves by only G_o / (G_o + sum G_s) of its error per sweep,
+ * and the heave lags.
+ *
+ * So a sweep here (sweep) holds pressures, not flows, and takes the common
+ * mode from the equations in which the seals do not appear:
+ *   1. the common change (common_change): the three cushions' equations
+ *      summed, in which the seal flows cancel, and the bag's, linearised
+ *      at the sweep's starting pressures and solved together for one
+ *      change of the three cushions and one of the bag (the craft's air
+ *      balance, which held seal flows keep exactly); the cushions and the
+ *      bag are moved by it;
+ *   2. each cushion solved for its own pressure, its seals orifices to
+ *      its neighbours' pressures and its feed holes to the bag's, held:
+ *      the forward cushion, then the aft pair in both orders (port then
+ *      starboard, starboard then port) averaged, so that the sweep keeps
+ *      the craft's mirror symmetry;
+ *   3. the common change again, from the new pressures; then the bag
+ *      solved for its own pressure.
+ * In the linear model of the three cushions and the bag (the conductances
+ * of the hover), step 1 leaves no common or bag error, a difference
+ * between the forward and the aft cushions leaves 0.002-0.015 of itself
+ * after one sweep and one between the aft cushions about 0.1, with seal
+ * conductances from those at equal pressures to those at 4 lb/ft^2
+ * apart.  The seals' square root is kept whole in step 2's scalar roots.
+ * A frame's pressures therefore converge to Newton's as N grows: with
+ * N = 20 within 1e-6 lb/ft^2 on all but a few frames of the built-in
+ * scenarios, most at Newton's own tolerance (1e-9).  The
+ * exception is a cushion tied to the bag more than to the other cushions
+ * (the bow over a ditch, nearly sealed: its feed conductance 15 times its
+ * own), a mode step 1 does not contain.  It converges at about 0.85 per
+ * sweep, and the ditch scenario's worst frame is still 0.1 lb/ft^2 from
+ * Newton's after 20 sweeps.
  */
 #include <math.h>
 #include <string.h>
@@ -137,10 +164,13 @@ static int cushion_seals(int c, int seal[2], int other[2])
     return n;
 }
 
+/* Cushion c's equation in its own pressure, the bag held at p_bag_psf.
+ * with_seals: the seals are orifices to the neighbours' pressures in
+ * p_psf, held; otherwise the equation leaves its seals out. */
 static void cushion_equation(const lcac_craft_params *p, const lcac_cushion_input *in,
                              const lcac_cushion_geometry *g, const lcac_cushion_memory *mem,
                              int c, const double p_psf[LCAC_COMPARTMENTS], double q_pump_cfs,
-                             double p_bag_psf, int hold_seal_flows, scalar_eq *e)
+                             double p_bag_psf, int with_seals, scalar_eq *e)
 {
     const double k = p->discharge_coef * sqrt(2.0 / p->air_density_slugft3);
     *e = (scalar_eq){0};
@@ -149,20 +179,13 @@ static void cushion_equation(const lcac_craft_params *p, const lcac_cushion_inpu
     e->feed_p[0] = p_bag_psf;
     e->n_feeds = 1;
     int seal[2], other[2];
-    const int n = cushion_seals(c, seal, other);
-    double held_cfs = 0.0;
+    const int n = with_seals ? cushion_seals(c, seal, other) : 0;
     for (int i = 0; i < n; i++) {
-        const double seal_k = k * g->seal_pair_area_ft2[seal[i]];
-        if (hold_seal_flows) {
-            /* the paper's reading: the flow out through the seal, held */
-            held_cfs += seal_k * lcac_orifice_root(p_psf[c] - p_psf[other[i]], NULL);
-            continue;
-        }
-        e->feed_k[e->n_feeds] = seal_k;
+        e->feed_k[e->n_feeds] = k * g->seal_pair_area_ft2[seal[i]];
         e->feed_p[e->n_feeds] = p_psf[other[i]];
         e->n_feeds++;
     }
-    e->fixed_cfs = q_pump_cfs + held_cfs;
+    e->fixed_cfs = q_pump_cfs;
     e->comp_k = g->volume_ft3[c] / (p->gamma * in->dt_s);
     e->p_atm_psf = p->p_atm_psf;
     e->p_prev_psf = mem->p_psf[c];
@@ -188,21 +211,120 @@ static void bag_equation(const lcac_craft_params *p, const lcac_cushion_input *i
     e->fan_pref = in->fan.p_ref_psf;
 }
 
-/* One sweep: each cushion with the rest held, then the bag. */
+/* The common change of one sweep: the three cushions' equations summed
+ * (the seal flows cancel in the sum) and the bag's, linearised at the
+ * sweep's starting pressures p_psf and p_bag_psf and solved together for
+ * a change *d_cushion_psf shared by the cushions and the bag's
+ * *d_bag_psf:
+ *
+ *   sum_c R_c + G dP_c - F dP_bag = 0,   R_bag - F dP_c + B dP_bag = 0
+ *
+ * R_c the net outflow of cushion c without its seals (escape, feed,
+ * pumping, compressibility), G = sum_c dR_c/dP_c, R_bag and B = dR_bag /
+ * dP_bag the bag's, F the feed holes' conductance.  G > F and B > F (the
+ * compressibility terms), so the system is never singular; both changes
+ * are 0 should it be. */
+static void common_change(const lcac_craft_params *p, const lcac_cushion_input *in,
+                          const lcac_cushion_geometry *g, const lcac_cushion_memory *mem,
+                          const double q_pump_cfs[LCAC_COMPARTMENTS],
+                          const double p_psf[LCAC_COMPARTMENTS], double p_bag_psf,
+                          double *d_cushion_psf, double *d_bag_psf)
+{
+    const double k = p->discharge_coef * sqrt(2.0 / p->air_density_slugft3);
+    double r_sum = 0.0, g_sum = 0.0, feed_g = 0.0;
+    for (int c = 0; c < LCAC_COMPARTMENTS; c++) {
+        scalar_eq e;
+        double g_c, d;
+        cushion_equation(p, in, g, mem, c, p_psf, q_pump_cfs[c], p_bag_psf, 0, &e);
+        r_sum += eq_eval(&e, p_psf[c], &g_c);
+        g_sum += g_c;
+        lcac_orifice_root(p_bag_psf - p_psf[c], &d);
+        feed_g += k * g->feed_area_ft2[c] * d;
+    }
+    scalar_eq bag;
+    double g_bag;
+    bag_equation(p, in, g, mem, p_psf, &bag);
+    const double r_bag = eq_eval(&bag, p_bag_psf, &g_bag);
+    const double det = g_sum * g_bag - feed_g * feed_g;
+    *d_cushion_psf = *d_bag_psf = 0.0;
+    if (det > 0.0 && isfinite(det)) {
+        *d_cushion_psf = -(g_bag * r_sum + feed_g * r_bag) / det;
+        *d_bag_psf = -(g_sum * r_bag + feed_g * r_sum) / det;
+    }
+}
+
+static double clamp(double x, double lo, double hi)
+{
+    return x < lo ? lo : (x > hi ? hi : x);
+}
+
+/* Cushion c's pressure from its own equation, the other cushions at
+ * p_psf and the bag at p_bag_psf held; p_psf[c] is the starting estimate. */
+static double cushion_root(const lcac_craft_params *p, const lcac_cushion_input *in,
+                           const lcac_cushion_geometry *g, const lcac_cushion_memory *mem, int c,
+                           const double p_psf[LCAC_COMPARTMENTS], double q_pump_cfs,
+                           double p_bag_psf, int *iterations)
+{
+    scalar_eq e;
+    cushion_equation(p, in, g, mem, c, p_psf, q_pump_cfs, p_bag_psf, 1, &e);
+    return eq_solve(&e, p_psf[c], -0.9 * p->p_atm_psf, 20.0 * p->p_atm_psf, iterations);
+}
+
+/* The two aft cushions one after the other, from the held pressures
+ * p_psf: port then starboard, and starboard then port, averaged, so that
+ * the sweep is as symmetric as the craft. */
+static void aft_pair(const lcac_craft_params *p, const lcac_cushion_input *in,
+                     const lcac_cushion_geometry *g, const lcac_cushion_memory *mem,
+                     const double q_pump_cfs[LCAC_COMPARTMENTS], double p_psf[LCAC_COMPARTMENTS],
+                     double p_bag_psf, int *iterations)
+{
+    const int port = LCAC_AFT_PORT, stbd = LCAC_AFT_STBD;
+    double a[LCAC_COMPARTMENTS], b[LCAC_COMPARTMENTS];
+    memcpy(a, p_psf, sizeof a);
+    memcpy(b, p_psf, sizeof b);
+    a[port] = cushion_root(p, in, g, mem, port, a, q_pump_cfs[port], p_bag_psf, iterations);
+    a[stbd] = cushion_root(p, in, g, mem, stbd, a, q_pump_cfs[stbd], p_bag_psf, iterations);
+    b[stbd] = cushion_root(p, in, g, mem, stbd, b, q_pump_cfs[stbd], p_bag_psf, iterations);
+    b[port] = cushion_root(p, in, g, mem, port, b, q_pump_cfs[port], p_bag_psf, iterations);
+    p_psf[port] = 0.5 * (a[port] + b[port]);
+    p_psf[stbd] = 0.5 * (a[stbd] + b[stbd]);
+}
+
+/* The common change (common_change) at p_psf and *p_bag_psf, applied. */
+static void apply_common_change(const lcac_craft_params *p, const lcac_cushion_input *in,
+                                const lcac_cushion_geometry *g, const lcac_cushion_memory *mem,
+                                const double q_pump_cfs[LCAC_COMPARTMENTS],
+                                double p_psf[LCAC_COMPARTMENTS], double *p_bag_psf)
+{
+    const double lo = -0.9 * p->p_atm_psf, hi = 20.0 * p->p_atm_psf;
+    double d_cushion, d_bag;
+    common_change(p, in, g, mem, q_pump_cfs, p_psf, *p_bag_psf, &d_cushion, &d_bag);
+    for (int c = 0; c < LCAC_COMPARTMENTS; c++)
+        p_psf[c] = clamp(p_psf[c] + d_cushion, lo, hi);
+    *p_bag_psf = clamp(*p_bag_psf + d_bag, lo, hi);
+}
+
+/* One sweep: each cushion alone, its neighbours' pressures and the bag's
+ * held, then the bag.  predict_common: the paper's sweep as this model
+ * runs it (see the header): the common change, the forward cushion, the
+ * aft pair, the common change again, then the bag; otherwise
+ * Gauss-Seidel, each cushion with the latest pressures as they are. */
 static void sweep(const lcac_craft_params *p, const lcac_cushion_input *in,
                   const lcac_cushion_geometry *g, const lcac_cushion_memory *mem,
-                  const double q_pump_cfs[LCAC_COMPARTMENTS], int hold_seal_flows,
+                  const double q_pump_cfs[LCAC_COMPARTMENTS], int predict_common,
                   double p_psf[LCAC_COMPARTMENTS], double *p_bag_psf, int *iterations)
 {
     const double lo = -0.9 * p->p_atm_psf, hi = 20.0 * p->p_atm_psf;
-    double held[LCAC_COMPARTMENTS];
-    memcpy(held, p_psf, sizeof held);
-    for (int c = 0; c < LCAC_COMPARTMENTS; c++) {
-        scalar_eq e;
-        /* held seal flows come from the sweep's starting pressures */
-        cushion_equation(p, in, g, mem, c, hold_seal_flows ? held : p_psf, q_pump_cfs[c],
-                         *p_bag_psf, hold_seal_flows, &e);
-        p_psf[c] = eq_solve(&e, p_psf[c], lo, hi, iterations);
+    if (predict_common) {
+        apply_common_change(p, in, g, mem, q_pump_cfs, p_psf, p_bag_psf);
+        p_psf[LCAC_FWD] = cushion_root(p, in, g, mem, LCAC_FWD, p_psf, q_pump_cfs[LCAC_FWD],
+                                       *p_bag_psf, iterations);
+        aft_pair(p, in, g, mem, q_pump_cfs, p_psf, *p_bag_psf, iterations);
+        apply_common_change(p, in, g, mem, q_pump_cfs, p_psf, p_bag_psf);
+    } else {
+        for (int c = 0; c < LCAC_COMPARTMENTS; c++)
+            p_psf[c] = cushion_root(p, in, g, mem, c, p_psf, q_pump_cfs[c], *p_bag_psf,
+                                    iterations);
     }
     scalar_eq bag;
     bag_equation(p, in, g, mem, p_psf, &bag);
@@ -352,9 +474,9 @@ static int newton(const network *n, double x[4], int *iterations)
 /*
  * Solve the frame's pressures.  p_psf and *p_bag_psf enter as the starting
  * estimates (the previous frame's) and leave as the solution.  sweeps = 0:
- * simultaneous (Newton); sweeps > 0: that many of the paper's sweeps with
- * the seal flows held.  Returns the number of iterations (Newton steps and
- * scalar root-finder iterations).
+ * simultaneous (Newton); sweeps > 0: that many of the paper's sweeps, each
+ * cushion alone, then the bag (see the header).  Returns the number of
+ * iterations (Newton steps and scalar root-finder iterations).
  */
 int lcac_pressures_solve(const lcac_craft_params *p, const lcac_cushion_input *in,
                          const lcac_cushion_geometry *g, const lcac_cushion_memory *mem,

@@ -1,5 +1,5 @@
 /*
- * propulsion.c - lift fans, propellers and bow thrusters (propulsion.h).
+ * propulsion.c - lift fans, propellers, rudders and bow thrusters (propulsion.h).
  *
  * The paper (section on the interfaces) has the propulsion system receive
  * the bag pressure from the overland dynamics and send back the lift-fan
@@ -24,10 +24,11 @@
  * lag is advanced with its exact solution, so the result does not depend
  * on how a time interval is cut into frames.
  *
- * Propellers and bow thrusters.  Two aft ducted propellers push along body
- * +X; their thrust scales with pitch and falls linearly with forward speed
- * to zero at prop_zero_thrust_speed_fps (astern: mirrored).  Two bow
- * thrusters push in body XY at their azimuth.  Positions are given from the
+ * Propellers, rudders and bow thrusters.  Two aft ducted propellers push
+ * along body +X with the thrust of momentum theory at the craft's forward
+ * speed, scaled by pitch (astern: mirrored; propeller.c); two rudders in
+ * their slipstream push sideways (rudder.c).  Two bow thrusters push in
+ * body XY at their azimuth.  Positions are given from the
  * cushion's geometric centre (GC) for the starboard unit, the port unit
  * mirrored in Y; the GC sits at mass->gc_offset_body_ft from the CG, and
  * every moment is r x F about the CG.
@@ -87,20 +88,6 @@ void lcac_fans_flow(const lcac_craft_params *p, double fan_speed_rpm, double p_b
     out->dq_dp_cfs_per_psf = -count * q0 * q0 / (p0 * q_min);
 }
 
-/*
- * Share of the maximum thrust a propeller gives at forward speed u_fps for
- * a pitch of this sign: 1 at rest, falling linearly to 0 at the zero-thrust
- * speed in the direction the pitch pushes, and held in [0, 1] (the static
- * thrust at full pitch is the most a propeller gives; moving against its
- * thrust does not raise it).
- */
-static double prop_speed_factor(const lcac_craft_params *p, double pitch, double u_fps)
-{
-    const double u_along = pitch >= 0.0 ? u_fps : -u_fps;
-    const double f = 1.0 - u_along / p->prop_zero_thrust_speed_fps;
-    return fmin(1.0, fmax(0.0, f));
-}
-
 /* Position from the CG of a unit given from the GC for starboard (side 1),
  * mirrored in Y for port (side 0). */
 static void unit_position(double r[3], const lcac_mass_props *mass, const double pos_gc[3],
@@ -121,14 +108,14 @@ static void add_point_force(lcac_wrench *w, const double r[3], const double f[3]
 }
 
 /*
- * Force and moment about the CG (body axes) of the two propellers and the
- * two bow thrusters for controls c, with the propellers' speed effect taken
- * at the CG's forward speed s->vel_body_fps[0].  Index 0 of each control
- * pair is port, 1 starboard.  Propeller thrust = pitch * prop_max_thrust_lbf
- * * speed factor, along body +X (negative pitch: astern); bow thruster
- * force = bow_thrust * bow_thruster_max_lbf along (cos az, sin az, 0).
- * *out is overwritten.  Controls are expected in range (lcac_propulsion_step
- * checks them).
+ * Force and moment about the CG (body axes) of the two propellers, the two
+ * rudders and the two bow thrusters for controls c, with the propellers'
+ * speed effect taken at the CG's forward speed s->vel_body_fps[0].  Index
+ * 0 of each control pair is port, 1 starboard.  Propeller thrust: that of
+ * lcac_prop_momentum, along body +X (negative pitch: astern); rudders:
+ * lcac_rudder_wrench, added last; bow thruster force = bow_thrust *
+ * bow_thruster_max_lbf along (cos az, sin az, 0).  *out is overwritten.
+ * Controls are expected in range (lcac_propulsion_step checks them).
  */
 void lcac_thrust_wrench(const lcac_craft_params *p, const lcac_controls *c,
                         const lcac_craft_state *s, const lcac_mass_props *mass, lcac_wrench *out)
@@ -138,10 +125,10 @@ void lcac_thrust_wrench(const lcac_craft_params *p, const lcac_controls *c,
     const double u = s->vel_body_fps[0];
     for (int side = 0; side < 2; side++) {
         double r[3], f[3];
-        const double pitch = c->prop_pitch[side];
-        const double thrust = pitch * p->prop_max_thrust_lbf * prop_speed_factor(p, pitch, u);
+        lcac_prop_flow prop;
+        lcac_prop_momentum(p, c->prop_pitch[side], u, &prop);
         unit_position(r, mass, p->prop_position_body_ft, side);
-        lcac_vec3_set(f, thrust, 0.0, 0.0);
+        lcac_vec3_set(f, prop.thrust_lbf, 0.0, 0.0);
         add_point_force(out, r, f);
 
         const double bow = c->bow_thrust[side] * p->bow_thruster_max_lbf;
@@ -150,6 +137,10 @@ void lcac_thrust_wrench(const lcac_craft_params *p, const lcac_controls *c,
         lcac_vec3_set(f, bow * cos(az), bow * sin(az), 0.0);
         add_point_force(out, r, f);
     }
+    lcac_wrench rudders;
+    lcac_rudder_wrench(p, c, s, mass, &rudders);
+    lcac_vec3_accumulate(out->force_body_lbf, rudders.force_body_lbf);
+    lcac_vec3_accumulate(out->moment_body_ftlbf, rudders.moment_body_ftlbf);
 }
 
 /* True when x is a finite number in [lo, hi]. */
@@ -161,7 +152,8 @@ static int in_range(double x, double lo, double hi)
 /* True when every control is finite and within its documented range. */
 static int controls_valid(const lcac_controls *c)
 {
-    if (!in_range(c->lift_throttle, 0.0, 1.0))
+    if (!in_range(c->lift_throttle, 0.0, 1.0) ||
+        !in_range(c->rudder_deg, -LCAC_RUDDER_MAX_DEG, LCAC_RUDDER_MAX_DEG))
         return 0;
     for (int i = 0; i < 2; i++) {
         if (!in_range(c->prop_pitch[i], -1.0, 1.0) || !in_range(c->bow_thrust[i], 0.0, 1.0))

@@ -84,14 +84,17 @@ static int realtime_substeps(const lcac_craft_params *p, const lcac_cushion_inpu
 }
 
 int lcac_cushion_step_solver(const lcac_craft_params *p, const lcac_solver *s,
-                             lcac_cushion_memory *mem, const lcac_cushion_input *in,
+                             lcac_cushion_memory *mem, const lcac_cushion_input *frame_in,
                              lcac_cushion_output *out)
 {
     if (s == NULL || (s->kind == LCAC_SOLVER_REALTIME && s->substeps <= 1))
-        return lcac_cushion_step(p, mem, in, out);
-    const int rc = lcac_cushion_validate(in);
+        return lcac_cushion_step(p, mem, frame_in, out);
+    const int rc = lcac_cushion_validate(frame_in);
     if (rc != LCAC_OK)
         return rc;
+    lcac_cushion_input mid; /* the frame's middle, as lcac_cushion_step */
+    lcac_cushion_input_mid_frame(frame_in, &mid);
+    const lcac_cushion_input *in = &mid;
 
     lcac_cushion_geometry g;
     lcac_cushion_geometry_compute(p, in, &g);

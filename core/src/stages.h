@@ -71,6 +71,23 @@ int lcac_pressures_solve(const lcac_craft_params *p, const lcac_cushion_input *i
 double lcac_frame_volume_ft3(const lcac_craft_params *p, const lcac_cushion_geometry *g, int c,
                              double q_pump_cfs, double before_end_s);
 
+/* forces.c: what the force parts share.  A body-axes force f at r (from
+ * the CG, body axes) into w with its moment r x f; the body point r of a
+ * skirt segment's middle at body height z_ft below the GC's plane; and
+ * the NED velocity of the body point r (from the CG). */
+void lcac_wrench_add_force(lcac_wrench *w, const double f_body[3], const double r_body[3]);
+void lcac_segment_point(const lcac_segment *seg, const lcac_mass_props *m, double z_ft,
+                        double r[3]);
+void lcac_point_velocity_ned(const lcac_craft_state *s, const double r[3], double v_ned[3]);
+
+/* resistance.c: momentum, profile and skirt drag on cushion into
+ * out->drag_momentum, drag_profile, drag_skirt and their sum
+ * out->resistance (body axes, about the CG); q_fan_cfs is the fans' flow,
+ * ft^3/s.  See the file's header for the laws. */
+void lcac_resistance_forces(const lcac_craft_params *p, const lcac_cushion_input *in,
+                            const lcac_cushion_geometry *g, double q_fan_cfs,
+                            lcac_cushion_output *out);
+
 /* cushion.c: the step after its pressures: flows, forces, the outputs and
  * the memory for the next frame, from the solved pressures. */
 void lcac_cushion_step_finish(const lcac_craft_params *p, lcac_cushion_memory *mem,

@@ -128,3 +128,18 @@ int lcac_state_is_valid(const lcac_craft_state *s)
         && lcac_all_finite(s->vel_body_fps, 3) && lcac_all_finite(s->rate_body_rps, 3)
         && lcac_all_finite(&s->c_bn[0][0], 9) && quat_near_unit(s->quat_bn);
 }
+
+void lcac_state_predict(const lcac_craft_state *s, double tau_s, lcac_craft_state *out)
+{
+    *out = *s;
+    double v_ned[3];
+    lcac_mat3_apply(v_ned, s->c_bn, s->vel_body_fps);
+    for (int i = 0; i < 3; i++)
+        out->pos_ned_ft[i] += v_ned[i] * tau_s;
+    const double *q = s->quat_bn, *w = s->rate_body_rps, h = 0.5 * tau_s;
+    out->quat_bn[0] = q[0] - h * (q[1] * w[0] + q[2] * w[1] + q[3] * w[2]);
+    out->quat_bn[1] = q[1] + h * (q[0] * w[0] + q[2] * w[2] - q[3] * w[1]);
+    out->quat_bn[2] = q[2] + h * (q[0] * w[1] + q[3] * w[0] - q[1] * w[2]);
+    out->quat_bn[3] = q[3] + h * (q[0] * w[2] + q[1] * w[1] - q[2] * w[0]);
+    lcac_state_update_matrix(out);
+}

@@ -86,6 +86,7 @@ static int residuals(N_Vector uv, N_Vector fv, void *user)
         lcac_fans_flow(p, req->fan_speed_rpm, p_bag, &in.fan);
     }
     lcac_cushion_output out;
+    out.flows.fan_cfs = in.fan.q_cfs; /* the momentum drag's flow; at rest it adds nothing */
     lcac_cushion_geometry_compute(p, &in, &out.geom);
     lcac_cushion_forces(p, &in, &out.geom, p_psf, out.geom.deflection_ft, 0, &out);
     balance_residuals(req, &in, &out.total, f);

@@ -23,8 +23,8 @@ start:
   north_ft: 75
 controls:
   - {t_s: 0, lift_throttle: 1.0, prop_pitch: [0.0, 0.0]}
-  - {t_s: 2, lift_throttle: 1.0, prop_pitch: [0.5, 0.5]}
-  - {t_s: 35, lift_throttle: 1.0, prop_pitch: [0.5, 0.5]}
+  - {t_s: 2, lift_throttle: 1.0, prop_pitch: [1.0, 1.0]}
+  - {t_s: 35, lift_throttle: 1.0, prop_pitch: [1.0, 1.0]}
   - {t_s: 37, lift_throttle: 1.0, prop_pitch: [-0.6, -0.6]}
   - {t_s: 44, lift_throttle: 1.0, prop_pitch: [-0.6, -0.6]}
   - {t_s: 45, lift_throttle: 1.0, prop_pitch: [0.0, 0.0]}

@@ -91,6 +91,7 @@ static int publish_media(media_fed *v, int k, long long T, char *err, size_t err
         msg.terrain_type[i] = m->type[i];
     }
     msg.water_segments = m->water_segments;
+    msg.off_edges = m->off_edges;
     for (size_t i = 0; i < m->n_features; i++) {
         lcac_fom_Feature *f = &v->features[i];
         memcpy(f->base_ned_ft, m->features[i].base_ned_ft, sizeof f->base_ned_ft);

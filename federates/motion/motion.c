@@ -309,8 +309,12 @@ static int step(motion_fed *m, int k, long long T, char *err, size_t err_size)
     if (!pf)
         return -1;
     if (of->status != 0) {
-        snprintf(err, err_size, "tick %lld: overland refused its step (status %d); "
-                 "the run stops here, as lcac-sim does", T, (int)of->status);
+        const char *why = of->status == LCAC_MEDIA_STOP_OFF_DATABASE ? "the craft reached the "
+                                                                       "terrain database's edge"
+                          : of->status == LCAC_MEDIA_STOP_WATER ? "the craft reached water"
+                                                                : "overland refused its step";
+        snprintf(err, err_size, "tick %lld: %s (overland status %d); the run stops here, as "
+                 "lcac-sim does", T, why, (int)of->status);
         return -1;
     }
     lcac_wrench applied;

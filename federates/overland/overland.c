@@ -11,9 +11,12 @@
  * the fan flow(T + 5).  The steps, all core calls, are those of lcac-sim's
  * frame (core/sim/sim.c):
  *   1. media(T - 5) reporting water stops the run (the overwater model is
- *      outside this project): OverlandForces(T) with status -10;
- *   2. the 15 points -> the 25 grid heights (lcac_terrain_feedback, the
- *      paper's terrain feedback model, "Elevation Data");
+ *      outside this project): OverlandForces(T) with status -10, and so does the
+ *      footprint at the terrain database's edge, with status -11;
+ *   2. the 15 points -> the 25 grid heights at state(T)'s time
+ *      (lcac_terrain_feedback, the paper's terrain feedback model,
+ *      "Elevation Data"), each point with the previous measurement this
+ *      federate received of it (lcac_visual_points_receive);
  *   3. lcac_cushion_step with friction and features from the media, the
  *      fan flow and the mass properties; its memory (pressures, terrain
  *      and deflection history) starts from the initial conditions' trim.
@@ -36,6 +39,7 @@
 #include "fed_input.h"
 #include "fed_run.h"
 #include "fed_standby.h"
+#include "lcac/overland_input.h"
 #include "lcac/solver.h"
 #include "fom.h"
 #include "load.h"
@@ -54,15 +58,12 @@ const char lcac_overland_usage[] =
 #define OVERLAND_MAX_ALT_FT 1e5
 /* A skirt friction coefficient beyond this is no terrain. */
 #define OVERLAND_MAX_FRICTION 5.0
-/* The status of OverlandForces when the craft reaches water. */
-#define OVERLAND_STATUS_WATER (-10)
 
-/* The inputs of a frame that earlier frames produced (frame_terrain). */
+/* The inputs of a frame that earlier frames produced (frame_terrain): the
+ * visual's points and media(T - 5), as read.  What a SAVE keeps. */
 typedef struct overland_terrain {
-    double alt_ft[LCAC_GRID_POINTS];
-    double friction_coef[LCAC_SKIRT_SEGMENTS];
-    size_t n_features;                 /* in overland_fed.features */
-    int water_segments;
+    lcac_visual_points points;
+    lcac_media_sample media;
 } overland_terrain;
 
 /* One craft of the set: the cushion's memory, its mass properties and
@@ -71,7 +72,7 @@ typedef struct overland_craft {
     lcac_mass_props mass;
     lcac_cushion_memory mem;
     overland_terrain restored;     /* a RESTORE's frame's earlier inputs */
-    lcac_feature restored_features[LCAC_MAX_FEATURES_PER_STEP];
+    lcac_visual_points points_held; /* the visual's points as received, each with its previous */
     double ic_cushion_psf[LCAC_COMPARTMENTS], ic_bag_psf; /* the trim: memory at 0 and at a reset */
 } overland_craft;
 
@@ -96,7 +97,6 @@ typedef struct overland_fed {
     lcac_fed_run run;
     long long restored_tick;       /* a RESTORE's frame (every craft's); -1 none */
     double release_s;                          /* when the frame was released (monotonic s) */
-    lcac_feature features[LCAC_MAX_FEATURES_PER_STEP]; /* media(T - 5)'s, for the step */
     lcac_cushion_output out;
 } overland_fed;
 
@@ -157,7 +157,8 @@ static int check_media(const void *sample, char *why, size_t why_size)
                      m->friction_coef[i], (int)m->terrain_type[i]);
             return -1;
         }
-    if (m->water_segments < 0 || m->water_segments > LCAC_SKIRT_SEGMENTS ||
+    if (m->water_segments < 0 || m->water_segments > LCAC_SKIRT_SEGMENTS || m->off_edges < 0 ||
+        m->off_edges > (LCAC_EDGE_NORTH | LCAC_EDGE_SOUTH | LCAC_EDGE_EAST | LCAC_EDGE_WEST) ||
         m->features._length > LCAC_MAX_FEATURES_PER_STEP ||
         (m->features._length > 0 && !m->features._buffer) ||
         m->features_total < (int32_t)m->features._length) {
@@ -192,31 +193,44 @@ static int check_fan(const void *sample, char *why, size_t why_size)
 }
 
 /* The overland model's input stage: the 25 grid heights from the 15
- * points the visual measured (each with its tick), as lcac-sim's
+ * points the visual measured (each with its tick), brought to the time of
+ * the frame's state st (its tick: T in lockstep) as lcac-sim's
  * overland_heights does. */
-static void grid_heights(const lcac_fom_TerrainPoints *p, double alt_ft[LCAC_GRID_POINTS])
+static void grid_heights(const lcac_visual_points *v, const lcac_fom_CraftState *st,
+                         const lcac_craft_state *s, const lcac_mass_props *mass,
+                         double alt_ft[LCAC_GRID_POINTS])
 {
-    lcac_visual_points v;
-    for (int i = 0; i < LCAC_VISUAL_POINTS; i++) {
-        v.alt_ft[i] = p->alt_ft[i];
-        v.tick[i] = p->point_tick[i];
-    }
-    lcac_terrain_feedback(&v, alt_ft);
+    lcac_terrain_feedback(v, (long long)st->tick, s, mass->gc_offset_body_ft, alt_ft);
 }
 
-/* Friction and features (NED) of the media sample into the step's input. */
-static void media_into(overland_fed *ov, const lcac_fom_TerrainMedia *m, lcac_cushion_input *in)
+static void points_from_fom(const lcac_fom_TerrainPoints *p, lcac_visual_points *v)
 {
-    memcpy(in->friction_coef, m->friction_coef, sizeof in->friction_coef);
+    for (int i = 0; i < LCAC_VISUAL_POINTS; i++) {
+        v->alt_ft[i] = p->alt_ft[i];
+        v->tick[i] = p->point_tick[i];
+    }
+}
+
+/* The media sample as the core has it (check_media bounded the features). */
+static void media_from_fom(const lcac_fom_TerrainMedia *m, lcac_media_sample *out)
+{
+    memset(out, 0, sizeof *out);
+    out->tick = m->tick;
+    for (int i = 0; i < LCAC_SKIRT_SEGMENTS; i++) {
+        out->type[i] = (int)m->terrain_type[i];
+        out->friction_coef[i] = m->friction_coef[i];
+    }
+    out->water_segments = (int)m->water_segments;
+    out->off_edges = (int)m->off_edges;
     for (uint32_t i = 0; i < m->features._length; i++) {
         const lcac_fom_Feature *f = &m->features._buffer[i];
-        memcpy(ov->features[i].base_ned_ft, f->base_ned_ft, sizeof f->base_ned_ft);
-        ov->features[i].radius_ft = f->radius_ft;
-        ov->features[i].height_ft = f->height_ft;
-        ov->features[i].type = (int)f->type;
+        memcpy(out->features[i].base_ned_ft, f->base_ned_ft, sizeof f->base_ned_ft);
+        out->features[i].radius_ft = f->radius_ft;
+        out->features[i].height_ft = f->height_ft;
+        out->features[i].type = (int)f->type;
     }
-    in->features = ov->features;
-    in->n_features = m->features._length;
+    out->n_features = m->features._length;
+    out->n_features_total = (size_t)m->features_total;
 }
 
 static void forces_to_fom(const lcac_cushion_input *in, const lcac_cushion_output *out,
@@ -233,6 +247,9 @@ static void forces_to_fom(const lcac_cushion_input *in, const lcac_cushion_outpu
     f->friction_force_lbf[0] = out->friction.force_body_lbf[0];
     f->friction_force_lbf[1] = out->friction.force_body_lbf[1];
     f->hull_fz_lbf = out->hull.force_body_lbf[2];
+    memcpy(f->drag_momentum_lbf, out->drag_momentum.force_body_lbf, sizeof f->drag_momentum_lbf);
+    memcpy(f->drag_profile_lbf, out->drag_profile.force_body_lbf, sizeof f->drag_profile_lbf);
+    memcpy(f->drag_skirt_lbf, out->drag_skirt.force_body_lbf, sizeof f->drag_skirt_lbf);
     f->q_fan_cfs = out->flows.fan_cfs;
     f->q_escape_cfs = 0.0;
     f->escape_area_ft2 = 0.0;
@@ -369,11 +386,9 @@ static void publish_refusal(overland_fed *ov, int k, long long T, int status, in
         lcac_fed_log(ov->fed, "%s", ignored);
 }
 
-/* Overland(T): inputs by the schedule, the core step, the outputs. */
 /* The inputs of frame T that earlier frames produced: the visual's
- * points (the 25 grid heights), the media of T - 5 (friction, features in
- * ov->features, water), both of tick T at the run's first frame.  What a
- * SAVE keeps, so that a RESTORE can compute frame T again. */
+ * points and the media of T - 5, both of tick T at the run's first frame.
+ * What a SAVE keeps, so that a RESTORE can compute frame T again. */
 static int frame_terrain(overland_fed *ov, int k, long long T, overland_terrain *t, char *err,
                          size_t err_size)
 {
@@ -387,13 +402,10 @@ static int frame_terrain(overland_fed *ov, int k, long long T, overland_terrain 
         frame_input(ov, &ov->points, k, points_tick, err, err_size);
     if (!pt)
         return -1;
-    lcac_cushion_input in;
-    memset(&in, 0, sizeof in);
-    grid_heights(pt, t->alt_ft);
-    media_into(ov, md, &in);
-    memcpy(t->friction_coef, in.friction_coef, sizeof t->friction_coef);
-    t->n_features = in.n_features;
-    t->water_segments = md->water_segments;
+    points_from_fom(pt, &t->points);
+    lcac_visual_points_receive(&ov->crafts[k].points_held, &t->points);
+    t->points = ov->crafts[k].points_held; /* with each point's previous measurement */
+    media_from_fom(md, &t->media);
     return 0;
 }
 
@@ -405,42 +417,34 @@ static int step(overland_fed *ov, int k, long long T, char *err, size_t err_size
     if (!st)
         return -1;
     lcac_fed_standby_delivered(&ov->sb, T - LCAC_FRAME_TICKS); /* state(T) came of forces(T - 5) */
-    overland_terrain t;
-    if (T == ov->restored_tick) { /* a RESTORE's frame: its earlier inputs from the save */
-        t = c->restored;
-        memcpy(ov->features, c->restored_features, t.n_features * sizeof ov->features[0]);
-    } else if (frame_terrain(ov, k, T, &t, err, err_size) != 0) {
+    overland_terrain read;
+    const overland_terrain *t = &read; /* a RESTORE's frame: its earlier inputs from the save */
+    if (T == ov->restored_tick)
+        t = &c->restored;
+    else if (frame_terrain(ov, k, T, &read, err, err_size) != 0)
         return -1;
-    }
-    lcac_cushion_input in;
-    memset(&in, 0, sizeof in);
-    lcac_fed_state_from_fom(st, &in.state);
-    if (t.water_segments > 0) {
-        lcac_fed_log(ov->fed, "over water: the overwater model is outside this project");
-        publish_refusal(ov, k, T, OVERLAND_STATUS_WATER, t.water_segments);
-        snprintf(err, err_size,
-                 "tick %lld: craft %d: %d skirt segments over water or off the terrain at N %.1f "
-                 "E %.1f ft; the overwater model is outside this project, so the overland run "
-                 "stops here",
-                 T, ov->o->craft_id + k, t.water_segments, in.state.pos_ned_ft[0],
-                 in.state.pos_ned_ft[1]);
+    lcac_craft_state state;
+    lcac_fed_state_from_fom(st, &state);
+    const int water_segments = t->media.water_segments;
+    char why[256];
+    const int stop = lcac_media_stop_reason(&t->media, T, state.pos_ned_ft, why, sizeof why);
+    if (stop != 0) {
+        publish_refusal(ov, k, T, stop, water_segments);
+        snprintf(err, err_size, "craft %d: %s", ov->o->craft_id + k, why);
         return -1;
     }
     const lcac_fom_FanFlow *fan = frame_input(ov, &ov->fan, k, T, err, err_size);
     if (!fan)
         return -1;
-    memcpy(in.terrain_alt_ft, t.alt_ft, sizeof in.terrain_alt_ft);
-    memcpy(in.friction_coef, t.friction_coef, sizeof in.friction_coef);
-    in.features = ov->features;
-    in.n_features = t.n_features;
-    in.fan.q_cfs = fan->q_cfs;
-    in.fan.dq_dp_cfs_per_psf = fan->dq_dp_cfs_per_psf;
-    in.fan.p_ref_psf = fan->p_ref_psf;
-    in.mass = c->mass;
-    in.dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
+    const lcac_fan_flow fan_flow = {fan->q_cfs, fan->dq_dp_cfs_per_psf, fan->p_ref_psf};
+    double alt_ft[LCAC_GRID_POINTS];
+    grid_heights(&t->points, st, &state, &c->mass, alt_ft);
+    lcac_cushion_input in;
+    lcac_overland_input(&state, alt_ft, &t->media, &ov->scenario.types, &fan_flow, &c->mass,
+                        (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S, &in);
     const int rc = lcac_cushion_step_solver(&ov->craft, &ov->solver, &c->mem, &in, &ov->out);
     if (rc != LCAC_OK) {
-        publish_refusal(ov, k, T, rc, t.water_segments);
+        publish_refusal(ov, k, T, rc, water_segments);
         snprintf(err, err_size, "tick %lld: craft %d: overland refused its input (status %d)", T,
                  ov->o->craft_id + k, rc);
         return -1;
@@ -450,7 +454,7 @@ static int step(overland_fed *ov, int k, long long T, char *err, size_t err_size
     f.craft_id = ov->o->craft_id + k;
     f.tick = T;
     forces_to_fom(&in, &ov->out, &f);
-    f.water_segments = t.water_segments;
+    f.water_segments = water_segments;
     f.status = 0;
     return publish(ov, &f, 1, err, err_size);
 }
@@ -468,8 +472,7 @@ static int save_state(void *ctx, FILE *f, long long tick)
             return -1;
         }
         if (lcac_fed_save_put(f, &ov->crafts[k].mem, sizeof ov->crafts[k].mem) != 0 ||
-            lcac_fed_save_put(f, &t, sizeof t) != 0 ||
-            lcac_fed_save_put(f, ov->features, t.n_features * sizeof ov->features[0]) != 0)
+            lcac_fed_save_put(f, &t, sizeof t) != 0)
             return -1;
     }
     return 0;
@@ -478,18 +481,18 @@ static int save_state(void *ctx, FILE *f, long long tick)
 static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
 {
     overland_fed *ov = ctx;
-    (void)from_tick;
     for (int k = 0; k < ov->ncraft; k++) {
         overland_craft *c = &ov->crafts[k];
         overland_terrain t;
         lcac_cushion_memory mem;
         if (lcac_fed_save_get(f, &mem, sizeof mem) != 0 ||
-            lcac_fed_save_get(f, &t, sizeof t) != 0 || t.n_features > LCAC_MAX_FEATURES_PER_STEP ||
-            lcac_fed_save_get(f, c->restored_features,
-                              t.n_features * sizeof c->restored_features[0]) != 0)
+            lcac_fed_save_get(f, &t, sizeof t) != 0 ||
+            t.media.n_features > LCAC_MAX_FEATURES_PER_STEP)
             return -1;
         c->mem = mem;
         c->restored = t;
+        lcac_visual_points_shift(&c->restored.points, at_tick - from_tick); /* ages kept */
+        c->points_held = c->restored.points;
     }
     ov->restored_tick = at_tick;
     return 0;
@@ -508,6 +511,7 @@ static int run_frames(overland_fed *ov, char *err, size_t err_size)
         for (int k = 0; g == LCAC_FED_RESET && k < ov->ncraft; k++) {
             overland_craft *c = &ov->crafts[k];
             lcac_cushion_memory_init(&c->mem, c->ic_cushion_psf, c->ic_bag_psf);
+            lcac_visual_points_init(&c->points_held);
         }
         release(ov, T);
         lcac_fed_batch_begin(&ov->batch);
@@ -588,6 +592,7 @@ static int run(overland_fed *ov, char *err, size_t err_size)
         memcpy(c->ic_cushion_psf, ic->p_cushion_psf, sizeof c->ic_cushion_psf);
         c->ic_bag_psf = ic->p_bag_psf;
         lcac_cushion_memory_init(&c->mem, c->ic_cushion_psf, c->ic_bag_psf);
+        lcac_visual_points_init(&c->points_held);
     }
     if (lcac_fed_run_start(&ov->run, ov->fed, ov->frames * LCAC_FRAME_TICKS, ov->o->timeout_s, err,
                            err_size) != 0)

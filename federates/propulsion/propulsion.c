@@ -70,7 +70,8 @@ static int validate_controls(const void *sample, char *why, size_t why_size)
     const lcac_fom_PilotControls *c = sample;
     if (frame_tick(c->tick, why, why_size) != 0)
         return -1;
-    int ok = in_range(c->lift_throttle, 0.0, 1.0) && lcac_fed_all_finite(c->bow_azimuth_rad, 2);
+    int ok = in_range(c->lift_throttle, 0.0, 1.0) && lcac_fed_all_finite(c->bow_azimuth_rad, 2) &&
+             in_range(c->rudder_deg, -LCAC_RUDDER_MAX_DEG, LCAC_RUDDER_MAX_DEG);
     for (int i = 0; i < 2; i++)
         ok = ok && in_range(c->prop_pitch[i], -1.0, 1.0) && in_range(c->bow_thrust[i], 0.0, 1.0);
     if (!ok) {
@@ -96,6 +97,7 @@ static void controls_from_fom(const lcac_fom_PilotControls *in, lcac_controls *c
     memcpy(c->prop_pitch, in->prop_pitch, sizeof c->prop_pitch);
     memcpy(c->bow_thrust, in->bow_thrust, sizeof c->bow_thrust);
     memcpy(c->bow_azimuth_rad, in->bow_azimuth_rad, sizeof c->bow_azimuth_rad);
+    c->rudder_deg = in->rudder_deg;
 }
 
 /* ---- the federate ---------------------------------------------------------- */
@@ -254,8 +256,8 @@ static int publish_fan(prop_fed *p, int k, long long T, double fan_speed_rpm,
     return 0;
 }
 
-static int publish_thrust(prop_fed *p, int k, long long T, const lcac_wrench *thrust, char *err,
-                          size_t err_size)
+static int publish_thrust(prop_fed *p, int k, long long T, const lcac_wrench *thrust,
+                          double rudder_fy_lbf, char *err, size_t err_size)
 {
     lcac_fom_PropulsionForces pf;
     memset(&pf, 0, sizeof pf);
@@ -263,6 +265,7 @@ static int publish_thrust(prop_fed *p, int k, long long T, const lcac_wrench *th
     pf.tick = T;
     memcpy(pf.force_body_lbf, thrust->force_body_lbf, sizeof pf.force_body_lbf);
     memcpy(pf.moment_body_ftlbf, thrust->moment_body_ftlbf, sizeof pf.moment_body_ftlbf);
+    pf.rudder_fy_lbf = rudder_fy_lbf;
     const dds_return_t rc = dds_write(p->thrust_writer, &pf);
     if (rc != DDS_RETCODE_OK)
         return write_failed(T, LCAC_TOPIC_PROPULSION_FORCES, rc, err, err_size);
@@ -320,7 +323,10 @@ static int thrust_frame(prop_fed *p, int k, long long T, char *err, size_t err_s
                  p->o->craft_id + k);
         return -1;
     }
-    return publish_thrust(p, k, T, &thrust, err, err_size);
+    /* the rudders' part on its own, as lcac-sim's frame record has it */
+    lcac_wrench rudder;
+    lcac_rudder_wrench(&p->craft, &c, &s, &pc->mass, &rudder);
+    return publish_thrust(p, k, T, &thrust, rudder.force_body_lbf[1], err, err_size);
 }
 
 /* One half of frame T (fan_frame or thrust_frame) for craft after craft,

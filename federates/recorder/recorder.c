@@ -71,7 +71,8 @@ static const rec_col cols_points[] = {ARR(TP, C_F64A, alt_ft, 15), ARR(TP, C_I64
 typedef lcac_fom_TerrainMedia TM;
 static const rec_col cols_media[] = {
     ARR(TM, C_F64A, friction_coef, 16), ARR(TM, C_I32A, terrain_type, 16),
-    COL(TM, C_I32, water_segments),     COL(TM, C_FEATURES, features),
+    COL(TM, C_I32, water_segments),     COL(TM, C_I32, off_edges),
+    COL(TM, C_FEATURES, features),
     COL(TM, C_I32, features_total),     COL(TM, C_I32, collision_count)};
 typedef lcac_fom_FanFlow FF;
 static const rec_col cols_fan[] = {COL(FF, C_F64, q_cfs), COL(FF, C_F64, dq_dp_cfs_per_psf),
@@ -80,7 +81,8 @@ typedef lcac_fom_BagPressure BP;
 static const rec_col cols_bag[] = {COL(BP, C_F64, p_bag_psf)};
 typedef lcac_fom_PropulsionForces PF;
 static const rec_col cols_prop[] = {ARR(PF, C_F64A, force_body_lbf, 3),
-                                    ARR(PF, C_F64A, moment_body_ftlbf, 3)};
+                                    ARR(PF, C_F64A, moment_body_ftlbf, 3),
+                                    COL(PF, C_F64, rudder_fy_lbf)};
 typedef lcac_fom_WeightBalance WB;
 static const rec_col cols_weight[] = {
     COL(WB, C_F64, gross_weight_lbf), COL(WB, C_F64, mass_slug),
@@ -92,14 +94,16 @@ static const rec_col cols_overland[] = {
     ARR(OF, C_F64A, p_cushion_psf, 3),    COL(OF, C_F64, p_bag_psf),
     ARR(OF, C_F64A, terrain_alt_ft, 25),  COL(OF, C_F64, cushion_fz_lbf),
     ARR(OF, C_F64A, jet_force_lbf, 2),    ARR(OF, C_F64A, friction_force_lbf, 2),
-    COL(OF, C_F64, hull_fz_lbf),          COL(OF, C_F64, q_fan_cfs),
+    COL(OF, C_F64, hull_fz_lbf),          ARR(OF, C_F64A, drag_momentum_lbf, 2),
+    ARR(OF, C_F64A, drag_profile_lbf, 2), ARR(OF, C_F64A, drag_skirt_lbf, 2),
+    COL(OF, C_F64, q_fan_cfs),
     COL(OF, C_F64, q_escape_cfs),         COL(OF, C_F64, escape_area_ft2),
     COL(OF, C_F64, volume_ft3),           COL(OF, C_I32, water_segments),
     COL(OF, C_I32, status)};
 typedef lcac_fom_PilotControls PC;
 static const rec_col cols_controls[] = {
     COL(PC, C_F64, lift_throttle), ARR(PC, C_F64A, prop_pitch, 2), ARR(PC, C_F64A, bow_thrust, 2),
-    ARR(PC, C_F64A, bow_azimuth_rad, 2)};
+    ARR(PC, C_F64A, bow_azimuth_rad, 2), COL(PC, C_F64, rudder_deg)};
 typedef lcac_fom_CollisionEvent CE;
 static const rec_col cols_collision[] = {COL(CE, C_STR, volume), COL(CE, C_BOOL, reached)};
 typedef lcac_fom_InitialConditions IC;
@@ -378,8 +382,14 @@ static void row_from_samples(const lcac_fom_CraftState *s, const lcac_fom_Overla
         w->friction_force_lbf[i] = o->friction_force_lbf[i];
     }
     w->hull_fz_lbf = o->hull_fz_lbf;
+    for (int i = 0; i < 2; i++) {
+        w->drag_momentum_lbf[i] = o->drag_momentum_lbf[i];
+        w->drag_profile_lbf[i] = o->drag_profile_lbf[i];
+        w->drag_skirt_lbf[i] = o->drag_skirt_lbf[i];
+    }
     w->thrust_fx_lbf = p->force_body_lbf[0];
     w->thrust_mz_ftlbf = p->moment_body_ftlbf[2];
+    w->rudder_fy_lbf = p->rudder_fy_lbf;
     w->fan_speed_rpm = fan->fan_speed_rpm;
     w->escape_area_ft2 = o->escape_area_ft2;
     w->volume_ft3 = o->volume_ft3;

@@ -158,6 +158,7 @@ static int publish_controls(scenario_fed *s, int k, long long T, const lcac_cont
     memcpy(m.prop_pitch, c->prop_pitch, sizeof m.prop_pitch);
     memcpy(m.bow_thrust, c->bow_thrust, sizeof m.bow_thrust);
     memcpy(m.bow_azimuth_rad, c->bow_azimuth_rad, sizeof m.bow_azimuth_rad);
+    m.rudder_deg = c->rudder_deg;
     const dds_return_t rc = dds_write(s->controls_writer, &m);
     if (rc != DDS_RETCODE_OK) {
         snprintf(err, err_size, "writing %s tick %lld: %s", LCAC_TOPIC_PILOT_CONTROLS, T,

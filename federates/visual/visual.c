@@ -8,7 +8,8 @@
  *
  * Data flow, per visual frame t = 0, 3, 6, ... (t < 5 * frames):
  *   CraftState(T), T = floor(t / 5) * 5   the latest state with tick <= t
- *   lcac_visual_frame(points, t, state)   the row due at t (all at t = 0)
+ *   lcac_visual_frame(points, t, state, T) the row due at t (all at t = 0),
+ *                                         each point where it is at t
  *   TerrainPoints(t)                      the 15 altitudes and their ticks
  * which is lcac-sim's visual_step with the same inputs, so a lockstep run
  * publishes the points lcac-sim's overland step reads, bit for bit.
@@ -107,11 +108,11 @@ static int visual_craft_frame(visual_fed *v, int k, long long t, int first, doub
     lcac_craft_state s;
     lcac_fed_state_from_fom(m, &s);
     if (first)
-        lcac_visual_frame_all(&c->points, t, &s, v->w.gc_offset_body_ft[k], lcac_ground_alt_ft,
-                              &v->w.ground);
+        lcac_visual_frame_all(&c->points, t, &s, (long long)m->tick, v->w.gc_offset_body_ft[k],
+                              lcac_ground_alt_ft, &v->w.ground);
     else
-        lcac_visual_frame(&c->points, t, &s, v->w.gc_offset_body_ft[k], lcac_ground_alt_ft,
-                          &v->w.ground);
+        lcac_visual_frame(&c->points, t, &s, (long long)m->tick, v->w.gc_offset_body_ft[k],
+                          lcac_ground_alt_ft, &v->w.ground);
     return publish_points(v, k, t, err, err_size);
 }
 
@@ -151,9 +152,7 @@ static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_t
         lcac_visual_points *p = &v->crafts[k].points;
         if (lcac_fed_save_get(f, p, sizeof *p) != 0)
             return -1;
-        for (int i = 0; i < LCAC_VISUAL_POINTS; i++)
-            if (p->tick[i] >= 0)
-                p->tick[i] += at_tick - from_tick;
+        lcac_visual_points_shift(p, at_tick - from_tick);
     }
     return 0;
 }
@@ -201,10 +200,10 @@ static int rebuild_points(visual_fed *v, const lcac_fed_rejoin_place *p, char *e
         lcac_craft_state s;
         lcac_fed_state_from_fom(m, &s);
         if (t == p->fresh)
-            lcac_visual_frame_all(&c->points, t, &s, v->w.gc_offset_body_ft[0], lcac_ground_alt_ft,
-                                  &v->w.ground);
+            lcac_visual_frame_all(&c->points, t, &s, T, v->w.gc_offset_body_ft[0],
+                                  lcac_ground_alt_ft, &v->w.ground);
         else
-            lcac_visual_frame(&c->points, t, &s, v->w.gc_offset_body_ft[0], lcac_ground_alt_ft,
+            lcac_visual_frame(&c->points, t, &s, T, v->w.gc_offset_body_ft[0], lcac_ground_alt_ft,
                               &v->w.ground);
     }
     return 0;

@@ -70,7 +70,7 @@ static void bench_queries(const lcac_terrain_db *db)
         for (int i = 0; i < N / 10; i++) {
             s.pos_ned_ft[0] = 5000.0 + 0.8 * i;
             s.pos_ned_ft[1] = 5000.0 + 0.3 * i;
-            lcac_visual_frame(&v, 3 * (i + 1), &s, gc, ground_alt, db);
+            lcac_visual_frame(&v, 3 * (i + 1), &s, 3 * (i + 1), gc, ground_alt, db);
         }
         t_visual[b] = (bench_now_s() - t0) / (N / 10);
         sink += v.alt_ft[0];

@@ -116,7 +116,7 @@ for d in abc -1 nan inf 0 5s 1e999 ""; do
     -- --duration "$d" "${out[@]}"
 done
 expect_error "option without its argument" "requires an argument" -- "${out[@]}" --scenario
-expect_error "unknown --solver" "--solver: expected realtime or reference, got 'cvode'" \
+expect_error "unknown --solver" "--solver: expected realtime, reference or coupled, got 'cvode'" \
   -- --solver cvode "${out[@]}"
 for n in 0 -3 1001 2.5 x ""; do
   expect_error "--substeps '$n'" "--substeps: expected an integer 1 to 1000, got '$n'" \

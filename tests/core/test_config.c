@@ -130,8 +130,8 @@ static const char *const craft_lines[] = {
     "fan_design_speed_rpm: 1950",                   /* 21 */
     "fan_lag_s: 2.2",                               /* 22 */
     "fan_min_slope_flow_cfs: 140",                  /* 23 */
-    "prop_max_thrust_lbf: 24000",                   /* 24 */
-    "prop_zero_thrust_speed_fps: 105",              /* 25 */
+    "prop_shaft_power_hp: 6100",                    /* 24 */
+    "prop_disc_diameter_ft: 11.5",                  /* 25 */
     "prop_position_body_ft: [-37, 11, -13]",        /* 26 */
     "bow_thruster_max_lbf: 6100",                   /* 27 */
     "bow_thruster_position_body_ft: [29, 14, -11]", /* 28 */
@@ -139,6 +139,17 @@ static const char *const craft_lines[] = {
     "gc_height_below_cg_ft: 6.5",                   /* 30 */
     "pressure_sweeps: 2",                           /* 31 */
     "skirt_leak_area_ft2: 3.5",                     /* 32 */
+    "prop_efficiency: 0.62",                        /* 33 */
+    "rudder_area_ft2: 55",                          /* 34 */
+    "rudder_lift_slope_per_rad: 2.7",               /* 35 */
+    "rudder_stall_deg: 24",                         /* 36 */
+    "rudder_post_stall_lift_fraction: 0.65",        /* 37 */
+    "rudder_position_body_ft: [-43, 11.5, -13.5]",  /* 38 */
+    "aero_cda_x_ft2: 640",                          /* 39 */
+    "aero_cda_y_ft2: 1750",                         /* 40 */
+    "aero_centre_body_ft: [1, 0, -6]",              /* 41 */
+    "skirt_drag_gap_scale_ft: 2.5",                 /* 42 */
+    "skirt_drag_speed_band_fps: 12",                /* 43 */
 };
 #define CRAFT_LINES (sizeof craft_lines / sizeof craft_lines[0])
 
@@ -151,7 +162,8 @@ static int is_vector_key(const char *key)
 {
     return strcmp(key, "prop_position_body_ft") == 0 ||
            strcmp(key, "bow_thruster_position_body_ft") == 0 ||
-           strcmp(key, "gyration_radius_ft") == 0;
+           strcmp(key, "rudder_position_body_ft") == 0 ||
+           strcmp(key, "aero_centre_body_ft") == 0 || strcmp(key, "gyration_radius_ft") == 0;
 }
 
 /* Parse the craft text with one line changed (line 0: none). */
@@ -238,8 +250,22 @@ static void test_craft_every_field(void **state)
     assert_near(p.fan_design_speed_rpm, 1950.0, 0.0);
     assert_near(p.fan_lag_s, 2.2, 0.0);
     assert_near(p.fan_min_slope_flow_cfs, 140.0, 0.0);
-    assert_near(p.prop_max_thrust_lbf, 24000.0, 0.0);
-    assert_near(p.prop_zero_thrust_speed_fps, 105.0, 0.0);
+    assert_near(p.prop_shaft_power_hp, 6100.0, 0.0);
+    assert_near(p.prop_disc_diameter_ft, 11.5, 0.0);
+    assert_near(p.prop_efficiency, 0.62, 0.0);
+    assert_near(p.rudder_area_ft2, 55.0, 0.0);
+    assert_near(p.rudder_lift_slope_per_rad, 2.7, 0.0);
+    assert_near(p.rudder_stall_deg, 24.0, 0.0);
+    assert_near(p.rudder_post_stall_lift_fraction, 0.65, 0.0);
+    assert_near(p.rudder_position_body_ft[0], -43.0, 0.0);
+    assert_near(p.rudder_position_body_ft[1], 11.5, 0.0);
+    assert_near(p.rudder_position_body_ft[2], -13.5, 0.0);
+    assert_near(p.aero_cda_x_ft2, 640.0, 0.0);
+    assert_near(p.aero_cda_y_ft2, 1750.0, 0.0);
+    assert_near(p.aero_centre_body_ft[0], 1.0, 0.0);
+    assert_near(p.aero_centre_body_ft[2], -6.0, 0.0);
+    assert_near(p.skirt_drag_gap_scale_ft, 2.5, 0.0);
+    assert_near(p.skirt_drag_speed_band_fps, 12.0, 0.0);
     assert_near(p.prop_position_body_ft[0], -37.0, 0.0);
     assert_near(p.prop_position_body_ft[1], 11.0, 0.0);
     assert_near(p.prop_position_body_ft[2], -13.0, 0.0);
@@ -325,10 +351,12 @@ static void test_craft_bad_numbers(void **state)
 static void test_craft_unknown_and_duplicate_key(void **state)
 {
     (void)state;
-    craft_fails(0, NULL, "gamma_x: 1.4", 33, "gamma_x", "unknown key (did you mean 'gamma'?)");
-    craft_fails(0, NULL, "colour: red", 33, "colour", "unknown key");
-    craft_fails(0, NULL, "gamma: 1.4", 33, "gamma", "duplicate key (first given on line 4)");
-    craft_fails(0, NULL, "[a, b]: 1", 33, NULL, "a key must be a scalar");
+    craft_fails(0, NULL, "gamma_x: 1.4", 44, "gamma_x", "unknown key (did you mean 'gamma'?)");
+    craft_fails(0, NULL, "colour: red", 44, "colour", "unknown key");
+    craft_fails(0, NULL, "gamma: 1.4", 44, "gamma", "duplicate key (first given on line 4)");
+    craft_fails(0, NULL, "[a, b]: 1", 44, NULL, "a key must be a scalar");
+    /* the keys the momentum-theory propellers replaced are gone */
+    craft_fails(0, NULL, "prop_max_thrust_lbf: 25000", 44, "prop_max_thrust_lbf", "unknown key");
 }
 
 
@@ -373,6 +401,25 @@ static void test_craft_out_of_range(void **state)
     craft_fails(26, "prop_position_body_ft: [-37, -11, -13]", NULL, 26, "prop_position_body_ft",
                 "starboard");
     craft_fails(29, "gyration_radius_ft: [12.5, 0, 25.5]", NULL, 29, "gyration_radius_ft", "> 0");
+    craft_fails(24, "prop_shaft_power_hp: 0", NULL, 24, "prop_shaft_power_hp", "> 0");
+    craft_fails(25, "prop_disc_diameter_ft: -11.7", NULL, 25, "prop_disc_diameter_ft", "> 0");
+    craft_fails(33, "prop_efficiency: 0", NULL, 33, "prop_efficiency", "(0, 1]");
+    craft_fails(33, "prop_efficiency: 1.05", NULL, 33, "prop_efficiency", "(0, 1]");
+    craft_fails(34, "rudder_area_ft2: -1", NULL, 34, "rudder_area_ft2", ">= 0");
+    craft_fails(35, "rudder_lift_slope_per_rad: 6.3", NULL, 35, "rudder_lift_slope_per_rad",
+                "(0, 2 pi]");
+    craft_fails(36, "rudder_stall_deg: 31", NULL, 36, "rudder_stall_deg", "(0, 30]");
+    craft_fails(36, "rudder_stall_deg: 0", NULL, 36, "rudder_stall_deg", "the rudders' travel");
+    craft_fails(37, "rudder_post_stall_lift_fraction: 1.2", NULL, 37,
+                "rudder_post_stall_lift_fraction", "[0, 1]");
+    craft_fails(38, "rudder_position_body_ft: [-43, -11.5, -13.5]", NULL, 38,
+                "rudder_position_body_ft", "starboard");
+    craft_fails(39, "aero_cda_x_ft2: -640", NULL, 39, "aero_cda_x_ft2", ">= 0");
+    craft_fails(40, "aero_cda_y_ft2: -1", NULL, 40, "aero_cda_y_ft2", ">= 0");
+    craft_fails(42, "skirt_drag_gap_scale_ft: 0", NULL, 42, "skirt_drag_gap_scale_ft", "> 0");
+    /* the skirt drag's band: 2 * 0.5 * 32.174 / 30 = 1.0725 ft/s at least */
+    craft_fails(43, "skirt_drag_speed_band_fps: 1.07", NULL, 43, "skirt_drag_speed_band_fps",
+                "1.0725 ft/s");
 }
 
 /* The no-chatter relation: band >= 2 * 0.8 * 32.174 / 30 = 1.71595 ft/s. */
@@ -991,6 +1038,10 @@ static void test_scenario_control_errors(void **state)
     scenario_fails1(26, "  - {t_s: 0, bow_azimuth_deg: [0, .inf]}", 26,
                     "controls[0].bow_azimuth_deg", "element 1: not a finite number");
     scenario_fails1(26, "  - {t_s: 0, throttle: 1}", 26, "controls[0].throttle", "unknown key");
+    scenario_fails1(26, "  - {t_s: 0, rudder_deg: 30.5}", 26, "controls[0].rudder_deg",
+                    "must be in [-30, 30], got 30.5");
+    scenario_fails1(26, "  - {t_s: 0, rudder_deg: .nan}", 26, "controls[0].rudder_deg",
+                    "not a finite number");
     scenario_fails(empty, 4, 25, "controls", "at least one keyframe");
 }
 
@@ -1087,6 +1138,30 @@ static void test_controls_from_file(void **state)
     lcac_scenario_free(&s);
 }
 
+/* The rudder in the timeline: degrees as written, interpolated like the
+ * others, 0 where a keyframe leaves it out. */
+static void test_controls_rudder(void **state)
+{
+    char err[LCAC_ERR_LEN] = "";
+    lcac_terrain_types t;
+    lcac_scenario s;
+    lcac_controls c;
+    const edit e = {27, "  - {t_s: 5, lift_throttle: 1.0, rudder_deg: -20}"};
+    (void)state;
+
+    load_shipped_types(&t);
+    if (scenario_with(&e, 1, &t, &s, err) != 0)
+        fail_msg("%s", err);
+    assert_near(s.keyframes[1].controls.rudder_deg, -20.0, 0.0);
+    lcac_scenario_controls_at(&s, 2.5, &c);
+    assert_near(c.rudder_deg, -10.0, 1e-12);
+    lcac_scenario_controls_at(&s, 7.5, &c); /* toward the third keyframe's 0 */
+    assert_near(c.rudder_deg, -10.0, 1e-12);
+    lcac_scenario_controls_at(&s, 10.0, &c);
+    assert_near(c.rudder_deg, 0.0, 0.0);
+    lcac_scenario_free(&s);
+}
+
 /* A hand-made timeline of five keyframes, uneven gaps, for the search. */
 static void test_controls_interpolation(void **state)
 {
@@ -1141,7 +1216,7 @@ static void test_format_lines(void **state)
     lcac_terrain_types t;
     (void)state;
     assert_int_equal(craft_with(0, NULL, "format: lcac-craft 1", &p, err), 0);
-    craft_fails(0, NULL, "format: lcac-craft 2", 33, "format", "expected 'lcac-craft 1'");
+    craft_fails(0, NULL, "format: lcac-craft 2", 44, "format", "expected 'lcac-craft 1'");
     static const char types_ok[] = "format: lcac-terrain-types 1\ntypes:\n  - {name: a, friction_coef: 0.3}\n";
     assert_int_equal(lcac_config_parse_types(FAKE, types_ok, strlen(types_ok), &t, err, sizeof err), 0);
     types_fails("format: lcac-terrain-types 9\ntypes:\n  - {name: a, friction_coef: 0.3}\n", 1,
@@ -1183,6 +1258,7 @@ int main(void)
         cmocka_unit_test(test_scenario_shipped_files),
         cmocka_unit_test(test_controls_from_file),
         cmocka_unit_test(test_controls_interpolation),
+        cmocka_unit_test(test_controls_rudder),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

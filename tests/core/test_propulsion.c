@@ -2,7 +2,9 @@
  * test_propulsion.c - lift fans, fan lag, propellers and bow thrusters
  * (core/src/propulsion.c) against closed-form oracles: the design brief's
  * worked example, the fan laws, a finite-difference slope, the exact
- * exponential lag and r x F by hand.
+ * exponential lag, momentum theory's power balance solved by bisection and
+ * r x F by hand (the propellers' and rudders' own oracles are in
+ * test_propeller.c).
  *
  * The craft is built here by hand with the values of deploy/craft/lcac.yaml
  * so these tests do not depend on the YAML reader.
@@ -30,8 +32,10 @@ static lcac_craft_params craft(void)
     p.fan_design_speed_rpm = 1900.0;
     p.fan_lag_s = 2.0;
     p.fan_min_slope_flow_cfs = 150.0;
-    p.prop_max_thrust_lbf = 25000.0;
-    p.prop_zero_thrust_speed_fps = 110.0;
+    p.air_density_slugft3 = 0.002377;
+    p.prop_shaft_power_hp = 6000.0;
+    p.prop_disc_diameter_ft = 11.7;
+    p.prop_efficiency = 0.55;
     p.prop_position_body_ft[0] = -38.0;
     p.prop_position_body_ft[1] = 12.0;
     p.prop_position_body_ft[2] = -14.0;
@@ -292,6 +296,25 @@ static lcac_wrench wrench_for(const lcac_controls *c, double u_fps)
     return w;
 }
 
+/* One propeller's full-pitch thrust at forward speed v (>= 0) by momentum
+ * theory, solved here by bisection on the power balance
+ * eta P = 0.5 rho A v_e (v_e^2 - v^2), independently of propeller.c. */
+static double momentum_thrust(const lcac_craft_params *p, double v)
+{
+    const double rho_a = p->air_density_slugft3 * 0.25 * pi * p->prop_disc_diameter_ft *
+                         p->prop_disc_diameter_ft;
+    const double power = p->prop_efficiency * p->prop_shaft_power_hp * 550.0;
+    double lo = v, hi = v + 1000.0;
+    for (int i = 0; i < 200; i++) {
+        const double ve = 0.5 * (lo + hi);
+        if (0.5 * rho_a * ve * (ve * ve - v * v) > power)
+            hi = ve;
+        else
+            lo = ve;
+    }
+    return rho_a * lo * (lo - v);
+}
+
 /* Equal pitch: straight ahead, no side force, no roll or yaw. */
 static void test_symmetric_pitch(void **st)
 {
@@ -299,7 +322,8 @@ static void test_symmetric_pitch(void **st)
     lcac_controls c = no_controls();
     c.prop_pitch[0] = c.prop_pitch[1] = 0.8;
     const lcac_wrench w = wrench_for(&c, 22.0);
-    const double t = 2.0 * 0.8 * 25000.0 * (1.0 - 22.0 / 110.0);
+    const lcac_craft_params p = craft();
+    const double t = 2.0 * 0.8 * momentum_thrust(&p, 22.0);
     assert_rel(w.force_body_lbf[0], t, 1e-12);
     assert_true(fabs(w.force_body_lbf[1]) < 1e-9 && fabs(w.force_body_lbf[2]) < 1e-9);
     assert_true(fabs(w.moment_body_ftlbf[0]) < 1e-6 && fabs(w.moment_body_ftlbf[2]) < 1e-6);
@@ -316,7 +340,9 @@ static void test_differential_pitch(void **st)
     c.prop_pitch[1] = 0.5;
     const lcac_wrench w = wrench_for(&c, 0.0);
     assert_true(w.moment_body_ftlbf[2] > 0.0);
-    assert_rel(w.moment_body_ftlbf[2], 12.0 * (25000.0 - 12500.0), 1e-12);
+    const lcac_craft_params p = craft();
+    const double t0 = momentum_thrust(&p, 0.0);
+    assert_rel(w.moment_body_ftlbf[2], 12.0 * (t0 - 0.5 * t0), 1e-12);
     c.prop_pitch[0] = -0.5; /* port astern, starboard ahead: nose to port */
     assert_true(wrench_for(&c, 0.0).moment_body_ftlbf[2] < 0.0);
 }
@@ -340,21 +366,28 @@ static void test_bow_thruster_starboard(void **st)
     assert_rel(w.moment_body_ftlbf[2], 30.0 * 9000.0, 1e-12);
 }
 
-/* Forward thrust ends at the zero-thrust speed; astern mirrors it. */
-static void test_thrust_speed_limit(void **st)
+/* Thrust falls with speed but holds past 70 kn; moving against the
+ * thrust gives the static thrust; astern mirrors ahead. */
+static void test_thrust_speed_curve(void **st)
 {
     (void)st;
+    const lcac_craft_params p = craft();
     lcac_controls c = no_controls();
     c.prop_pitch[0] = c.prop_pitch[1] = 1.0;
-    assert_rel(wrench_for(&c, 0.0).force_body_lbf[0], 50000.0, 1e-12);
-    assert_rel(wrench_for(&c, 55.0).force_body_lbf[0], 25000.0, 1e-12);
-    assert_true(wrench_for(&c, 110.0).force_body_lbf[0] == 0.0);
-    assert_true(wrench_for(&c, 150.0).force_body_lbf[0] == 0.0);
-    assert_rel(wrench_for(&c, -30.0).force_body_lbf[0], 50000.0, 1e-12); /* static is the most */
+    const double speeds[] = {0.0, 55.0, 110.0, 150.0};
+    double before = INFINITY;
+    for (size_t i = 0; i < sizeof speeds / sizeof speeds[0]; i++) {
+        const double t = wrench_for(&c, speeds[i]).force_body_lbf[0];
+        assert_rel(t, 2.0 * momentum_thrust(&p, speeds[i]), 1e-12);
+        assert_true(t > 0.0 && t < before);
+        before = t;
+    }
+    const double t0 = 2.0 * momentum_thrust(&p, 0.0);
+    assert_rel(wrench_for(&c, -30.0).force_body_lbf[0], t0, 1e-12); /* static is the most */
     c.prop_pitch[0] = c.prop_pitch[1] = -1.0;
-    assert_rel(wrench_for(&c, 0.0).force_body_lbf[0], -50000.0, 1e-12);
-    assert_rel(wrench_for(&c, -55.0).force_body_lbf[0], -25000.0, 1e-12);
-    assert_true(wrench_for(&c, -110.0).force_body_lbf[0] == 0.0);
+    assert_rel(wrench_for(&c, 0.0).force_body_lbf[0], -t0, 1e-12);
+    assert_rel(wrench_for(&c, -55.0).force_body_lbf[0], -2.0 * momentum_thrust(&p, 55.0), 1e-12);
+    assert_rel(wrench_for(&c, 30.0).force_body_lbf[0], -t0, 1e-12);
 }
 
 /* Run a step expected to be refused; check nothing was written. */
@@ -387,6 +420,13 @@ static void test_bad_controls_refused(void **st)
             assert_refused(&c, 100.0, 1.0 / 30.0);
         }
     }
+    const double bad_rudder[] = {NAN, -INFINITY, -LCAC_RUDDER_MAX_DEG - 1e-9,
+                                 LCAC_RUDDER_MAX_DEG + 1e-9};
+    for (size_t k = 0; k < sizeof bad_rudder / sizeof bad_rudder[0]; k++) {
+        c = no_controls();
+        c.rudder_deg = bad_rudder[k];
+        assert_refused(&c, 100.0, 1.0 / 30.0);
+    }
     c = no_controls();
     c.bow_azimuth_rad[1] = NAN;
     assert_refused(&c, 100.0, 1.0 / 30.0);
@@ -414,7 +454,7 @@ static void test_range_ends_accepted(void **st)
     const lcac_craft_params p = craft();
     const lcac_craft_state s = state_at(0.0);
     const lcac_mass_props m = mass();
-    lcac_controls c = {1.0, {-1.0, 1.0}, {0.0, 1.0}, {-pi, 7.0}};
+    lcac_controls c = {1.0, {-1.0, 1.0}, {0.0, 1.0}, {-pi, 7.0}, -LCAC_RUDDER_MAX_DEG};
     lcac_propulsion_memory mem = {0.0};
     lcac_fan_flow f;
     lcac_wrench w;
@@ -438,7 +478,7 @@ int main(void)
         cmocka_unit_test(test_symmetric_pitch),
         cmocka_unit_test(test_differential_pitch),
         cmocka_unit_test(test_bow_thruster_starboard),
-        cmocka_unit_test(test_thrust_speed_limit),
+        cmocka_unit_test(test_thrust_speed_curve),
         cmocka_unit_test(test_bad_controls_refused),
         cmocka_unit_test(test_bad_pressure_or_dt_refused),
         cmocka_unit_test(test_range_ends_accepted),

@@ -84,25 +84,34 @@ static void runs_repeat_exactly(void **state)
     run_end(&b);
 }
 
-/* On a frictionless cushion a craft on a plane of slope s accelerates
- * downhill at g sin(atan(s)). */
+/* On a cushion without skirt drag a craft on a plane of slope s
+ * accelerates downhill at g sin(atan(s)), less the air's drag (momentum
+ * and profile, tested on their own in test_propulsion) it meets. */
 static void slope_accelerates_downhill(void **state)
 {
     (void)state;
     static run r;
     static lcac_frame_record rec;
     run_start(&r, "slope", NULL);
+    for (int i = 0; i < r.sc.types.n_types; i++)
+        r.sc.types.types[i].skirt_drag_coef = 0.0; /* the ground holds nothing back */
     const double s = -r.sc.terrain.slope_east; /* downhill to the east */
-    double v0 = 0.0, t0 = 0.0;
+    double v0 = 0.0, t0 = 0.0, air_drag_lbf = 0.0;
+    int frames = 0;
     for (int f = 0; f <= 300; f++) {
         run_frame(&r, &rec);
         if (f == 60) {
             v0 = rec.state.vel_body_fps[1];
             t0 = rec.tick / 150.0;
+        } else if (f > 60) {
+            air_drag_lbf += rec.overland.drag_momentum.force_body_lbf[1] +
+                            rec.overland.drag_profile.force_body_lbf[1];
+            frames++;
         }
     }
     const double a = (rec.state.vel_body_fps[1] - v0) / (rec.tick / 150.0 - t0);
-    const double oracle = LCAC_GRAVITY_FPS2 * sin(atan(s));
+    const double oracle = LCAC_GRAVITY_FPS2 * sin(atan(s)) +
+                          air_drag_lbf / frames / r.sim.mass.mass_slug;
     print_message("slope: %.5f ft/s^2, oracle %.5f\n", a, oracle);
     assert_true(rec.state.pos_ned_ft[1] > 10.0);
     assert_true(fabs(a - oracle) < 0.02 * oracle);
@@ -133,6 +142,8 @@ static void friction_decelerates_a_sliding_craft(void **state)
         static run r;
         static lcac_frame_record rec;
         run_start(&r, "slide.yaml", text);
+        for (int i = 0; i < r.sc.types.n_types; i++) /* the contact friction alone */
+            r.sc.types.types[i].skirt_drag_coef = 0.0;
         const double mu = r.types.types[lcac_terrain_types_find(&r.types, types[k])].friction_coef;
         run_frame(&r, &rec);
         const double v0 = rec.state.vel_body_fps[0];
@@ -177,6 +188,47 @@ static void stops_at_the_water(void **state)
     assert_non_null(strstr(err, "overwater model"));
     /* it stopped where the stern skirt (40 ft behind the centre) reached the sea */
     assert_true(rec.state.pos_ned_ft[0] < 45.0 && rec.state.pos_ned_ft[0] > 20.0);
+    run_end(&r);
+}
+
+/* Driven off a small database, the run ends at its edge with the tick,
+ * the position and the edge named, before any grid height is NaN: every
+ * frame that ran had 25 terrain heights and finite forces. */
+static void stops_at_the_database_edge(void **state)
+{
+    (void)state;
+    static const char *const east =
+        "format: lcac-scenario 1\n"
+        "name: edge\n"
+        "duration_s: 60\n"
+        "terrain: {kind: flat, type: concrete, extent_ft: [-300, 300, -300, 300]}\n"
+        "weight: {gross_weight_lbf: 300000}\n"
+        "start: {mode: trim, heading_deg: 90}\n"
+        "controls:\n"
+        "  - {t_s: 0, lift_throttle: 1, prop_pitch: [1, 1]}\n";
+    static run r;
+    static lcac_frame_record rec;
+    run_start(&r, "edge.yaml", east);
+    char err[LCAC_ERR_LEN] = "";
+    int frames = 0, rc = 0, finite = 1;
+    while (frames < 1800 && (rc = lcac_sim_frame(&r.sim, &rec, err, sizeof err)) == 0) {
+        for (int k = 0; k < LCAC_GRID_POINTS; k++)
+            finite = finite && isfinite(rec.overland.geom.gap_ft[k]);
+        finite = finite && isfinite(rec.overland.total.force_body_lbf[0]);
+        frames++;
+    }
+    assert_int_equal(rc, -1);
+    assert_true(finite);
+    assert_true(frames > 30);
+    assert_non_null(strstr(err, "east edge of the terrain database"));
+    assert_null(strstr(err, "refused"));
+    char at[64];
+    snprintf(at, sizeof at, "tick %lld:", rec.tick); /* the record of the frame that stopped */
+    assert_non_null(strstr(err, at));
+    /* the database ends at E 300 ft or beyond (whole 41 ft cells): the bow
+     * grid point, 40 ft ahead of the centre, is within the margin of it */
+    const double e = rec.state.pos_ned_ft[1];
+    assert_true(e > 200.0 && e < 300.0);
     run_end(&r);
 }
 
@@ -277,6 +329,7 @@ int main(void)
         cmocka_unit_test(slope_accelerates_downhill),
         cmocka_unit_test(friction_decelerates_a_sliding_craft),
         cmocka_unit_test(stops_at_the_water),
+        cmocka_unit_test(stops_at_the_database_edge),
         cmocka_unit_test(collision_is_an_event_not_a_force),
         cmocka_unit_test(scenario_files_beside_the_scenario),
     };

@@ -162,6 +162,7 @@ static void fill_PropulsionForces(void *p, gen *g)
     s->tick = gen_i64(g);
     gen_doubles(g, s->force_body_lbf, 3);
     gen_doubles(g, s->moment_body_ftlbf, 3);
+    s->rudder_fy_lbf = gen_double(g);
 }
 
 static void fill_WeightBalance(void *p, gen *g)
@@ -190,6 +191,9 @@ static void fill_OverlandForces(void *p, gen *g)
     gen_doubles(g, s->jet_force_lbf, 2);
     gen_doubles(g, s->friction_force_lbf, 2);
     s->hull_fz_lbf = gen_double(g);
+    gen_doubles(g, s->drag_momentum_lbf, 2);
+    gen_doubles(g, s->drag_profile_lbf, 2);
+    gen_doubles(g, s->drag_skirt_lbf, 2);
     s->q_fan_cfs = gen_double(g);
     s->q_escape_cfs = gen_double(g);
     s->escape_area_ft2 = gen_double(g);
@@ -207,6 +211,7 @@ static void fill_PilotControls(void *p, gen *g)
     gen_doubles(g, s->prop_pitch, 2);
     gen_doubles(g, s->bow_thrust, 2);
     gen_doubles(g, s->bow_azimuth_rad, 2);
+    s->rudder_deg = gen_double(g);
 }
 
 static void fill_InitialConditions(void *p, gen *g)
@@ -233,6 +238,7 @@ static void fill_TerrainMedia(void *p, gen *g)
     for (size_t i = 0; i < 16; i++)
         s->terrain_type[i] = gen_i32(g);
     s->water_segments = gen_i32(g);
+    s->off_edges = gen_i32(g);
     for (size_t i = 0; i < MAX_FEATURES; i++) {
         lcac_fom_Feature *f = &features_sent[i];
         gen_doubles(g, f->base_ned_ft, 3);
@@ -301,6 +307,7 @@ static void check_TerrainMedia(const void *pw, const void *pg)
     assert_memory_equal(g->friction_coef, w->friction_coef, sizeof w->friction_coef);
     assert_memory_equal(g->terrain_type, w->terrain_type, sizeof w->terrain_type);
     assert_int_equal(g->water_segments, w->water_segments);
+    assert_int_equal(g->off_edges, w->off_edges);
     assert_int_equal(g->features._length, MAX_FEATURES);
     assert_non_null(g->features._buffer);
     for (size_t i = 0; i < MAX_FEATURES; i++) {

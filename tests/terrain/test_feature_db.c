@@ -360,8 +360,8 @@ static void small_terrain(lcac_terrain_db *t)
             for (int h = 0; h < 2; h++)
                 t->tri_type[lcac_terrain_tri_index(t, r, c, h)] = 1;
     t->types.n_types = 2;
-    t->types.types[0] = (lcac_terrain_type){"sand", 0.55, 0};
-    t->types.types[1] = (lcac_terrain_type){"water", 0.0, 1};
+    t->types.types[0] = (lcac_terrain_type){"sand", 0.55, 0, 0.08};
+    t->types.types[1] = (lcac_terrain_type){"water", 0.0, 1, 0.0};
 }
 
 static void expect_error(const char *text, size_t len, const lcac_terrain_db *terrain,

@@ -37,9 +37,9 @@ static void make_terrain(lcac_terrain_db *t)
                 t->tri_type[lcac_terrain_tri_index(t, r, c, h)] =
                     (uint8_t)(r >= 16 ? WATER : c >= 10 ? SAND : CONCRETE);
     t->types.n_types = 3;
-    t->types.types[CONCRETE] = (lcac_terrain_type){"concrete", 0.35, 0};
-    t->types.types[SAND] = (lcac_terrain_type){"sand", 0.55, 0};
-    t->types.types[WATER] = (lcac_terrain_type){"water", 0.0, 1};
+    t->types.types[CONCRETE] = (lcac_terrain_type){"concrete", 0.35, 0, 0.05};
+    t->types.types[SAND] = (lcac_terrain_type){"sand", 0.55, 0, 0.08};
+    t->types.types[WATER] = (lcac_terrain_type){"water", 0.0, 1, 0.0};
 }
 
 static lcac_craft_state craft_at(double north, double east, double heading)

@@ -15,6 +15,12 @@
  * 30 Hz frame of friction never reverses the craft's velocity. */
 #define LCAC_FRICTION_COEF_MAX 0.8
 
+/* The rudders' travel either way, deg: the range of the rudder control
+ * (propulsion.h) and the end of the lift curve's post-stall line. */
+#define LCAC_RUDDER_MAX_DEG 30.0
+/* The largest skirt drag coefficient on cushion (a share of the weight). */
+#define LCAC_SKIRT_DRAG_COEF_MAX 0.5
+
 typedef struct lcac_craft_params {
     /* air */
     double air_density_slugft3;     /* rho_a */
@@ -54,12 +60,27 @@ typedef struct lcac_craft_params {
     double fan_lag_s;                /* first-order lag of fan speed behind its command */
     double fan_min_slope_flow_cfs;   /* flow below which the slope dQ/dP is held finite */
 
-    /* propellers (two, aft) and bow thrusters (two, forward) */
-    double prop_max_thrust_lbf;      /* each, static, at full pitch */
-    double prop_zero_thrust_speed_fps; /* thrust falls linearly to zero at this forward speed */
+    /* propellers (two, aft, ducted: momentum theory, propeller.c) and bow thrusters (two, forward) */
+    double prop_shaft_power_hp;      /* each, at full pitch (550 ft lbf/s per hp) */
+    double prop_disc_diameter_ft;    /* duct exit = disc, so the slipstream leaves at disc speed */
+    double prop_efficiency;          /* ideal (momentum) power / shaft power, (0, 1] */
     double prop_position_body_ft[3]; /* starboard propeller from the GC; port is mirrored in Y */
     double bow_thruster_max_lbf;     /* each */
     double bow_thruster_position_body_ft[3]; /* starboard thruster from the GC; port mirrored */
+
+    /* rudders (one in each propeller's slipstream, rudder.c) */
+    double rudder_area_ft2;          /* each: the blades behind one propeller */
+    double rudder_lift_slope_per_rad; /* dC_L/d(deflection) below the stall */
+    double rudder_stall_deg;         /* C_L peaks here, then falls toward full travel */
+    double rudder_post_stall_lift_fraction; /* C_L at full travel / C_L at the stall */
+    double rudder_position_body_ft[3]; /* starboard rudder's centre of pressure from the GC */
+
+    /* resistance on cushion (resistance.c): profile drag and skirt drag */
+    double aero_cda_x_ft2;           /* drag area C_d A fore and aft (hull, superstructure, skirt) */
+    double aero_cda_y_ft2;           /* drag area C_d A sideways */
+    double aero_centre_body_ft[3];   /* centre of pressure of the profile drag from the GC */
+    double skirt_drag_gap_scale_ft;  /* skirt drag ~ exp(-mean gap / this scale) */
+    double skirt_drag_speed_band_fps; /* skirt drag ramps in over this speed (air film at low speed) */
 
     /* body: inertia from gross weight through radii of gyration */
     double gyration_radius_ft[3];    /* kx, ky, kz: I = m k^2 */

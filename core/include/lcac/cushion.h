@@ -10,7 +10,8 @@
  *   volume.c     cell and compartment volumes with the weighting function
  *   flows.c      orifice, craft pumping, terrain pumping, compressibility
  *   pressure.c   the real-time solution of the continuity equations
- *   forces.c     cushion, skirt friction, jetting, hull contact
+ *   forces.c     cushion, skirt friction, jetting, hull contact, and
+ *   resistance.c momentum, profile and skirt drag, which forces.c adds
  * cushion.c runs them in that order.  The caller owns every struct; the
  * step allocates nothing.
  */
@@ -36,6 +37,7 @@ typedef struct lcac_cushion_input {
     lcac_craft_state state;                    /* at the frame's tick */
     double terrain_alt_ft[LCAC_GRID_POINTS];   /* terrain altitude under each grid point, ft */
     double friction_coef[LCAC_SKIRT_SEGMENTS]; /* terrain friction under each skirt segment */
+    double skirt_drag_coef[LCAC_SKIRT_SEGMENTS]; /* skirt drag on cushion, share of W at zero gap */
     const lcac_feature *features;              /* in NED, those of the influence region */
     size_t n_features;                         /* <= LCAC_MAX_FEATURES_PER_STEP */
     lcac_fan_flow fan;
@@ -81,8 +83,10 @@ typedef struct lcac_flow_terms {
 typedef struct lcac_cushion_output {
     double p_psf[LCAC_COMPARTMENTS];  /* gauge */
     double p_bag_psf;                 /* gauge */
-    lcac_wrench total;                /* sum of the four below */
+    lcac_wrench total;                /* sum of the five below */
     lcac_wrench cushion, friction, jetting, hull;
+    lcac_wrench resistance;           /* the sum of the three drags below (resistance.c) */
+    lcac_wrench drag_momentum, drag_profile, drag_skirt;
     lcac_flow_terms flows;
     lcac_cushion_geometry geom;
     int pressure_iterations;          /* root-finder iterations, all solves */
@@ -95,6 +99,25 @@ enum lcac_status {
     LCAC_ERR_TOO_MANY = -3,    /* more features than LCAC_MAX_FEATURES_PER_STEP */
     LCAC_ERR_SOLVER = -4,      /* the reference solver (solver.h) failed */
 };
+
+/*
+ * The frame's forces are those of its middle.  Motion holds the overland
+ * forces over the whole frame T -> T + dt; forces computed at state(T)
+ * would lag the state by half a frame on average (a phase lag of
+ * omega dt / 2, 0.19 rad at the 1.8 Hz heave at 30 Hz), which takes the
+ * damping out of every cushion mode.  So the step evaluates the cushion
+ * at state(T) predicted LCAC_FORCE_LEAD_FRAMES frames ahead with its
+ * velocities and rates (lcac_state_predict): the geometry, pumping and
+ * forces of the frame's middle, and the pressures solved to that time
+ * (the backward step runs from the previous frame's middle to this one's).
+ * Held over the frame, that force is the midpoint rule: second order.
+ * The output's pressures are therefore those of T + dt / 2.
+ */
+#define LCAC_FORCE_LEAD_FRAMES 0.5
+
+/* The input of the frame's middle: in with its state predicted
+ * LCAC_FORCE_LEAD_FRAMES * dt_s ahead. */
+void lcac_cushion_input_mid_frame(const lcac_cushion_input *in, lcac_cushion_input *mid);
 
 /* Start a memory from pressures (for example the trim's) with no history. */
 void lcac_cushion_memory_init(lcac_cushion_memory *m, const double p_psf[LCAC_COMPARTMENTS],
@@ -113,6 +136,9 @@ int lcac_cushion_step(const lcac_craft_params *p, lcac_cushion_memory *mem,
 int lcac_cushion_validate(const lcac_cushion_input *in);
 void lcac_cushion_geometry_compute(const lcac_craft_params *p, const lcac_cushion_input *in,
                                    lcac_cushion_geometry *g);
+/* Every force part of out and their total, from the geometry g and the
+ * pressures; the momentum drag reads the fan flow out->flows.fan_cfs,
+ * which the caller fills first (lcac_flow_terms_evaluate). */
 void lcac_cushion_forces(const lcac_craft_params *p, const lcac_cushion_input *in,
                          const lcac_cushion_geometry *g, const double p_psf[LCAC_COMPARTMENTS],
                          const double prev_deflection_ft[LCAC_SKIRT_SEGMENTS], int has_history,

@@ -30,11 +30,25 @@
 #define LCAC_HULL_LENGTH_FT 88.0
 #define LCAC_HULL_BEAM_FT 47.0
 
+/* The database's edges, as bits of lcac_media_sample.off_edges. */
+enum lcac_edge {
+    LCAC_EDGE_NORTH = 1,
+    LCAC_EDGE_SOUTH = 2,
+    LCAC_EDGE_EAST = 4,
+    LCAC_EDGE_WEST = 8,
+};
+
+/* A grid point this close to an edge counts as leaving the database: the
+ * visual measures up to a frame after the media's state (dead-reckoned 4
+ * ticks, 2.7 ft at 100 ft/s), and those heights must still be terrain. */
+#define LCAC_EDGE_MARGIN_FT 6.0
+
 typedef struct lcac_media_sample {
     long long tick;
     int type[LCAC_SKIRT_SEGMENTS];             /* -1 off the database */
     double friction_coef[LCAC_SKIRT_SEGMENTS];
     int water_segments;                        /* over water or off the database */
+    int off_edges;                             /* lcac_edge bits the footprint reaches; 0 inside */
     lcac_feature features[LCAC_MAX_FEATURES_PER_STEP];
     size_t n_features;
     size_t n_features_total;                   /* in the region; > n_features means some were dropped */
@@ -49,5 +63,20 @@ typedef struct lcac_media_sample {
 int lcac_media_step(const lcac_terrain_db *terrain, const lcac_feature_db *features,
                     const lcac_craft_state *s, const double gc_offset_body_ft[3], long long tick,
                     lcac_media_sample *out);
+
+/* "north", "south and east", ...: the edges in off_edges, into buf. */
+const char *lcac_media_edges_name(int off_edges, char *buf, size_t buf_size);
+
+/* Why the overland run cannot go on over the ground of sample m, which
+ * overland reads at frame tick with the CG at pos_ned_ft: the footprint at
+ * an edge of the terrain database (LCAC_MEDIA_STOP_OFF_DATABASE) or skirt
+ * segments over water (LCAC_MEDIA_STOP_WATER), the message in err; or 0
+ * when it can. */
+enum lcac_media_stop {
+    LCAC_MEDIA_STOP_WATER = -10,
+    LCAC_MEDIA_STOP_OFF_DATABASE = -11,
+};
+int lcac_media_stop_reason(const lcac_media_sample *m, long long tick,
+                           const double pos_ned_ft[3], char *err, size_t err_size);
 
 #endif

@@ -20,6 +20,7 @@ typedef struct lcac_terrain_type {
     char name[LCAC_NAME_LEN];
     double friction_coef;   /* skirt and hull on this ground */
     int is_water;           /* the overland model does not apply here */
+    double skirt_drag_coef; /* skirt drag on cushion at zero gap, share of the weight */
 } lcac_terrain_type;
 
 typedef struct lcac_terrain_types {

@@ -45,6 +45,11 @@ void lcac_state_set_euler(lcac_craft_state *s, double roll_rad, double pitch_rad
 /* Euler angles (rad; 3-2-1) of the state's attitude. */
 void lcac_state_euler(const lcac_craft_state *s, double *roll_rad, double *pitch_rad, double *yaw_rad);
 
+/* The state tau_s ahead with its body velocities and rates held: the CG
+ * moved by C_bn v tau, the attitude by the first-order quaternion step
+ * q + tau/2 q (x) (0, w), renormalised.  Velocities and rates unchanged. */
+void lcac_state_predict(const lcac_craft_state *s, double tau_s, lcac_craft_state *out);
+
 /* True when every number of the state is finite and the quaternion is near unit norm. */
 int lcac_state_is_valid(const lcac_craft_state *s);
 

@@ -10,7 +10,7 @@
  * waits for PilotControls(T) and publishes CraftState(T+5), the motion
  * federate's schedule.  Every PilotControls it takes is checked twice:
  *  - on the wire (dds_takecdr): encapsulation CDR_LE 00 01 (CDR_BE 00 00)
- *    and 4 + 72 bytes, the XCDR1 layout (XCDR2 would be 68: no padding
+ *    and 4 + 80 bytes, the XCDR1 layout (XCDR2 would be 76: no padding
  *    after the 32-bit key);
  *  - decoded: craft 1, the tick, and every value exactly the commanded one
  *    (the degrees converted as the pilot does).
@@ -42,12 +42,12 @@
 #include "lcac.h"
 
 #define STANDIN_WAIT_S 60.0            /* per frame, at most */
-#define PILOT_CONTROLS_XCDR1_BYTES 72  /* 4 key + 4 pad + 8 tick + 7 doubles */
+#define PILOT_CONTROLS_XCDR1_BYTES 80  /* 4 key + 4 pad + 8 tick + 8 doubles */
 
 static const double kPi = 3.14159265358979323846;
 
 typedef struct expected {
-    double lift, pitch[2], bow[2], az[2];
+    double lift, pitch[2], bow[2], az[2], rudder_deg;
 } expected;
 
 static int host_little_endian(void)
@@ -90,7 +90,8 @@ static int controls_right(const lcac_fom_PilotControls *c, long long T, const ex
 {
     return c->craft_id == 1 && c->tick == T && c->lift_throttle == x->lift && c->prop_pitch[0] == x->pitch[0] &&
            c->prop_pitch[1] == x->pitch[1] && c->bow_thrust[0] == x->bow[0] && c->bow_thrust[1] == x->bow[1] &&
-           c->bow_azimuth_rad[0] == x->az[0] && c->bow_azimuth_rad[1] == x->az[1];
+           c->bow_azimuth_rad[0] == x->az[0] && c->bow_azimuth_rad[1] == x->az[1] &&
+           c->rudder_deg == x->rudder_deg;
 }
 
 /* State(T): made-up values that exercise every field; the controls of the
@@ -122,14 +123,14 @@ static void csv_row(FILE *f, const lcac_fom_CraftState *s)
 
 static int parse_args(int argc, char **argv, int *frames, expected *x)
 {
-    if (argc != 12)
+    if (argc != 13)
         return -1;
     char *end;
     *frames = (int)strtol(argv[3], &end, 10);
     if (*end || *frames < 1 || *frames > 100000)
         return -1;
-    double v[7];
-    for (int i = 0; i < 7; i++) {
+    double v[8];
+    for (int i = 0; i < 8; i++) {
         v[i] = strtod(argv[5 + i], &end);
         if (*end)
             return -1;
@@ -138,6 +139,7 @@ static int parse_args(int argc, char **argv, int *frames, expected *x)
     x->pitch[0] = v[1], x->pitch[1] = v[2];
     x->bow[0] = v[3], x->bow[1] = v[4];
     x->az[0] = v[5] * kPi / 180.0, x->az[1] = v[6] * kPi / 180.0;
+    x->rudder_deg = v[7];
     return 0;
 }
 
@@ -147,7 +149,7 @@ int main(int argc, char **argv)
     expected x;
     if (parse_args(argc, argv, &frames, &x) != 0) {
         fprintf(stderr, "usage: interop_standin DOMAIN EXERCISE FRAMES STATES.csv LIFT PITCH_P PITCH_S "
-                        "BOW_P BOW_S AZ_P_DEG AZ_S_DEG\n");
+                        "BOW_P BOW_S AZ_P_DEG AZ_S_DEG RUDDER_DEG\n");
         return 2;
     }
     char *fargv[] = {argv[0], "--domain", argv[1], "--exercise", argv[2], "--name", "motion-standin",
@@ -198,9 +200,9 @@ int main(int argc, char **argv)
         }
         if (!controls_right(&c, T, &x)) {
             fprintf(stderr, "interop_standin: PilotControls tick %lld (craft %" PRId32 ", tick %lld) lift %.17g "
-                    "pitch %.17g %.17g bow %.17g %.17g az %.17g %.17g: not as commanded\n", T, c.craft_id,
-                    (long long)c.tick, c.lift_throttle, c.prop_pitch[0], c.prop_pitch[1], c.bow_thrust[0],
-                    c.bow_thrust[1], c.bow_azimuth_rad[0], c.bow_azimuth_rad[1]);
+                    "pitch %.17g %.17g bow %.17g %.17g az %.17g %.17g rudder %.17g: not as commanded\n", T,
+                    c.craft_id, (long long)c.tick, c.lift_throttle, c.prop_pitch[0], c.prop_pitch[1],
+                    c.bow_thrust[0], c.bow_thrust[1], c.bow_azimuth_rad[0], c.bow_azimuth_rad[1], c.rudder_deg);
             bad = 1;
             break;
         }

@@ -70,6 +70,7 @@ lcac::fom::PilotControls controls_at(const PilotOptions &o, long long T)
     c.prop_pitch({o.prop_pitch[0], o.prop_pitch[1]});
     c.bow_thrust({o.bow_thrust[0], o.bow_thrust[1]});
     c.bow_azimuth_rad({o.bow_azimuth_rad[0], o.bow_azimuth_rad[1]});
+    c.rudder_deg(o.rudder_deg);
     return c;
 }
 

@@ -77,6 +77,7 @@ void print_pilot_usage(const char *prog)
         "  --prop-pitch P,S       propeller pitch port,starboard, -1..1 (default 0,0)\n"
         "  --bow-thrust P,S       bow thrusters port,starboard, 0..1 (default 0,0)\n"
         "  --bow-azimuth-deg P,S  bow thrust direction, deg, 0 forward, 90 starboard\n"
+        "  --rudder-deg X         both rudders, deg, -30..30, + bow to starboard (default 0)\n"
         "  --last-tick T          last frame T to command (default: until the run ends)\n"
         "  --timeout S            fail after S seconds of wall time (default 60)\n"
         "  --participant-id N     our RTPS participant id, fixes our ports (default 20)\n"
@@ -96,7 +97,7 @@ void print_pilot_usage(const char *prog)
 int parse_pilot_options(int argc, char **argv, PilotOptions &o, std::string &err)
 {
     enum { O_DOMAIN = 256, O_EXERCISE, O_CRAFT, O_NAME, O_LIFT, O_PITCH, O_BOW, O_AZ,
-           O_LAST, O_TIMEOUT, O_PID, O_PEERS, O_STATES, O_VERBOSE, O_HELP };
+           O_RUDDER, O_LAST, O_TIMEOUT, O_PID, O_PEERS, O_STATES, O_VERBOSE, O_HELP };
     static const struct option longopts[] = {
         {"domain", required_argument, nullptr, O_DOMAIN},
         {"exercise", required_argument, nullptr, O_EXERCISE},
@@ -106,6 +107,7 @@ int parse_pilot_options(int argc, char **argv, PilotOptions &o, std::string &err
         {"prop-pitch", required_argument, nullptr, O_PITCH},
         {"bow-thrust", required_argument, nullptr, O_BOW},
         {"bow-azimuth-deg", required_argument, nullptr, O_AZ},
+        {"rudder-deg", required_argument, nullptr, O_RUDDER},
         {"last-tick", required_argument, nullptr, O_LAST},
         {"timeout", required_argument, nullptr, O_TIMEOUT},
         {"participant-id", required_argument, nullptr, O_PID},
@@ -136,6 +138,7 @@ int parse_pilot_options(int argc, char **argv, PilotOptions &o, std::string &err
             o.bow_azimuth_rad[1] = deg[1] * kPi / 180.0;
             break;
         }
+        case O_RUDDER: ok = parse_double(a, -30.0, 30.0, o.rudder_deg); break;
         case O_LAST: ok = parse_long(a, 0, 1LL << 40, o.last_tick); break;
         case O_TIMEOUT: ok = parse_double(a, 0.1, 86400.0, o.timeout_s); break;
         case O_PID: ok = parse_long(a, 0, 119, n); o.participant_id = static_cast<int>(n); break;

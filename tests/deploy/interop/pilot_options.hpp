@@ -20,6 +20,7 @@ struct PilotOptions {
     double prop_pitch[2] = {0.0, 0.0}; // port, starboard, -1..1
     double bow_thrust[2] = {0.0, 0.0}; // port, starboard, 0..1
     double bow_azimuth_rad[2] = {0.0, 0.0}; // body XY, 0 forward (given in degrees)
+    double rudder_deg = 0.0;           // both rudders, -30..30, + trailing edges to starboard
     long long last_tick = -1;          // last frame T to command; -1: until the federation leaves
     double timeout_s = 60.0;           // wall-clock bound on the whole run
     int participant_id = 20;           // our RTPS participant id (fixes our ports)

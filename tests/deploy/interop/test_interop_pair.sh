@@ -37,11 +37,11 @@ frames=300
   || fail "bad value: exit $rc, '$(cat "$work/bad.err")'"
 
 "$pilot" --domain 71 --exercise "pair-$$" --lift-throttle 0.9 --prop-pitch 0.3,-0.7 \
-  --bow-thrust 0.25,0.5 --bow-azimuth-deg 90,-45 --states "$work/pilot.csv" --timeout 120 \
+  --bow-thrust 0.25,0.5 --bow-azimuth-deg 90,-45 --rudder-deg -12.5 --states "$work/pilot.csv" --timeout 120 \
   > "$work/pilot.out" 2> "$work/pilot.err" &
 pilot_pid=$!
 t0=$(date +%s.%N)
-"$standin" 71 "pair-$$" $frames "$work/standin.csv" 0.9 0.3 -0.7 0.25 0.5 90 -45 \
+"$standin" 71 "pair-$$" $frames "$work/standin.csv" 0.9 0.3 -0.7 0.25 0.5 90 -45 -12.5 \
   > "$work/standin.out" 2> "$work/standin.err"
 s_rc=$?
 t1=$(date +%s.%N)
