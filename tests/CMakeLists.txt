@@ -35,6 +35,11 @@ add_subdirectory(bench)
 # study's runs are shared with bench_fidelity).
 lcac_add_test(test_reference core core/test_reference.c)
 target_link_libraries(test_reference PRIVATE lcac_fidelity)
+# The real-time scheme against the coupled reference (bench_fidelity's
+# first section, bounded).
+lcac_add_test(test_fidelity_coupled core core/test_fidelity_coupled.c)
+target_link_libraries(test_fidelity_coupled PRIVATE lcac_fidelity)
+target_link_libraries(test_coupled PRIVATE lcac_fidelity) # its mode fit (heave_fit.h)
 
 # Reference runs (tests/reference/): each built-in scenario run by lcac-sim
 # and compared with the rows kept in tests/reference/NAME.csv by
@@ -45,7 +50,7 @@ add_test(NAME csvdiff_selftest
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/csvdiff_selftest.sh $<TARGET_FILE:lcac-csvdiff>
           ${CMAKE_CURRENT_SOURCE_DIR}/reference/hover.csv)
 set_tests_properties(csvdiff_selftest PROPERTIES LABELS core TIMEOUT 300)
-foreach(scenario IN ITEMS hover liftoff bump ditch slope run beach valley)
+foreach(scenario IN ITEMS hover liftoff bump ditch slope run beach valley roll)
   add_test(NAME reference_${scenario}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference/check.sh $<TARGET_FILE:lcac-sim>
             $<TARGET_FILE:lcac-csvdiff> ${scenario})

@@ -20,16 +20,19 @@
 #include "lcac/weight.h"
 
 /* Visual tick t from s, the frame's state: state(sim->tick), the latest
- * with tick <= t (the visual dead-reckons from it, visual.h). */
+ * with tick <= t, and state(T - 5) before it but at the run's first frame
+ * (the visual dead-reckons from them, visual.h). */
 static void visual_step(lcac_sim *sim, long long t, const lcac_craft_state *s)
 {
+    const lcac_visual_source src = {s, sim->tick, sim->tick > 0 ? &sim->state_prev : NULL,
+                                    sim->tick - LCAC_FRAME_TICKS};
     if (sim->visual_mode == LCAC_VISUAL_ALL25) {
-        lcac_visual_frame_25(&sim->visual_all25, t, s, sim->tick, sim->mass.gc_offset_body_ft,
+        lcac_visual_frame_25(&sim->visual_all25, t, &src, sim->mass.gc_offset_body_ft,
                              lcac_ground_alt_ft, &sim->ground);
         return;
     }
-    lcac_visual_frame(&sim->visual, t, s, sim->tick, sim->mass.gc_offset_body_ft,
-                      lcac_ground_alt_ft, &sim->ground);
+    lcac_visual_frame(&sim->visual, t, &src, sim->mass.gc_offset_body_ft, lcac_ground_alt_ft,
+                      &sim->ground);
 }
 
 /* Overland's input stage at frame sim->tick: the 25 grid heights from what

@@ -4,7 +4,8 @@
  *
  * Logical time is an integer tick of 1/150 s.  Frames T = 0, 5, 10, ...
  * (30 Hz); visual ticks t = 0, 3, 6, ... (50 Hz).  What each step reads:
- *   visual(t)     the latest state with tick <= t: 5 of the 15 points (all
+ *   visual(t)     the latest state with tick <= t and the one a frame
+ *                 before: 5 of the 15 points (all
  *                 15 at t = 0), turned into the 25 grid heights by the
  *                 terrain feedback model in overland's input stage (or, in
  *                 the all-25 mode, the 25 measured directly)

@@ -28,7 +28,8 @@
 #include "lcac/visual.h"
 #include "stages.h"
 
-enum { Y_POS = 0, Y_QUAT = 3, Y_VEL = 7, Y_RATE = 10, Y_P = 13, Y_BAG = 16, Y_FAN = 17, Y_LEN = 18 };
+enum { Y_POS = 0, Y_QUAT = 3, Y_VEL = 7, Y_RATE = 10, Y_P = 13, Y_BAG = 16, Y_FAN = 17,
+       Y_LEN = LCAC_COUPLED_STATES };
 
 /* Relative tolerance, and absolute ones per unit; the pressures' matter
  * only near zero gauge pressure (liftoff). */
@@ -192,13 +193,9 @@ int lcac_coupled_evaluate(const lcac_coupled_frame *f, const lcac_coupled_state 
     return LCAC_OK;
 }
 
-static int coupled_rhs(sunrealtype t, N_Vector yv, N_Vector ydotv, void *user_data)
+/* The system's right-hand side at y (the layout of coupled.h). */
+static int rates(const lcac_coupled_frame *f, const double y[Y_LEN], double ydot[Y_LEN])
 {
-    (void)t;
-    const lcac_coupled *c = user_data;
-    const lcac_coupled_frame *f = c->frame;
-    const double *y = N_VGetArrayPointer(yv);
-    double *ydot = N_VGetArrayPointer(ydotv);
     lcac_coupled_state s;
     unpack(y, &s);
     coupled_eval e;
@@ -212,6 +209,21 @@ static int coupled_rhs(sunrealtype t, N_Vector yv, N_Vector ydotv, void *user_da
     const double n_cmd = f->controls.lift_throttle * f->craft->fan_design_speed_rpm;
     ydot[Y_FAN] = f->craft->fan_lag_s > 0.0 ? (n_cmd - s.fan_speed_rpm) / f->craft->fan_lag_s : 0.0;
     return lcac_all_finite(ydot, Y_LEN) ? 0 : -1;
+}
+
+int lcac_coupled_derivative(const lcac_coupled_frame *f, const lcac_coupled_state *s,
+                            double ydot[LCAC_COUPLED_STATES])
+{
+    double y[Y_LEN];
+    pack(s, y);
+    return rates(f, y, ydot);
+}
+
+static int coupled_rhs(sunrealtype t, N_Vector yv, N_Vector ydotv, void *user_data)
+{
+    (void)t;
+    const lcac_coupled *c = user_data;
+    return rates(c->frame, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydotv));
 }
 
 static void coupled_silent_errors(int error_code, const char *module, const char *function,

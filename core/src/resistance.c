@@ -33,9 +33,11 @@
  *   well beyond the band, but starting with the square of the speed: on
  *   cushion the fingers ride an air film and a slowly drifting craft
  *   barely drags; the drag builds up as they start to strike the ground's
- *   roughness (and see skirt_drag_force for the roll it would cause).  The
- *   skirt friction of a deflected skirt stays as it is; this is the drag
- *   on top of it.
+ *   roughness (and see skirt_drag_force for the roll it would cause).  As
+ *   a segment deflects into the ground the drag gives way, in proportion
+ *   to its mean deflection over skirt_full_deflection_ft, to the skirt
+ *   friction of forces.c, which is the rubbing of a skirt pressed down:
+ *   a craft resting on its hull feels the friction, not both.
  */
 #include <math.h>
 
@@ -112,8 +114,11 @@ static void skirt_drag(const lcac_craft_params *p, const lcac_cushion_input *in,
         if (!(in->skirt_drag_coef[i] > 0.0))
             continue;
         const double gap_ft = 0.5 * (g->gap_ft[skirt[i].a] + g->gap_ft[skirt[i].b]);
+        /* a deflected skirt rubs instead: its friction (forces.c) takes over */
+        const double on_cushion =
+            fmax(0.0, 1.0 - g->deflection_ft[i] / p->skirt_full_deflection_ft);
         const double mag_lbf = in->mass.gross_weight_lbf * (skirt[i].length_ft / perimeter_ft) *
-                               in->skirt_drag_coef[i] * skirt_gap_factor(p, gap_ft);
+                               in->skirt_drag_coef[i] * skirt_gap_factor(p, gap_ft) * on_cushion;
         double r[3], f[3];
         lcac_segment_point(&skirt[i], &in->mass, p->skirt_height_ft, r);
         skirt_drag_force(p, &in->state, r, mag_lbf, f);

@@ -41,18 +41,25 @@ static double ticks_s(long long ticks)
     return (double)ticks / LCAC_VISUAL_TICKS_PER_S;
 }
 
-/* p_k of visual.h: grid point k at tick t, dead-reckoned from state s of
- * tick state_tick. */
-static void grid_point_ned_at(const lcac_craft_state *s, long long state_tick, long long t,
+/* p_k of visual.h: grid point k at tick t, dead-reckoned from src. */
+static void grid_point_ned_at(const lcac_visual_source *src, long long t,
                               const double gc_offset_body_ft[3], int k, double out[3])
 {
-    double r_body[3], r_ned[3], v_ned[3];
+    const lcac_craft_state *s = src->state;
+    double r_body[3], r_ned[3], v_ned[3], a_ned[3] = {0.0, 0.0, 0.0};
     grid_point_body(gc_offset_body_ft, k, r_body);
     lcac_mat3_apply(r_ned, s->c_bn, r_body);
     point_velocity_ned(s, r_body, v_ned);
-    const double dt_s = ticks_s(t - state_tick);
+    if (src->prev && src->prev_tick < src->tick) {
+        double v_prev[3];
+        point_velocity_ned(src->prev, r_body, v_prev);
+        const double dt_s = ticks_s(src->tick - src->prev_tick);
+        for (int i = 0; i < 3; i++)
+            a_ned[i] = (v_ned[i] - v_prev[i]) / dt_s;
+    }
+    const double tau_s = ticks_s(t - src->tick);
     for (int i = 0; i < 3; i++)
-        out[i] = s->pos_ned_ft[i] + r_ned[i] + dt_s * v_ned[i];
+        out[i] = s->pos_ned_ft[i] + r_ned[i] + tau_s * v_ned[i] + 0.5 * tau_s * tau_s * a_ned[i];
 }
 
 void lcac_visual_points_init(lcac_visual_points *v)
@@ -65,15 +72,15 @@ void lcac_visual_points_init(lcac_visual_points *v)
     }
 }
 
-static void measure_row(lcac_visual_points *v, int m, long long t, const lcac_craft_state *s,
-                        long long state_tick, const double gc_offset_body_ft[3],
-                        lcac_terrain_alt_fn ground, const void *ctx)
+static void measure_row(lcac_visual_points *v, int m, long long t, const lcac_visual_source *src,
+                        const double gc_offset_body_ft[3], lcac_terrain_alt_fn ground,
+                        const void *ctx)
 {
     const int row = lcac_visual_grid_row(m);
     for (int j = 0; j < LCAC_GRID_COLS; j++) {
         const int i = m * LCAC_GRID_COLS + j;
         double p[3];
-        grid_point_ned_at(s, state_tick, t + LCAC_VISUAL_LEAD_TICKS, gc_offset_body_ft,
+        grid_point_ned_at(src, t + LCAC_VISUAL_LEAD_TICKS, gc_offset_body_ft,
                           row * LCAC_GRID_COLS + j, p);
         v->prev_alt_ft[i] = v->alt_ft[i];
         v->prev_tick[i] = v->tick[i];
@@ -82,26 +89,25 @@ static void measure_row(lcac_visual_points *v, int m, long long t, const lcac_cr
     }
 }
 
-void lcac_visual_frame_all(lcac_visual_points *v, long long t, const lcac_craft_state *s,
-                           long long state_tick, const double gc_offset_body_ft[3],
-                           lcac_terrain_alt_fn ground, const void *ctx)
+void lcac_visual_frame_all(lcac_visual_points *v, long long t, const lcac_visual_source *src,
+                           const double gc_offset_body_ft[3], lcac_terrain_alt_fn ground,
+                           const void *ctx)
 {
     lcac_visual_points_init(v);
     for (int m = 0; m < LCAC_VISUAL_ROWS; m++)
-        measure_row(v, m, t, s, state_tick, gc_offset_body_ft, ground, ctx);
+        measure_row(v, m, t, src, gc_offset_body_ft, ground, ctx);
 }
 
 /* Visual frames are 3 ticks apart: frame t / 3 measures row (t / 3) mod 3. */
-void lcac_visual_frame(lcac_visual_points *v, long long t, const lcac_craft_state *s,
-                       long long state_tick, const double gc_offset_body_ft[3],
-                       lcac_terrain_alt_fn ground, const void *ctx)
+void lcac_visual_frame(lcac_visual_points *v, long long t, const lcac_visual_source *src,
+                       const double gc_offset_body_ft[3], lcac_terrain_alt_fn ground,
+                       const void *ctx)
 {
     if (t == 0) {
-        lcac_visual_frame_all(v, t, s, state_tick, gc_offset_body_ft, ground, ctx);
+        lcac_visual_frame_all(v, t, src, gc_offset_body_ft, ground, ctx);
         return;
     }
-    measure_row(v, (int)((t / 3) % LCAC_VISUAL_ROWS), t, s, state_tick, gc_offset_body_ft, ground,
-                ctx);
+    measure_row(v, (int)((t / 3) % LCAC_VISUAL_ROWS), t, src, gc_offset_body_ft, ground, ctx);
 }
 
 void lcac_visual_points_receive(lcac_visual_points *held, const lcac_visual_points *latest)
@@ -125,13 +131,13 @@ void lcac_visual_points_shift(lcac_visual_points *v, long long dt_ticks)
     }
 }
 
-void lcac_visual_frame_25(lcac_visual_grid *g, long long t, const lcac_craft_state *s,
-                          long long state_tick, const double gc_offset_body_ft[3],
-                          lcac_terrain_alt_fn ground, const void *ctx)
+void lcac_visual_frame_25(lcac_visual_grid *g, long long t, const lcac_visual_source *src,
+                          const double gc_offset_body_ft[3], lcac_terrain_alt_fn ground,
+                          const void *ctx)
 {
     for (int k = 0; k < LCAC_GRID_POINTS; k++) {
         double p[3];
-        grid_point_ned_at(s, state_tick, t + LCAC_VISUAL_LEAD_TICKS_25, gc_offset_body_ft, k, p);
+        grid_point_ned_at(src, t + LCAC_VISUAL_LEAD_TICKS_25, gc_offset_body_ft, k, p);
         g->prev_alt_ft[k] = g->alt_ft[k];
         g->alt_ft[k] = ground(ctx, p[0], p[1]);
     }
@@ -286,7 +292,8 @@ lcac_feedback_error lcac_visual_feedback_error(const lcac_craft_state *start,
     lcac_vec3_set(s.rate_body_rps, 0.0, 0.0, 0.0);
     lcac_visual_points v;
     lcac_visual_points_init(&v);
-    lcac_visual_frame(&v, 0, &s, 0, gc_offset_body_ft, ground, ctx);
+    const lcac_visual_source at_start = {&s, 0, NULL, 0};
+    lcac_visual_frame(&v, 0, &at_start, gc_offset_body_ft, ground, ctx);
     double sum_sq = 0.0;
     for (long long T = 0; T < 5LL * frames; T += 5) {
         const double dist = speed_fps * (double)T / LCAC_VISUAL_TICKS_PER_S;
@@ -301,9 +308,10 @@ lcac_feedback_error lcac_visual_feedback_error(const lcac_craft_state *start,
             sum_sq += d * d;
             e.samples++;
         }
+        const lcac_visual_source from = {&s, T, NULL, 0}; /* constant velocity */
         for (long long t = T; t < T + 5; t++)
             if (t % 3 == 0 && t > 0)
-                lcac_visual_frame(&v, t, &s, T, gc_offset_body_ft, ground, ctx);
+                lcac_visual_frame(&v, t, &from, gc_offset_body_ft, ground, ctx);
     }
     e.rms_ft = e.samples ? sqrt(sum_sq / (double)e.samples) : 0.0;
     return e;

@@ -356,11 +356,14 @@ static void row_from_samples(const lcac_fom_CraftState *s, const lcac_fom_Overla
                              const lcac_fom_TerrainMedia *m, struct lcac_csv_row *w)
 {
     lcac_craft_state st;
+    memset(&st, 0, sizeof st);
     memcpy(st.pos_ned_ft, s->pos_ned_ft, sizeof st.pos_ned_ft);
     memcpy(st.quat_bn, s->quat_bn, sizeof st.quat_bn);
     memcpy(st.vel_body_fps, s->vel_body_fps, sizeof st.vel_body_fps);
     memcpy(st.rate_body_rps, s->rate_body_rps, sizeof st.rate_body_rps);
-    lcac_state_update_matrix(&st);
+    /* the Euler angles of the quaternion as published, as lcac-sim's row
+     * takes them: normalising it here first (lcac_state_update_matrix)
+     * would round it twice and can change their last bit */
     w->tick = s->tick;
     w->north_ft = st.pos_ned_ft[0];
     w->east_ft = st.pos_ned_ft[1];

@@ -7,9 +7,11 @@
  * heights runs in the overland federate's input stage, not here.
  *
  * Data flow, per visual frame t = 0, 3, 6, ... (t < 5 * frames):
- *   CraftState(T), T = floor(t / 5) * 5   the latest state with tick <= t
- *   lcac_visual_frame(points, t, state, T) the row due at t (all at t = 0),
- *                                         each point where it is at t
+ *   CraftState(T), T = floor(t / 5) * 5   the latest state with tick <= t,
+ *   and CraftState(T - 5)                 and the one before (not before the
+ *                                         run's origin)
+ *   lcac_visual_frame(points, t, states)  the row due at t (all at t = 0),
+ *                                         each point where it will be at t + 9
  *   TerrainPoints(t)                      the 15 altitudes and their ticks
  * which is lcac-sim's visual_step with the same inputs, so a lockstep run
  * publishes the points lcac-sim's overland step reads, bit for bit.
@@ -36,9 +38,13 @@
 #include "sim.h"
 
 /* One craft of the set: its 15 points, each with its tick (its GC offset
- * is the world's, fed_world.h). */
+ * is the world's, fed_world.h), and after a RESTORE the state a frame
+ * before the restore's, from the save (for the points' acceleration). */
 typedef struct visual_craft {
     lcac_visual_points points;
+    lcac_craft_state restored_before;
+    long long restored_before_tick; /* LLONG_MIN: none */
+    int restored_has_before;
 } visual_craft;
 
 typedef struct visual_fed {
@@ -49,6 +55,7 @@ typedef struct visual_fed {
     visual_craft *crafts;      /* opt.craft_count, allocated once */
     lcac_fed_batch batch;      /* many craft: a frame's points in few packets (fed_batch.h) */
     int ncraft;
+    long long origin;          /* the run's start or last RESET (fed_run.h) */
 } visual_fed;
 
 /* ---- set-up ---------------------------------------------------------------- */
@@ -88,8 +95,30 @@ static int publish_points(visual_fed *v, int k, long long t, char *err, size_t e
     return 0;
 }
 
-/* Visual frame t of craft k: state(floor(t/5)*5), the row due (every row
- * at the run's first frame, first), TerrainPoints(t). */
+/* The state a frame before state(tick) of craft k, which the dead
+ * reckoning takes the points' acceleration from (visual.h): none before
+ * the run's origin, the saved one at a RESTORE's first frame, else the
+ * one the ring holds (lockstep: always; real time: when it came).  1 when
+ * *out holds it. */
+static int state_before(const visual_fed *v, int k, long long tick, lcac_craft_state *out)
+{
+    const long long before = tick - LCAC_FRAME_TICKS;
+    const visual_craft *c = &v->crafts[k];
+    if (before == c->restored_before_tick) {
+        *out = c->restored_before;
+        return c->restored_has_before;
+    }
+    if (before < v->origin)
+        return 0;
+    const lcac_fom_CraftState *p = lcac_fed_input_get_k(&v->w.state_in, k, before);
+    if (!p)
+        return 0;
+    lcac_fed_state_from_fom(p, out);
+    return 1;
+}
+
+/* Visual frame t of craft k: state(floor(t/5)*5) and the one before, the
+ * row due (every row at the run's first frame, first), TerrainPoints(t). */
 static int visual_craft_frame(visual_fed *v, int k, long long t, int first, double budget_end_s,
                               char *err, size_t err_size)
 {
@@ -105,14 +134,17 @@ static int visual_craft_frame(visual_fed *v, int k, long long t, int first, doub
         snprintf(err, err_size, "visual tick %lld, craft %d: %s", t, v->opt.craft_id + k, why);
         return -1;
     }
-    lcac_craft_state s;
+    lcac_craft_state s, before;
     lcac_fed_state_from_fom(m, &s);
+    const int has_before = state_before(v, k, (long long)m->tick, &before);
+    const lcac_visual_source src = {&s, (long long)m->tick, has_before ? &before : NULL,
+                                    (long long)m->tick - LCAC_FRAME_TICKS};
     if (first)
-        lcac_visual_frame_all(&c->points, t, &s, (long long)m->tick, v->w.gc_offset_body_ft[k],
-                              lcac_ground_alt_ft, &v->w.ground);
+        lcac_visual_frame_all(&c->points, t, &src, v->w.gc_offset_body_ft[k], lcac_ground_alt_ft,
+                              &v->w.ground);
     else
-        lcac_visual_frame(&c->points, t, &s, (long long)m->tick, v->w.gc_offset_body_ft[k],
-                          lcac_ground_alt_ft, &v->w.ground);
+        lcac_visual_frame(&c->points, t, &src, v->w.gc_offset_body_ft[k], lcac_ground_alt_ft,
+                          &v->w.ground);
     return publish_points(v, k, t, err, err_size);
 }
 
@@ -132,27 +164,40 @@ static int visual_frame(visual_fed *v, long long t, int first, char *err, size_t
 }
 
 /* SAVE before visual tick tick: every craft's 15 points and when each was
- * measured, in craft order. */
+ * measured, and the state a frame before tick's (whether there is one,
+ * then the state), in craft order. */
 static int save_state(void *ctx, FILE *f, long long tick)
 {
     visual_fed *v = ctx;
-    (void)tick;
-    for (int k = 0; k < v->ncraft; k++)
-        if (lcac_fed_save_put(f, &v->crafts[k].points, sizeof v->crafts[k].points) != 0)
+    for (int k = 0; k < v->ncraft; k++) {
+        lcac_craft_state before;
+        memset(&before, 0, sizeof before);
+        const int32_t has_before =
+            state_before(v, k, tick / LCAC_FRAME_TICKS * LCAC_FRAME_TICKS, &before);
+        if (lcac_fed_save_put(f, &v->crafts[k].points, sizeof v->crafts[k].points) != 0 ||
+            lcac_fed_save_put(f, &has_before, sizeof has_before) != 0 ||
+            lcac_fed_save_put(f, &before, sizeof before) != 0)
             return -1;
+    }
     return 0;
 }
 
 /* RESTORE: the points, their ticks moved by the restore's shift so that
- * each point's age is what it was at the save. */
+ * each point's age is what it was at the save, and the state before the
+ * save's for the restore's first frame. */
 static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_tick)
 {
     visual_fed *v = ctx;
     for (int k = 0; k < v->ncraft; k++) {
-        lcac_visual_points *p = &v->crafts[k].points;
-        if (lcac_fed_save_get(f, p, sizeof *p) != 0)
+        visual_craft *c = &v->crafts[k];
+        int32_t has_before;
+        if (lcac_fed_save_get(f, &c->points, sizeof c->points) != 0 ||
+            lcac_fed_save_get(f, &has_before, sizeof has_before) != 0 ||
+            lcac_fed_save_get(f, &c->restored_before, sizeof c->restored_before) != 0)
             return -1;
-        lcac_visual_points_shift(p, at_tick - from_tick);
+        lcac_visual_points_shift(&c->points, at_tick - from_tick);
+        c->restored_has_before = has_before != 0;
+        c->restored_before_tick = at_tick / LCAC_FRAME_TICKS * LCAC_FRAME_TICKS - LCAC_FRAME_TICKS;
     }
     return 0;
 }
@@ -181,10 +226,12 @@ static int rebuild_points(visual_fed *v, const lcac_fed_rejoin_place *p, char *e
     visual_craft *c = &v->crafts[0]; /* --rejoin runs one craft (fed.c) */
     lcac_visual_points_init(&c->points);
     long long t = p->tick - LCAC_VISUAL_ROWS * LCAC_VISUAL_TICKS;
-    if (t < p->fresh && p->fresh_is_restore) {
-        /* a point measured before the RESTORE's first three frames came from its save */
+    if (t < p->fresh + LCAC_FRAME_TICKS && p->fresh_is_restore) {
+        /* a point measured before the RESTORE's first three frames came from its
+         * save, and so did the state before its first frame */
         snprintf(err, err_size, "rejoin at tick %lld: the points measured before the RESTORE "
-                 "at tick %lld are in its save, not rebuilt", p->tick, p->fresh);
+                 "at tick %lld, or the state before it, are in its save, not rebuilt", p->tick,
+                 p->fresh);
         return -1;
     }
     if (t < p->fresh)
@@ -197,13 +244,25 @@ static int rebuild_points(visual_fed *v, const lcac_fed_rejoin_place *p, char *e
                      "within %.1f s", p->tick, T, v->opt.timeout_s);
             return -1;
         }
-        lcac_craft_state s;
+        lcac_craft_state s, before;
         lcac_fed_state_from_fom(m, &s);
+        const lcac_fom_CraftState *b = NULL;
+        if (T - LCAC_FRAME_TICKS >= p->fresh) { /* the state before, as the run had it */
+            b = lcac_fed_input_wait(&v->w.state_in, T - LCAC_FRAME_TICKS, v->opt.timeout_s);
+            if (!b) {
+                snprintf(err, err_size, "rejoin at tick %lld: state(%lld) not in motion's "
+                         "history within %.1f s", p->tick, T - LCAC_FRAME_TICKS,
+                         v->opt.timeout_s);
+                return -1;
+            }
+            lcac_fed_state_from_fom(b, &before);
+        }
+        const lcac_visual_source src = {&s, T, b ? &before : NULL, T - LCAC_FRAME_TICKS};
         if (t == p->fresh)
-            lcac_visual_frame_all(&c->points, t, &s, T, v->w.gc_offset_body_ft[0],
+            lcac_visual_frame_all(&c->points, t, &src, v->w.gc_offset_body_ft[0],
                                   lcac_ground_alt_ft, &v->w.ground);
         else
-            lcac_visual_frame(&c->points, t, &s, T, v->w.gc_offset_body_ft[0], lcac_ground_alt_ft,
+            lcac_visual_frame(&c->points, t, &src, v->w.gc_offset_body_ft[0], lcac_ground_alt_ft,
                               &v->w.ground);
     }
     return 0;
@@ -249,6 +308,7 @@ static int run(visual_fed *v, char *err, size_t err_size)
             break;
         for (int k = 0; g == LCAC_FED_RESET && k < v->ncraft; k++)
             lcac_visual_points_init(&v->crafts[k].points);
+        v->origin = run.origin;
         const int rc = visual_frame(v, t, t == run.origin, err, err_size);
         if (rc < 0)
             return -1;
@@ -275,6 +335,8 @@ int lcac_visual_federate(const lcac_fed_options *o, char *err, size_t err_size)
     }
     v->ncraft = o->craft_count > 0 ? o->craft_count : 1;
     v->crafts = calloc((size_t)v->ncraft, sizeof *v->crafts);
+    for (int k = 0; v->crafts && k < v->ncraft; k++)
+        v->crafts[k].restored_before_tick = LLONG_MIN;
     int rc = v->crafts ? lcac_fed_world_load(&v->w, o, &v->opt, err, err_size) : -1;
     if (!v->crafts)
         snprintf(err, err_size, "out of memory");

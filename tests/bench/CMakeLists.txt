@@ -14,11 +14,11 @@ target_compile_definitions(bench_terrain PRIVATE _POSIX_C_SOURCE=200809L)
 
 # The fidelity study: real-time pressure scheme against the CVODE reference.
 # fidelity.c is shared with tests/core/test_reference.c.
-add_library(lcac_fidelity STATIC fidelity.c)
+add_library(lcac_fidelity STATIC fidelity.c heave_fit.c)
 target_include_directories(lcac_fidelity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lcac_fidelity PUBLIC lcac_simlib lcac_bench_stats)
 target_compile_definitions(lcac_fidelity PRIVATE _POSIX_C_SOURCE=200809L)
-add_executable(bench_fidelity bench_fidelity.c)
+add_executable(bench_fidelity bench_fidelity.c coupled_report.c)
 target_link_libraries(bench_fidelity PRIVATE lcac_fidelity)
 
 add_custom_target(bench COMMAND bench_core COMMAND bench_terrain COMMAND bench_fidelity

@@ -1,12 +1,16 @@
 /*
- * bench_fidelity - the fidelity report (issue 6): how far the paper's
- * real-time pressure scheme is from the CVODE reference (solver.h), and
- * what each costs, on the built-in scenarios hover, liftoff, bump, ditch,
- * slope, run and beach.  Prints Markdown tables:
+ * bench_fidelity - the fidelity report.  First (coupled_report.c) every
+ * real-time scheme against the coupled reference (lcac-sim --solver
+ * coupled): the differences of the pressures and heave along each built-in
+ * scenario, the cost per frame, and the heave and roll modes' frequency
+ * and damping.  Then how far the real-time pressure scheme is from the
+ * CVODE pressure reference (solver.h) inside the same frames, and what
+ * each costs, on hover, liftoff, bump, ditch, slope, run and beach.
+ * Prints Markdown tables:
  *   1. per scenario and quantity (the three cushion pressures, the bag
- *      pressure, heave, pitch): largest and RMS difference, reference minus
- *      real-time, frame by frame along the whole run (both runs from the
- *      same initial conditions, each feeding its own forces to motion);
+ *      pressure, heave, pitch, roll): largest and RMS difference, reference
+ *      minus real-time, frame by frame along the whole run (both runs from
+ *      the same initial conditions, each feeding its own forces to motion);
  *   2. one frame at a time: each frame of the real-time runs stepped again
  *      by the reference from the same memory and input, the difference of
  *      that one frame with no diverged trajectory behind it;
@@ -23,6 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "coupled_report.h"
 #include "fidelity.h"
 
 static const char *const SCENARIOS[] = {"hover", "liftoff", "bump", "ditch", "slope", "run",
@@ -126,19 +131,22 @@ static void table_frame_rate(const scenario_runs *s)
 int main(int argc, char **argv)
 {
     if (argc > 1) {
-        printf("usage: bench_fidelity\n\nRuns hover, liftoff, bump, ditch, slope, run and beach "
-               "with the real-time pressure\nscheme at 30 and 150 Hz and with the CVODE "
-               "reference, and prints their\ndifferences and costs as Markdown tables.\n");
+        printf("usage: bench_fidelity\n\nRuns the built-in scenarios with the coupled "
+               "reference (lcac-sim --solver\ncoupled) and every real-time scheme, then hover, "
+               "liftoff, bump, ditch, slope,\nrun and beach with the real-time pressure scheme "
+               "at 30 and 150 Hz and with\nthe CVODE pressure reference, and prints their "
+               "differences and costs as\nMarkdown tables.\n");
         return strcmp(argv[1], "--help") == 0 ? 0 : 2;
     }
     scenario_runs *s = calloc(N_SCENARIOS, sizeof *s);
     if (s == NULL)
         return 1;
-    int rc = 0;
+    int rc = coupled_report();
     for (int i = 0; i < N_SCENARIOS && rc == 0; i++)
         rc = run_all(SCENARIOS[i], &s[i]);
     if (rc == 0) {
-        printf("## Fidelity: real-time pressure scheme against the CVODE reference\n");
+        printf("\n## Fidelity: real-time pressure scheme against the CVODE pressure "
+               "reference\n");
         table_fidelity(s);
         table_local(s);
         table_cost(s);

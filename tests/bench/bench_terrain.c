@@ -19,6 +19,7 @@
 #include "lcac/feature_db.h"
 #include "lcac/media.h"
 #include "lcac/terrain.h"
+#include "lcac/vec3.h"
 #include "lcac/visual.h"
 #include "bench_stats.h"
 #include "load.h"
@@ -63,6 +64,9 @@ static void bench_queries(const lcac_terrain_db *db)
         lcac_craft_state s;
         memset(&s, 0, sizeof s);
         lcac_state_set_euler(&s, 0.0, 0.01, 0.4);
+        lcac_vec3_set(s.vel_body_fps, 30.0, 1.0, 0.0);
+        lcac_craft_state s_prev = s;
+        s_prev.vel_body_fps[0] = 29.9;
         lcac_visual_points v;
         lcac_visual_points_init(&v);
         const double gc[3] = {0.0, 0.0, 6.0};
@@ -70,7 +74,8 @@ static void bench_queries(const lcac_terrain_db *db)
         for (int i = 0; i < N / 10; i++) {
             s.pos_ned_ft[0] = 5000.0 + 0.8 * i;
             s.pos_ned_ft[1] = 5000.0 + 0.3 * i;
-            lcac_visual_frame(&v, 3 * (i + 1), &s, 3 * (i + 1), gc, ground_alt, db);
+            const lcac_visual_source src = {&s, 3 * (i + 1), &s_prev, 3 * i};
+            lcac_visual_frame(&v, 3 * (i + 1), &src, gc, ground_alt, db);
         }
         t_visual[b] = (bench_now_s() - t0) / (N / 10);
         sink += v.alt_ft[0];

@@ -25,7 +25,8 @@
 const char *fidelity_quantity_name(enum fidelity_quantity q)
 {
     static const char *names[FID_N] = {"p_fwd (psf)", "p_aft_port (psf)", "p_aft_stbd (psf)",
-                                       "p_bag (psf)", "heave (ft)",       "pitch (mrad)"};
+                                       "p_bag (psf)", "heave (ft)",       "pitch (mrad)",
+                                       "roll (mrad)"};
     return q < FID_N ? names[q] : "?";
 }
 
@@ -62,6 +63,7 @@ static void keep(fidelity_run *r, long i, const lcac_frame_record *rec)
     r->value[FID_P_BAG][i] = rec->overland.p_bag_psf;
     r->value[FID_ALT][i] = -rec->state.pos_ned_ft[2];
     r->value[FID_PITCH][i] = pitch * 1e3;
+    r->value[FID_ROLL][i] = roll * 1e3;
     r->iterations += rec->overland.pressure_iterations;
 }
 
@@ -162,13 +164,19 @@ int fidelity_run_scenario(const char *name, enum lcac_solver_kind kind, int subs
     }
     out->frames = frames;
     lcac_solver reference;
+    const enum lcac_visual_mode visual = flags & FID_ALL25 ? LCAC_VISUAL_ALL25 : LCAC_VISUAL_FEEDBACK;
+    if (flags & FID_COUPLED)
+        flags &= ~(FID_TIMED | FID_LOCAL);
+    const double t0_s = bench_now_s();
     if (lcac_solver_init(&reference, LCAC_SOLVER_REFERENCE, 1) != 0) {
         snprintf(err, err_size, "cannot create the reference solver");
-    } else if (lcac_sim_init(sim, &craft, &sc, LCAC_VISUAL_FEEDBACK, err, err_size) == 0) {
-        if (lcac_sim_set_solver(sim, kind, substeps, err, err_size) == 0)
+    } else if (lcac_sim_init(sim, &craft, &sc, visual, err, err_size) == 0) {
+        if (lcac_sim_set_solver(sim, kind, substeps, err, err_size) == 0 &&
+            (!(flags & FID_COUPLED) || lcac_sim_set_coupled(sim, err, err_size) == 0))
             rc = run_frames(sim, flags, &reference, out, err, err_size);
         lcac_sim_destroy(sim);
     }
+    out->wall_s = bench_now_s() - t0_s;
     lcac_solver_destroy(&reference);
     free(sim);
     lcac_scenario_free(&sc);
@@ -202,6 +210,42 @@ void fidelity_local_stats(const fidelity_run *r, int q, double *max, double *rms
     }
     *max = m;
     *rms = r->frames > 0 ? sqrt(sum2 / r->frames) : 0.0;
+}
+
+int fidelity_heave_mode(const fidelity_run *r, heave_fit *out)
+{
+    enum { WINDOW = 120 }; /* 4 s of 30 Hz frames */
+    const double *z = r->value[FID_ALT];
+    const long n = r->frames;
+    if (n < WINDOW + 2)
+        return -1;
+    double lo = z[0];
+    for (long i = 0; i < n; i++)
+        lo = fmin(lo, z[i]);
+    const double rise = lo + 0.8 * (z[n - 1] - lo);
+    long start = -1;
+    for (long i = 1; i + 1 < n && start < 0; i++)
+        if (z[i] > rise && z[i] >= z[i - 1] && z[i] >= z[i + 1])
+            start = i;
+    if (start < 0 || start + WINDOW > n)
+        return -1;
+    double t_s[WINDOW];
+    for (long i = 0; i < WINDOW; i++)
+        t_s[i] = (double)(start + i) / 30.0;
+    /* a hovercraft's heave: 0.5 to 5 Hz, damping up to critical */
+    return heave_fit_samples(t_s, z + start, WINDOW, 3.0, 31.0, 30.0, out);
+}
+
+int fidelity_mode_fit(const fidelity_run *r, enum fidelity_quantity q, long start, long n,
+                      double omega_lo, double omega_hi, heave_fit *out)
+{
+    enum { MAX_WINDOW = 600 };
+    if (start < 0 || n < 8 || n > MAX_WINDOW || start + n > r->frames)
+        return -1;
+    double t_s[MAX_WINDOW];
+    for (long i = 0; i < n; i++)
+        t_s[i] = (double)(start + i) / 30.0;
+    return heave_fit_samples(t_s, r->value[q] + start, (int)n, omega_lo, omega_hi, 30.0, out);
 }
 
 double fidelity_median_step_us(const fidelity_run *r)

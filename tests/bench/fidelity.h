@@ -1,5 +1,5 @@
 /*
- * fidelity.h - the runs and comparisons of the fidelity study (issue 6),
+ * fidelity.h - the runs and comparisons of the fidelity study,
  * shared by bench_fidelity (which prints them) and tests/core/test_reference
  * (which bounds them): a built-in scenario run by lcac_sim with one
  * pressure solver, its per-frame pressures, heave and pitch kept, and the
@@ -10,6 +10,7 @@
 
 #include <stddef.h>
 
+#include "heave_fit.h"
 #include "lcac/solver.h"
 
 /* The quantities compared, in this order. */
@@ -17,6 +18,7 @@ enum fidelity_quantity {
     FID_P_FWD, FID_P_AFT_PORT, FID_P_AFT_STBD, FID_P_BAG, /* lb/ft^2, gauge */
     FID_ALT,   /* CG altitude (heave), ft */
     FID_PITCH, /* mrad (kept in milliradians so the tables read) */
+    FID_ROLL,  /* mrad */
     FID_N
 };
 
@@ -29,10 +31,14 @@ typedef struct fidelity_run {
      * no trajectory behind it; indices FID_P_FWD .. FID_P_BAG */
     double *local_diff[FID_P_BAG + 1];
     long iterations;       /* pressure iterations or CVODE steps, all frames */
+    double wall_s;         /* the run's wall time, s */
 } fidelity_run;
 
-/* What fidelity_run_scenario measures besides the values. */
-enum { FID_TIMED = 1, FID_LOCAL = 2 };
+/* What fidelity_run_scenario measures besides the values, and how it
+ * runs: FID_ALL25 with all 25 terrain points measured (lcac-sim --visual
+ * all25), FID_COUPLED the coupled reference (lcac-sim --solver coupled;
+ * the solver kind is then ignored, FID_TIMED and FID_LOCAL too). */
+enum { FID_TIMED = 1, FID_LOCAL = 2, FID_ALL25 = 4, FID_COUPLED = 8 };
 
 typedef struct fidelity_diff {
     long frames;
@@ -57,6 +63,18 @@ void fidelity_run_free(fidelity_run *r);
 
 /* Differences b - a over the frames both have. */
 void fidelity_compare(const fidelity_run *a, const fidelity_run *b, fidelity_diff *d);
+
+/* The heave mode of a liftoff run: a damped sinusoid on a quadratic
+ * trend (heave_fit.h) fitted to the altitude from its first overshoot
+ * (the first local maximum once it has risen 80% of the way to its final
+ * value) over the next 4 s.  Returns 0, or -1 when there is no such
+ * window. */
+int fidelity_heave_mode(const fidelity_run *r, heave_fit *out);
+
+/* A mode of quantity q fitted over frames [start, start + n) (n <= 600),
+ * angular frequency searched in [omega_lo, omega_hi] rad/s. */
+int fidelity_mode_fit(const fidelity_run *r, enum fidelity_quantity q, long start, long n,
+                      double omega_lo, double omega_hi, heave_fit *out);
 
 /* Median of the run's step_us (0 when not timed). */
 double fidelity_median_step_us(const fidelity_run *r);

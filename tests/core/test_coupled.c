@@ -6,13 +6,19 @@
  *  - hover balance: from the KINSOL trim the coupled system stays put,
  *    and there the fans' flow is the flow escaping under the skirt;
  *  - mirror symmetry: a bow-thruster pulse to starboard and its mirror to
- *    port give mirrored motions and swapped aft pressures.
+ *    port give mirrored motions and swapped aft pressures;
+ *  - the linearised heave: the eigenvalues of the system's right-hand side
+ *    linearised at the hover trim in heave, heave rate, cushion pressure
+ *    (the three together) and bag pressure give the frequency and damping
+ *    ratio of the coupled system's free heave after a small push.
  */
+#include <complex.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "fixtures.h"
+#include "heave_fit.h"
 #include "lcac/config.h"
 #include "lcac/coupled.h"
 #include "load.h"
@@ -199,12 +205,129 @@ static void mirror_symmetry(void **state)
     coupled_end(&b);
 }
 
+/* The roots of x^4 + c[1] x^3 + c[2] x^2 + c[3] x + c[4] (Durand-Kerner). */
+static void quartic_roots(const double c[5], double complex z[4])
+{
+    for (int i = 0; i < 4; i++)
+        z[i] = cpow(0.4 + 0.9 * I, i) * 10.0;
+    for (int it = 0; it < 2000; it++)
+        for (int i = 0; i < 4; i++) {
+            double complex p = 1.0, q = 1.0;
+            for (int k = 1; k <= 4; k++)
+                p = p * z[i] + c[k];
+            for (int j = 0; j < 4; j++)
+                if (j != i)
+                    q *= z[i] - z[j];
+            z[i] -= p / q;
+        }
+}
+
+/* Characteristic polynomial of the 4 x 4 matrix a (Faddeev-LeVerrier). */
+static void characteristic(const double a[4][4], double c[5])
+{
+    double m[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}, am[4][4];
+    c[0] = 1.0;
+    for (int k = 1; k <= 4; k++) {
+        double tr = 0.0;
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                am[i][j] = 0.0;
+                for (int l = 0; l < 4; l++)
+                    am[i][j] += a[i][l] * m[l][j];
+            }
+        for (int i = 0; i < 4; i++)
+            tr += am[i][i];
+        c[k] = -tr / k;
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++)
+                m[i][j] = am[i][j] + (i == j ? c[k] : 0.0);
+    }
+}
+
+/* Heave state x = (altitude, w, cushion pressure, bag pressure) moved by
+ * dx from s0, and its rates from the full right-hand side. */
+static void heave_rates(const lcac_coupled_frame *f, const lcac_coupled_state *s0, int k,
+                        double dx, double r[4])
+{
+    lcac_coupled_state s = *s0;
+    if (k == 0)
+        s.craft.pos_ned_ft[2] -= dx;
+    else if (k == 1)
+        s.craft.vel_body_fps[2] += dx;
+    else if (k == 2)
+        for (int c = 0; c < LCAC_COMPARTMENTS; c++)
+            s.p_psf[c] += dx;
+    else if (k == 3)
+        s.p_bag_psf += dx;
+    double ydot[LCAC_COUPLED_STATES];
+    assert_int_equal(lcac_coupled_derivative(f, &s, ydot), 0);
+    const lcac_compartment_geom *comp = lcac_compartments();
+    r[0] = -ydot[2];
+    r[1] = ydot[9];
+    r[2] = 0.0;
+    for (int c = 0; c < LCAC_COMPARTMENTS; c++)
+        r[2] += ydot[13 + c] * comp[c].area_ft2 / LCAC_CUSHION_AREA_FT2;
+    r[3] = ydot[16];
+}
+
+static void linearised_heave(void **state)
+{
+    (void)state;
+    static run r;
+    coupled_start(&r, "hover", NULL);
+    lcac_controls controls;
+    lcac_scenario_controls_at(&r.sc, 0.0, &controls);
+    const lcac_coupled_frame f = {&r.craft, r.sim.mass, controls, &r.sim.media_prev, &r.sc.types,
+                                  lcac_ground_alt_ft, &r.sim.ground};
+    const lcac_coupled_state s0 = r.sim.coupled_state;
+    static const double step[4] = {1e-4, 1e-4, 1e-3, 1e-3}; /* ft, ft/s, psf, psf */
+    double a[4][4];
+    for (int k = 0; k < 4; k++) {
+        double up[4], down[4];
+        heave_rates(&f, &s0, k, step[k], up);
+        heave_rates(&f, &s0, k, -step[k], down);
+        for (int i = 0; i < 4; i++)
+            a[i][k] = (up[i] - down[i]) / (2.0 * step[k]);
+    }
+    double c[5];
+    double complex z[4];
+    characteristic((const double(*)[4])a, c);
+    quartic_roots(c, z);
+    double complex mode = 0.0;
+    for (int i = 0; i < 4; i++)
+        if (fabs(cimag(z[i])) > fabs(cimag(mode)))
+            mode = z[i];
+    const double omega_lin = fabs(cimag(mode)), zeta_lin = -creal(mode) / cabs(mode);
+
+    /* the coupled system's free heave after a push of 0.05 ft/s */
+    lcac_coupled_state s = s0;
+    s.craft.vel_body_fps[2] = 0.05;
+    lcac_coupled *cp = lcac_coupled_new();
+    assert_non_null(cp);
+    double t_s[150], alt_ft[150];
+    for (int i = 0; i < 150; i++) {
+        long steps;
+        t_s[i] = i / 30.0;
+        alt_ft[i] = -s.craft.pos_ned_ft[2];
+        assert_int_equal(lcac_coupled_step(cp, &f, 1.0 / 30.0, &s, &steps), 0);
+    }
+    lcac_coupled_free(cp);
+    heave_fit fit;
+    assert_int_equal(heave_fit_samples(t_s, alt_ft, 150, 3.0, 31.0, 30.0, &fit), 0);
+    printf("heave: linearised %.4f Hz zeta %.4f, coupled free heave %.4f Hz zeta %.4f\n",
+           omega_lin / (2.0 * PI), zeta_lin, fit.freq_hz, fit.zeta);
+    assert_true(fabs(fit.omega_rps / omega_lin - 1.0) <= 0.03);
+    assert_true(fabs(fit.zeta / zeta_lin - 1.0) <= 0.10);
+    coupled_end(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(sealed_air_spring),
         cmocka_unit_test(hover_balance),
         cmocka_unit_test(mirror_symmetry),
+        cmocka_unit_test(linearised_heave),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

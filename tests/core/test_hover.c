@@ -97,6 +97,7 @@ static void sealed_cushion_air_spring(void **state)
     assert_non_null(mo);
     const double dt = 1.0 / 30.0;
     double prev = in.state.pos_ned_ft[2] - z0, t_first = -1.0, t_last = -1.0;
+    static double heave_ft[30 * 12];
     int crossings = 0;
     for (int f = 0; f < 30 * 12; f++) {
         lcac_cushion_output out;
@@ -105,6 +106,7 @@ static void sealed_cushion_air_spring(void **state)
         assert_int_equal(lcac_motion_step(mo, &in.mass, &out.total, dt, &in.state, &next), 0);
         in.state = next;
         const double x = in.state.pos_ned_ft[2] - z0;
+        heave_ft[f] = x;
         if (prev < 0.0 && x >= 0.0) { /* upward-to-downward crossing, interpolated */
             const double t = (f + prev / (prev - x)) * dt;
             if (t_first < 0.0)
@@ -119,6 +121,18 @@ static void sealed_cushion_air_spring(void **state)
     const double f_measured = (crossings - 1) / (t_last - t_first);
     print_message("air spring: measured %.4f Hz, oracle %.4f Hz\n", f_measured, f_oracle);
     assert_true(fabs(f_measured - f_oracle) < 0.02 * f_oracle);
+    /* nothing dissipates in a sealed cushion: the frame's scheme (forces
+     * of the frame's middle, held) must neither damp nor grow the swing,
+     * first two seconds against the last two */
+    double mean = 0.0, early = 0.0, late = 0.0;
+    for (int f = 0; f < 30 * 12; f++)
+        mean += heave_ft[f] / (30 * 12);
+    for (int f = 0; f < 60; f++) {
+        early = fmax(early, fabs(heave_ft[f] - mean));
+        late = fmax(late, fabs(heave_ft[30 * 12 - 60 + f] - mean));
+    }
+    print_message("air spring: swing %.5f ft in the first 2 s, %.5f ft in the last\n", early, late);
+    assert_true(late > 0.95 * early && late < 1.05 * early);
 }
 
 int main(void)

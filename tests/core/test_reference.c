@@ -1,6 +1,6 @@
 /*
  * test_reference.c - the oracle tests of the reference pressure solver
- * (solver.h, pressure_reference.c) and the fidelity bounds (issue 6):
+ * (solver.h, pressure_reference.c) and the fidelity bounds:
  *
  *  - sealed cushion, adiabatic compression: no orifice open, the hull
  *    sinking at a steady rate; the reference must keep (P_atm + P) V^gamma
@@ -254,7 +254,7 @@ static void test_solver_api(void **state)
  * difference by more than 10%, or halves it, is a change of fidelity and
  * updates this table and README's. */
 #define FID_MARGIN 0.10
-static const double FLOOR[FID_N] = {1e-9, 1e-9, 1e-9, 1e-9, 1e-10, 1e-10};
+static const double FLOOR[FID_N] = {1e-9, 1e-9, 1e-9, 1e-9, 1e-10, 1e-10, 1e-10};
 
 typedef struct fid_bound {
     const char *scenario;
@@ -263,26 +263,26 @@ typedef struct fid_bound {
 
 static const fid_bound BOUNDS[] = {
     {"hover",
-     {3.12e-12, 3.12e-12, 3.12e-12, 1.97e-12, 7.11e-15, 3.74e-15},
-     {5.94e-13, 5.94e-13, 5.94e-13, 3.82e-13, 3.65e-15, 1.63e-15}},
+     {3.12e-12, 3.12e-12, 3.12e-12, 1.97e-12, 7.11e-15, 3.74e-15, 9e-15},
+     {5.94e-13, 5.94e-13, 5.94e-13, 3.82e-13, 3.65e-15, 1.63e-15, 3.6e-15}},
     {"liftoff",
-     {12.2, 12.2, 12.2, 7.84, 0.0327, 3.06e-14},
-     {1.73, 1.73, 1.73, 1.12, 0.00419, 1.35e-14}},
+     {12.2, 12.2, 12.2, 7.84, 0.0327, 3.06e-14, 6.69e-14},
+     {1.73, 1.73, 1.73, 1.12, 0.00419, 1.35e-14, 3.35e-14}},
     {"bump",
-     {8.24, 6.76, 6.76, 4.87, 0.0165, 0.597},
-     {1.58, 1.52, 1.52, 0.995, 0.00336, 0.13}},
+     {8.42, 6.85, 6.85, 4.98, 0.0165, 0.606, 2.68e-14},
+     {1.6, 1.53, 1.53, 1.01, 0.00338, 0.13, 8.76e-15}},
     {"ditch",
-     {16.8, 23.1, 23.1, 12.2, 0.0527, 2.37},
-     {3.43, 3.72, 3.72, 2.16, 0.012, 0.739}},
+     {16.9, 23.2, 23.2, 12.4, 0.0524, 2.33, 2.21e-14},
+     {3.45, 3.76, 3.76, 2.19, 0.012, 0.739, 1.01e-14}},
     {"slope",
-     {0.0274, 0.0274, 0.0274, 0.0177, 0.000194, 0.000138},
-     {0.00474, 0.00474, 0.00475, 0.00306, 7.74e-05, 5.74e-05}},
+     {0.0258, 0.0258, 0.0258, 0.0165, 0.000193, 0.000139, 0.00217},
+     {0.00428, 0.00428, 0.00428, 0.00277, 7.72e-05, 5.75e-05, 0.00104}},
     {"run",
-     {2.43, 2, 2, 1.42, 0.00511, 0.0793},
-     {0.606, 0.528, 0.528, 0.367, 0.0013, 0.0265}},
+     {2.43, 2, 2, 1.42, 0.00511, 0.0793, 2.31e-14},
+     {0.606, 0.528, 0.528, 0.367, 0.0013, 0.0265, 9.18e-15}},
     {"beach",
-     {29.5, 29.9, 29.9, 29.5, 0.039, 1.15},
-     {1.76, 1.74, 1.69, 1.26, 0.00951, 0.335}},
+     {12, 15.1, 15.5, 10.3, 0.0552, 1.25, 2.2},
+     {1.77, 1.71, 1.7, 1.15, 0.0177, 0.362, 0.575}},
 };
 
 static void check_bound(const char *scenario, const char *what, int q, double measured,

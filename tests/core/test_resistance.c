@@ -131,10 +131,13 @@ static void profile_drag_is_quadratic(void **state)
 }
 
 /* Skirt drag of a level craft in pure translation: every segment at the
- * same gap and velocity, shares adding to W: c W exp(-g/s) v^2/(v^2+b^2). */
+ * same gap and velocity, shares adding to W: c W exp(-g/s) v^2/(v^2+b^2);
+ * below zero gap the skirt is deflected by -g and gives way to its
+ * friction, the drag scaled by 1 + g / skirt_full_deflection_ft. */
 static double skirt_oracle(const lcac_craft_params *p, double coef, double gap_ft, double v_fps)
 {
-    const double f_gap = gap_ft > 0.0 ? exp(-gap_ft / p->skirt_drag_gap_scale_ft) : 1.0;
+    const double f_gap = gap_ft > 0.0 ? exp(-gap_ft / p->skirt_drag_gap_scale_ft)
+                                      : fmax(0.0, 1.0 + gap_ft / p->skirt_full_deflection_ft);
     const double b = p->skirt_drag_speed_band_fps;
     return coef * W_LBF * f_gap * v_fps * v_fps / (v_fps * v_fps + b * b);
 }
@@ -189,7 +192,10 @@ static void skirt_drag_by_terrain_and_gap(void **state)
         assert_true(d < last && d > 0.0);
         last = d;
     }
-    assert_true(skirt_fx(&p, -0.3, 70.0, 0.05) == skirt_fx(&p, 0.0, 70.0, 0.05));
+    /* pressed into the ground the skirt rubs (forces.c) and drags less,
+     * nothing once fully deflected */
+    assert_true(-skirt_fx(&p, -0.3, 70.0, 0.05) < -skirt_fx(&p, 0.0, 70.0, 0.05));
+    assert_true(skirt_fx(&p, -p.skirt_full_deflection_ft, 70.0, 0.05) == 0.0);
 }
 
 /* The total is the five parts' sum; the resistance the three drags'. */

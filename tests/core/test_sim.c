@@ -86,7 +86,7 @@ static void runs_repeat_exactly(void **state)
 
 /* On a cushion without skirt drag a craft on a plane of slope s
  * accelerates downhill at g sin(atan(s)), less the air's drag (momentum
- * and profile, tested on their own in test_propulsion) it meets. */
+ * and profile, tested on their own in test_resistance) it meets. */
 static void slope_accelerates_downhill(void **state)
 {
     (void)state;

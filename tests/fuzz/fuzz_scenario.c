@@ -13,7 +13,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static const lcac_terrain_types types = {
-        .types = {{"concrete", 0.35, 0}, {"sand", 0.55, 0}, {"grass", 0.3, 0}},
+        .types = {{.name = "concrete", .friction_coef = 0.35, .skirt_drag_coef = 0.05},
+                  {.name = "sand", .friction_coef = 0.55, .skirt_drag_coef = 0.06},
+                  {.name = "grass", .friction_coef = 0.3, .skirt_drag_coef = 0.055}},
         .n_types = 3};
     lcac_scenario sc;
     char err[LCAC_ERR_LEN];

@@ -41,6 +41,9 @@ static lcac_craft_state level_state(double north, double heading)
 
 static const double gc[3] = {0.0, 0.0, 6.0};
 
+/* The visual's source: a state of that tick, no earlier state (no acceleration). */
+#define FROM(state, tick) (&(lcac_visual_source){(state), (tick), NULL, 0})
+
 /* A tilted plane: grades 2% north, -5% east. */
 static const lcac_analytic_terrain tilted = {.kind = LCAC_TERRAIN_SLOPE, .base_alt_ft = 3.0,
                                              .slope_north = 0.02, .slope_east = -0.05};
@@ -55,14 +58,14 @@ static void measuring_schedule(void **state)
     lcac_visual_points_init(&v);
     lcac_craft_state s = level_state(0.0, 0.3);
     s.vel_body_fps[0] = 40.0;
-    lcac_visual_frame(&v, 0, &s, 0, gc, analytic, &tilted);
+    lcac_visual_frame(&v, 0, FROM(&s, 0), gc, analytic, &tilted);
     for (int i = 0; i < LCAC_VISUAL_POINTS; i++) {
         assert_int_equal(v.tick[i], 0);
         assert_int_equal(v.prev_tick[i], -1);
     }
     for (long long t = 3; t <= 60; t += 3) {
         const lcac_visual_points before = v;
-        lcac_visual_frame(&v, t, &s, (t / 5) * 5, gc, analytic, &tilted);
+        lcac_visual_frame(&v, t, FROM(&s, (t / 5) * 5), gc, analytic, &tilted);
         const int m = (int)((t / 3) % 3);
         for (int i = 0; i < LCAC_VISUAL_POINTS; i++) {
             if (i / 5 == m) {
@@ -78,7 +81,7 @@ static void measuring_schedule(void **state)
         }
     }
     /* a run's first frame keeps nothing older */
-    lcac_visual_frame_all(&v, 90, &s, 90, gc, analytic, &tilted);
+    lcac_visual_frame_all(&v, 90, FROM(&s, 90), gc, analytic, &tilted);
     for (int i = 0; i < LCAC_VISUAL_POINTS; i++) {
         assert_int_equal(v.tick[i], 90);
         assert_int_equal(v.prev_tick[i], -1);
@@ -134,7 +137,7 @@ static void dead_reckoned_positions(void **state)
     recorder rec = {0};
     lcac_visual_points v;
     lcac_visual_points_init(&v);
-    lcac_visual_frame(&v, t, &s, state_tick, gc, record, &rec);
+    lcac_visual_frame(&v, t, FROM(&s, state_tick), gc, record, &rec);
     assert_int_equal(rec.n, 5);
     advance(&s, (double)(t + 9 - state_tick) / 150.0, &at);
     for (int j = 0; j < 5; j++) {
@@ -147,7 +150,7 @@ static void dead_reckoned_positions(void **state)
     rec.n = 0;
     lcac_visual_grid g;
     memset(&g, 0, sizeof g);
-    lcac_visual_frame_25(&g, t, &s, state_tick, gc, record, &rec);
+    lcac_visual_frame_25(&g, t, FROM(&s, state_tick), gc, record, &rec);
     assert_int_equal(rec.n, 25);
     advance(&s, (double)(t + 3 - state_tick) / 150.0, &at);
     for (int k = 0; k < 25; k++) {
@@ -158,6 +161,40 @@ static void dead_reckoned_positions(void **state)
     }
 }
 
+/* At constant acceleration a (no rotation), with the state a frame before,
+ * the visual measures where x(t_s) + V tau + a tau^2 / 2 puts each point. */
+static void dead_reckoned_positions_accelerating(void **state)
+{
+    (void)state;
+    const lcac_craft_state s = drifting_state();
+    const double a_body[3] = {2.5, -0.8, 0.3}; /* ft/s^2, body axes (no rotation: fixed) */
+    lcac_craft_state before = s;
+    for (int i = 0; i < 3; i++)
+        before.vel_body_fps[i] = s.vel_body_fps[i] - a_body[i] * 5.0 / 150.0;
+    const lcac_visual_source src = {&s, 40, &before, 35};
+    double a_ned[3], v_ned[3];
+    lcac_mat3_apply(a_ned, s.c_bn, a_body);
+    lcac_mat3_apply(v_ned, s.c_bn, s.vel_body_fps);
+    recorder rec = {0};
+    lcac_visual_points v;
+    lcac_visual_points_init(&v);
+    lcac_visual_frame(&v, 42, &src, gc, record, &rec);
+    const double tau = (42.0 + 9.0 - 40.0) / 150.0;
+    for (int j = 0; j < 5; j++) {
+        const int k = 2 * (int)((42 / 3) % 3) * 5 + j;
+        double r[3] = {gc[0] + lcac_grid_x_ft(k), gc[1] + lcac_grid_y_ft(k), gc[2]}, p[3];
+        lcac_mat3_apply(p, s.c_bn, r);
+        for (int i = 0; i < 2; i++)
+            assert_close(rec.ne[j][i],
+                         s.pos_ned_ft[i] + p[i] + v_ned[i] * tau + 0.5 * a_ned[i] * tau * tau,
+                         1e-12, "x + V tau + a tau^2 / 2");
+    }
+    /* no earlier state: no acceleration */
+    rec.n = 0;
+    lcac_visual_frame(&v, 45, FROM(&s, 45), gc, record, &rec);
+    assert_int_equal(rec.n, 5);
+}
+
 /* At rest, under any heading and tilt of the ground, the weighting is exact. */
 static void exact_on_a_plane(void **state)
 {
@@ -166,7 +203,7 @@ static void exact_on_a_plane(void **state)
         const lcac_craft_state s = level_state(100.0, heading);
         lcac_visual_points v;
         lcac_visual_points_init(&v);
-        lcac_visual_frame(&v, 0, &s, 0, gc, analytic, &tilted);
+        lcac_visual_frame(&v, 0, FROM(&s, 0), gc, analytic, &tilted);
         double fed[25], direct[25];
         lcac_terrain_feedback(&v, 0, &s, gc, fed);
         lcac_visual_all_points(&s, gc, analytic, &tilted, direct);
@@ -191,15 +228,15 @@ static void exact_on_a_plane_for_any_motion(void **state)
     lcac_visual_all_points(&s, gc, analytic, &tilted, direct);
     for (long long age = -9; age <= 9; age += 3) { /* the latest alone */
         lcac_visual_points v;
-        lcac_visual_frame_all(&v, T - 9 - age, &s, T, gc, analytic, &tilted);
+        lcac_visual_frame_all(&v, T - 9 - age, FROM(&s, T), gc, analytic, &tilted);
         lcac_terrain_feedback(&v, T, &s, gc, fed);
         for (int k = 0; k < 25; k++)
             assert_close(fed[k], direct[k], 1e-9, "latest measurements placed in the body plane");
     }
     lcac_visual_points v; /* every row measured twice, T between the two for each */
-    lcac_visual_frame_all(&v, T - 18, &s, T, gc, analytic, &tilted);
+    lcac_visual_frame_all(&v, T - 18, FROM(&s, T), gc, analytic, &tilted);
     for (long long t = T - 15; t <= T - 9; t += 3)
-        lcac_visual_frame(&v, t, &s, T, gc, analytic, &tilted);
+        lcac_visual_frame(&v, t, FROM(&s, T), gc, analytic, &tilted);
     for (int i = 0; i < LCAC_VISUAL_POINTS; i++)
         assert_int_equal(v.prev_tick[i], T - 18);
     lcac_terrain_feedback(&v, T, &s, gc, fed);
@@ -207,8 +244,8 @@ static void exact_on_a_plane_for_any_motion(void **state)
         assert_close(fed[k], direct[k], 1e-9, "measurements interpolated in time");
     lcac_visual_grid g;
     memset(&g, 0, sizeof g);
-    lcac_visual_frame_25(&g, T - 5, &s, T, gc, analytic, &tilted);
-    lcac_visual_frame_25(&g, T - 2, &s, T, gc, analytic, &tilted);
+    lcac_visual_frame_25(&g, T - 5, FROM(&s, T), gc, analytic, &tilted);
+    lcac_visual_frame_25(&g, T - 2, FROM(&s, T), gc, analytic, &tilted);
     lcac_terrain_feedback_25(&g, T, &s, gc, fed);
     for (int k = 0; k < 25; k++)
         assert_close(fed[k], direct[k], 1e-9, "all 25 interpolated in time");
@@ -237,9 +274,9 @@ static double plane_run_error(double heading, int all25)
         advance(&s0, (double)T / 150.0, &s);
         /* visual ticks t in [T, T + 5) from state(T), after overland(T); tick 0 before */
         if (T == 0 && all25)
-            lcac_visual_frame_25(&g, 0, &s, 0, gc, analytic, &tilted);
+            lcac_visual_frame_25(&g, 0, FROM(&s, 0), gc, analytic, &tilted);
         if (T == 0 && !all25)
-            lcac_visual_frame(&v, 0, &s, 0, gc, analytic, &tilted);
+            lcac_visual_frame(&v, 0, FROM(&s, 0), gc, analytic, &tilted);
         double fed[25], direct[25];
         if (all25)
             lcac_terrain_feedback_25(&g, T, &s, gc, fed);
@@ -248,12 +285,15 @@ static double plane_run_error(double heading, int all25)
         lcac_visual_all_points(&s, gc, analytic, &tilted, direct);
         for (int k = 0; k < 25; k++)
             worst = fmax(worst, fabs(fed[k] - direct[k]));
+        lcac_craft_state before; /* state(T - 5), as lcac-sim gives the visual */
+        advance(&s0, (double)(T - 5) / 150.0, &before);
+        const lcac_visual_source src = {&s, T, T > 0 ? &before : NULL, T - 5};
         for (long long t = T; t < T + 5; t++)
             if (t % 3 == 0 && t > 0) {
                 if (all25)
-                    lcac_visual_frame_25(&g, t, &s, T, gc, analytic, &tilted);
+                    lcac_visual_frame_25(&g, t, &src, gc, analytic, &tilted);
                 else
-                    lcac_visual_frame(&v, t, &s, T, gc, analytic, &tilted);
+                    lcac_visual_frame(&v, t, &src, gc, analytic, &tilted);
             }
     }
     return worst;
@@ -270,11 +310,12 @@ static void exact_on_a_plane_at_constant_velocity(void **state)
 
 /*
  * A steady level turn (body velocity u, v and yaw rate r constant, the CG
- * on a circle) over the tilted plane: the dead reckoning is a chord of
- * each point's arc, so the error is that of the chords over the
- * measurement's horizon (at most 13 ticks) and of the time interpolation
- * over 9 ticks, |grad h| |A| (tau^2 / 2 + dt^2 / 8), with A = r x V_k the
- * point's acceleration: first order in the rate, zero without it.
+ * on a circle) over the tilted plane, the visual given state(T) and
+ * state(T - 5): the error is the dead reckoning's over the measurement's
+ * horizon (at most 13 ticks; a parabola for each point's arc) and the time
+ * interpolation's over 9 ticks (a chord), below |grad h| |A| (tau^2 / 2 +
+ * dt^2 / 8) with A = r x V_k the point's acceleration: first order in the
+ * rate, zero without it.
  */
 static void turn_state(double u, double v, double r, double t_s, lcac_craft_state *s)
 {
@@ -297,15 +338,18 @@ static double turn_error(double r)
         lcac_craft_state s;
         turn_state(u, v, r, (double)T / 150.0, &s);
         if (T == 0)
-            lcac_visual_frame(&pts, 0, &s, 0, gc, analytic, &tilted);
+            lcac_visual_frame(&pts, 0, FROM(&s, 0), gc, analytic, &tilted);
         double fed[25], direct[25];
         lcac_terrain_feedback(&pts, T, &s, gc, fed);
         lcac_visual_all_points(&s, gc, analytic, &tilted, direct);
         for (int k = 0; T >= 10 && k < 25; k++) /* from frame 10 every point has its previous */
             worst = fmax(worst, fabs(fed[k] - direct[k]));
+        lcac_craft_state before; /* state(T - 5), as lcac-sim gives the visual */
+        turn_state(u, v, r, (double)(T - 5) / 150.0, &before);
+        const lcac_visual_source src = {&s, T, T > 0 ? &before : NULL, T - 5};
         for (long long t = T; t < T + 5; t++)
             if (t > 0 && t % 3 == 0)
-                lcac_visual_frame(&pts, t, &s, T, gc, analytic, &tilted);
+                lcac_visual_frame(&pts, t, &src, gc, analytic, &tilted);
     }
     return worst;
 }
@@ -333,7 +377,7 @@ static void curvature_error_is_the_interpolation_error(void **state)
     const lcac_craft_state s = level_state(0.0, 0.0);
     lcac_visual_points v;
     lcac_visual_points_init(&v);
-    lcac_visual_frame(&v, 0, &s, 0, gc, parabola, &k);
+    lcac_visual_frame(&v, 0, FROM(&s, 0), gc, parabola, &k);
     double fed[25], direct[25];
     lcac_terrain_feedback(&v, 0, &s, gc, fed);
     lcac_visual_all_points(&s, gc, parabola, &k, direct);
@@ -361,7 +405,7 @@ static void curvature_in_motion(void **state)
         for (long long T = 0; T < 300; T += 5) {
             s.pos_ned_ft[0] = start.pos_ned_ft[0] + speed * (double)T / 150.0;
             if (T == 0)
-                lcac_visual_frame(&v, 0, &s, 0, gc, parabola, &k);
+                lcac_visual_frame(&v, 0, FROM(&s, 0), gc, parabola, &k);
             double fed[25], direct[25];
             lcac_terrain_feedback(&v, T, &s, gc, fed);
             lcac_visual_all_points(&s, gc, parabola, &k, direct);
@@ -371,7 +415,7 @@ static void curvature_in_motion(void **state)
             }
             for (long long t = T; t < T + 5; t++)
                 if (t > 0 && t % 3 == 0)
-                    lcac_visual_frame(&v, t, &s, T, gc, parabola, &k);
+                    lcac_visual_frame(&v, t, FROM(&s, T), gc, parabola, &k);
         }
     }
 }
@@ -394,7 +438,7 @@ static void received_points_equal_the_visuals(void **state)
         if (t % 3 == 0) {
             lcac_craft_state from;
             advance(&s0, (double)((t / 5) * 5) / 150.0, &from);
-            lcac_visual_frame(&vis, t, &from, (t / 5) * 5, gc, analytic, &tilted);
+            lcac_visual_frame(&vis, t, FROM(&from, (t / 5) * 5), gc, analytic, &tilted);
         }
         published[t] = vis;
     }
@@ -416,9 +460,9 @@ static void shifted_points_weight_alike(void **state)
     (void)state;
     lcac_craft_state s = drifting_state();
     lcac_visual_points v;
-    lcac_visual_frame_all(&v, 282, &s, 280, gc, analytic, &tilted);
+    lcac_visual_frame_all(&v, 282, FROM(&s, 280), gc, analytic, &tilted);
     for (long long t = 285; t < 300; t += 3)
-        lcac_visual_frame(&v, t, &s, (t / 5) * 5, gc, analytic, &tilted);
+        lcac_visual_frame(&v, t, FROM(&s, (t / 5) * 5), gc, analytic, &tilted);
     double before[25], after[25];
     lcac_terrain_feedback(&v, 300, &s, gc, before);
     lcac_visual_points_shift(&v, 4500);
@@ -501,6 +545,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(measuring_schedule),
         cmocka_unit_test(dead_reckoned_positions),
+        cmocka_unit_test(dead_reckoned_positions_accelerating),
         cmocka_unit_test(exact_on_a_plane),
         cmocka_unit_test(exact_on_a_plane_for_any_motion),
         cmocka_unit_test(exact_on_a_plane_at_constant_velocity),

@@ -46,6 +46,9 @@
 
 typedef struct lcac_coupled lcac_coupled;
 
+/* The length of the system's state vector y (the layout above). */
+#define LCAC_COUPLED_STATES 18
+
 /* What the coupled system carries from frame to frame. */
 typedef struct lcac_coupled_state {
     lcac_craft_state craft;
@@ -75,6 +78,11 @@ void lcac_coupled_free(lcac_coupled *c);
  * input is refused (a terrain height not finite, for one). */
 int lcac_coupled_evaluate(const lcac_coupled_frame *f, const lcac_coupled_state *s,
                           lcac_cushion_output *out, lcac_wrench *thrust, lcac_fan_flow *fan);
+
+/* The right-hand side dy/dt at s, in the layout of y above (for
+ * linearisations).  Returns 0, or -1 where the model refuses the state. */
+int lcac_coupled_derivative(const lcac_coupled_frame *f, const lcac_coupled_state *s,
+                            double ydot[LCAC_COUPLED_STATES]);
 
 /* Integrate s over dt_s with frame f held.  Returns 0 (s advanced,
  * *steps CVODE's internal steps), or -1 when CVODE fails (s untouched). */

@@ -1,6 +1,6 @@
 /*
  * solver.h - which solution of the frame's pressure equations the overland
- * step uses (issue 6, the fidelity study).
+ * step uses (the fidelity study).
  *
  *   LCAC_SOLVER_REALTIME, substeps 1   the paper's real-time scheme: one
  *       backward (implicit) step of the four continuity equations over the

@@ -13,15 +13,21 @@
  * keeps its previous measurement.  Times are ticks of 1/150 s.
  *
  * Measuring (lcac_visual_frame).  At tick t the visual holds the latest
- * state s, of tick t_s <= t, and measures grid point k where the point will
- * be at tick t + L, when it is next measured, dead-reckoned with the
- * point's velocity:
+ * state s, of tick t_s <= t, and the one before, of tick t_p (a frame
+ * earlier; none at a run's first frame), and measures grid point k where
+ * the point will be at tick t + L, when it is next measured, dead-reckoned
+ * with the point's velocity and acceleration:
  *
- *   r_k = gc + (x_k, y_k, 0)                             body axes, from the CG
- *   p_k = x_cg + C r_k + (t + L - t_s)/150 * C (v + omega x r_k)
- *   h_k = ground(p_k north, east)
+ *   r_k   = gc + (x_k, y_k, 0)                           body axes, from the CG
+ *   V_k   = C (v + omega x r_k)                          NED, of a state
+ *   A_k   = (V_k(s) - V_k(s_p)) / ((t_s - t_p)/150)      0 without s_p
+ *   tau   = (t + L - t_s)/150
+ *   p_k   = x_cg + C r_k + tau V_k(s) + tau^2 A_k / 2
+ *   h_k   = ground(p_k north, east)
  *
- * (C body-to-NED, v and omega the state's body velocity and rates).
+ * (C body-to-NED, v and omega the state's body velocity and rates; the
+ * acceleration because tau is 9 to 13 ticks: without it a craft drifting
+ * down a slope at 1 ft/s^2 shook the cushion 2.5 times more than all 25.)
  *
  * The weighting (lcac_terrain_feedback, in the overland federate's input
  * stage, frame T, state(T)).  Each measured point is first brought to the
@@ -48,13 +54,14 @@
  * 3 the mean of the rows either side (weights 1/2, 1/2).
  *
  * Both cases are exact on any planar terrain (any tilt, heading, sideslip,
- * climb) while the grid point moves at constant velocity; the second is
- * exact on a plane for any velocity and rates whenever the point was
- * measured where the dead reckoning from state(T) puts it.  In a steady
- * turn the error is second order in the turn rate (the dead reckoning is a
- * chord of the arc).  On curved ground rows 1 and 3 are off by the linear
- * interpolation's k dx^2 (dx = 20 ft) and each measured point by the time
- * interpolation's, at most h_tt (L/150)^2 / 8.
+ * climb) while the grid point moves at constant velocity (the measuring
+ * positions are exact at constant acceleration too); the second is exact
+ * on a plane for any velocity and rates whenever the point was measured
+ * where the dead reckoning from state(T) at constant velocity puts it.  In a steady turn
+ * the error is the dead reckoning's (a parabola for an arc) and the time
+ * interpolation's (a chord for an arc).  On curved ground rows 1 and 3 are
+ * off by the linear interpolation's k dx^2 (dx = 20 ft) and each measured
+ * point by the time interpolation's, at most h_tt (L/150)^2 / 8.
  *
  * The all-25 mode (lcac_visual_frame_25, lcac_terrain_feedback_25): every
  * grid point measured directly at each visual frame, for tick t + 3 (its
@@ -92,22 +99,32 @@ static inline int lcac_visual_grid_row(int m)
 /* Mark every point unmeasured, with no previous measurement. */
 void lcac_visual_points_init(lcac_visual_points *v);
 
+/* What the visual dead-reckons from: the latest state it holds (tick <=
+ * the visual tick) and the one before it, for the points' acceleration
+ * (prev NULL: none, at a run's first frame; then A_k = 0). */
+typedef struct lcac_visual_source {
+    const lcac_craft_state *state;
+    long long tick;
+    const lcac_craft_state *prev;
+    long long prev_tick;              /* < tick */
+} lcac_visual_source;
+
 /*
- * One visual frame at tick t from state s of tick state_tick (the latest
- * with tick <= t): measures the row due at t (all rows at t = 0, as
+ * One visual frame at tick t from src (its state the latest with tick <=
+ * t): measures the row due at t (all rows at t = 0, as
  * lcac_visual_frame_all) with ground(ctx, n, e), each point where it will
  * be at t + L (the dead reckoning above); the measurement it replaces
  * becomes its previous one.  Points not due keep theirs.
  */
-void lcac_visual_frame(lcac_visual_points *v, long long t, const lcac_craft_state *s,
-                       long long state_tick, const double gc_offset_body_ft[3],
-                       lcac_terrain_alt_fn ground, const void *ctx);
+void lcac_visual_frame(lcac_visual_points *v, long long t, const lcac_visual_source *src,
+                       const double gc_offset_body_ft[3], lcac_terrain_alt_fn ground,
+                       const void *ctx);
 
 /* The first frame of a run (t = 0, or a reset's tick): every row measured
- * at t from s, no point keeping an older or previous value. */
-void lcac_visual_frame_all(lcac_visual_points *v, long long t, const lcac_craft_state *s,
-                           long long state_tick, const double gc_offset_body_ft[3],
-                           lcac_terrain_alt_fn ground, const void *ctx);
+ * at t from src, no point keeping an older or previous value. */
+void lcac_visual_frame_all(lcac_visual_points *v, long long t, const lcac_visual_source *src,
+                           const double gc_offset_body_ft[3], lcac_terrain_alt_fn ground,
+                           const void *ctx);
 
 /*
  * The points as a reader of the published ones holds them (the overland
@@ -144,11 +161,11 @@ typedef struct lcac_visual_grid {
 } lcac_visual_grid;
 
 /* The all-25 mode's visual frame: all 25 grid points measured at tick t
- * from state s of tick state_tick, each for tick t + 3, dead-reckoned as
- * lcac_visual_frame does; at t = 0 no previous measurement is kept. */
-void lcac_visual_frame_25(lcac_visual_grid *g, long long t, const lcac_craft_state *s,
-                          long long state_tick, const double gc_offset_body_ft[3],
-                          lcac_terrain_alt_fn ground, const void *ctx);
+ * from src, each for tick t + 3, dead-reckoned as lcac_visual_frame does;
+ * at t = 0 no previous measurement is kept. */
+void lcac_visual_frame_25(lcac_visual_grid *g, long long t, const lcac_visual_source *src,
+                          const double gc_offset_body_ft[3], lcac_terrain_alt_fn ground,
+                          const void *ctx);
 
 /* The all-25 mode's weighting: the 25 brought to frame frame_tick (state s)
  * as lcac_terrain_feedback brings the 15.  Pure. */
