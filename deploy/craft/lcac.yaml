@@ -106,6 +106,7 @@ gyration_radius_ft: [12.0, 24.0, 26.0]   # kx, ky, kz: I = m k^2
 gc_height_below_cg_ft: 6.0               # cushion plane's centre below the CG
 
 # Pressure solution: 0 = the four continuity equations solved together
-# (Newton); N > 0 = N of the paper's sweeps with the seal flows held, which
-# ring between compartments with these seals (see core/src/pressure.c).
+# (Newton); N > 0 = N of the paper's one-cushion-at-a-time sweeps, each
+# preceded by the change common to all four pressures so that they converge
+# with these seals (see core/src/pressure.c).
 pressure_sweeps: 0

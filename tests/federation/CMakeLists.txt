@@ -72,6 +72,13 @@ add_test(NAME federation_reference_solver
 set_tests_properties(federation_reference_solver PROPERTIES LABELS federation TIMEOUT 300
   RUN_SERIAL ON)
 
+# Leaving the terrain database ends the run clearly (domain 137).
+add_test(NAME federation_database_edge
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_edge.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim>)
+set_tests_properties(federation_database_edge PROPERTIES LABELS federation TIMEOUT 300
+  RUN_SERIAL ON)
+
 # Issue 5, faults: a stalled federate (SIGSTOP) is reported and waited for,
 # and a stall past the timeout ends the run with a clear message (domain 115).
 add_test(NAME federation_stall

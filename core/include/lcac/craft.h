@@ -49,7 +49,8 @@ typedef struct lcac_craft_params {
 
     /* the pressure solution (core/src/pressure.c): 0 solves the four
      * continuity equations simultaneously (the default); N > 0 runs N of the
-     * paper's sweeps, each cushion with the seal flows held, then the bag */
+     * paper's one-cushion-at-a-time sweeps, made convergent by a common
+     * change of all four pressures first (pressure.c), then the bag */
     int pressure_sweeps;
 
     /* lift fans (four, one bag) */
