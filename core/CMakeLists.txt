@@ -17,6 +17,7 @@ add_library(lcac_core STATIC
   src/resistance.c
   src/cushion.c
   src/coupled.c
+  src/cvode_shared.c
   src/overland_input.c
   src/motion.c
   src/weight.c

@@ -27,6 +27,7 @@
 #include "lcac/vec3.h"
 #include "lcac/visual.h"
 #include "stages.h"
+#include "cvode_shared.h"
 
 enum { Y_POS = 0, Y_QUAT = 3, Y_VEL = 7, Y_RATE = 10, Y_P = 13, Y_BAG = 16, Y_FAN = 17,
        Y_LEN = LCAC_COUPLED_STATES };
@@ -226,16 +227,6 @@ static int coupled_rhs(sunrealtype t, N_Vector yv, N_Vector ydotv, void *user_da
     return rates(c->frame, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydotv));
 }
 
-static void coupled_silent_errors(int error_code, const char *module, const char *function,
-                                  char *msg, void *user_data)
-{
-    (void)error_code;
-    (void)module;
-    (void)function;
-    (void)msg;
-    (void)user_data;
-}
-
 static void set_abstol(N_Vector abstol)
 {
     double *a = N_VGetArrayPointer(abstol);
@@ -253,7 +244,7 @@ static int coupled_setup(lcac_coupled *c)
     c->ls = c->jac ? SUNLinSol_Dense(c->y, c->jac, c->ctx) : NULL;
     if (c->ls == NULL)
         return -1;
-    if (CVodeSetErrHandlerFn(c->cvode, coupled_silent_errors, NULL) != CV_SUCCESS ||
+    if (CVodeSetErrHandlerFn(c->cvode, lcac_cvode_silent_errors, NULL) != CV_SUCCESS ||
         CVodeInit(c->cvode, coupled_rhs, 0.0, c->y) != CV_SUCCESS ||
         CVodeSVtolerances(c->cvode, COUPLED_RELTOL, c->abstol) != CV_SUCCESS ||
         CVodeSetLinearSolver(c->cvode, c->ls, c->jac) != CV_SUCCESS ||
@@ -287,18 +278,8 @@ void lcac_coupled_free(lcac_coupled *c)
 {
     if (c == NULL)
         return;
-    if (c->cvode != NULL)
-        CVodeFree(&c->cvode);
-    if (c->ls != NULL)
-        SUNLinSolFree(c->ls);
-    if (c->jac != NULL)
-        SUNMatDestroy(c->jac);
-    if (c->abstol != NULL)
-        N_VDestroy(c->abstol);
-    if (c->y != NULL)
-        N_VDestroy(c->y);
-    if (c->ctx != NULL)
-        SUNContext_Free(&c->ctx);
+    lcac_cvode_release(&(lcac_cvode_objects){.cvode = &c->cvode, .ls = &c->ls, .jac = &c->jac,
+                                             .vectors = {&c->abstol, &c->y}, .ctx = &c->ctx});
     free(c);
 }
 

@@ -45,6 +45,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "lcac/vec3.h"
+#include "cvode_shared.h"
 
 /* Offsets into the 13-number state vector. */
 enum { Y_POS = 0, Y_QUAT = 3, Y_VEL = 7, Y_RATE = 10, Y_LEN = 13 };
@@ -217,20 +218,6 @@ void lcac_motion_derivative(const lcac_mass_props *mass, const lcac_wrench *appl
 /* Lifetime                                                            */
 /* ------------------------------------------------------------------ */
 
-/* CVODE reports every failure through its return codes, which
- * lcac_motion_step turns into a negative return; printing them to stderr
- * as well (CVODE's default) would litter the federate's log, so the
- * handler is silent. */
-static void motion_silent_errors(int error_code, const char *module, const char *function,
-                                 char *msg, void *user_data)
-{
-    (void)error_code;
-    (void)module;
-    (void)function;
-    (void)msg;
-    (void)user_data;
-}
-
 /* Put the craft at rest, level, at the NED origin, into y (CVodeInit needs
  * some initial value; every step re-initialises from its own start). */
 static void state_vector_rest(N_Vector y)
@@ -264,7 +251,7 @@ static int motion_cvode_setup(lcac_motion *m)
     m->cvode = CVodeCreate(CV_ADAMS, m->ctx);
     if (m->cvode == NULL)
         return -1;
-    if (CVodeSetErrHandlerFn(m->cvode, motion_silent_errors, NULL) != CV_SUCCESS)
+    if (CVodeSetErrHandlerFn(m->cvode, lcac_cvode_silent_errors, NULL) != CV_SUCCESS)
         return -1;
     if (CVodeInit(m->cvode, motion_rhs, 0.0, m->y) != CV_SUCCESS)
         return -1;
@@ -315,16 +302,8 @@ void lcac_motion_free(lcac_motion *m)
 {
     if (m == NULL)
         return;
-    if (m->cvode != NULL)
-        CVodeFree(&m->cvode);
-    if (m->nls != NULL)
-        SUNNonlinSolFree(m->nls);
-    if (m->abstol != NULL)
-        N_VDestroy(m->abstol);
-    if (m->y != NULL)
-        N_VDestroy(m->y);
-    if (m->ctx != NULL)
-        SUNContext_Free(&m->ctx);
+    lcac_cvode_release(&(lcac_cvode_objects){.cvode = &m->cvode, .nls = &m->nls,
+                                             .vectors = {&m->abstol, &m->y}, .ctx = &m->ctx});
     free(m);
 }
 

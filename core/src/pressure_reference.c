@@ -45,6 +45,7 @@
 
 #include "lcac/solver.h"
 #include "stages.h"
+#include "cvode_shared.h"
 
 /* Tolerances: relative 1e-10; absolute 1e-8 lb/ft^2, which only governs
  * near zero gauge pressure (liftoff, fans stopped). */
@@ -157,24 +158,12 @@ static int ref_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void *
     return 0;
 }
 
-/* CVODE reports failures through its return codes, which the step turns
- * into LCAC_ERR_SOLVER; its printed messages would only be noise. */
-static void ref_silent_errors(int error_code, const char *module, const char *function, char *msg,
-                              void *user_data)
-{
-    (void)error_code;
-    (void)module;
-    (void)function;
-    (void)msg;
-    (void)user_data;
-}
-
 static int ref_cvode_setup(lcac_pressure_reference *r)
 {
     r->cvode = CVodeCreate(CV_BDF, r->ctx);
     if (r->cvode == NULL)
         return -1;
-    if (CVodeSetErrHandlerFn(r->cvode, ref_silent_errors, NULL) != CV_SUCCESS ||
+    if (CVodeSetErrHandlerFn(r->cvode, lcac_cvode_silent_errors, NULL) != CV_SUCCESS ||
         CVodeInit(r->cvode, ref_rhs, 0.0, r->y) != CV_SUCCESS ||
         CVodeSStolerances(r->cvode, REF_RELTOL, REF_ABSTOL_PSF) != CV_SUCCESS)
         return -1;
@@ -216,16 +205,8 @@ void lcac_pressure_reference_free(lcac_pressure_reference *r)
 {
     if (r == NULL)
         return;
-    if (r->cvode != NULL)
-        CVodeFree(&r->cvode);
-    if (r->ls != NULL)
-        SUNLinSolFree(r->ls);
-    if (r->jac != NULL)
-        SUNMatDestroy(r->jac);
-    if (r->y != NULL)
-        N_VDestroy(r->y);
-    if (r->ctx != NULL)
-        SUNContext_Free(&r->ctx);
+    lcac_cvode_release(&(lcac_cvode_objects){.cvode = &r->cvode, .ls = &r->ls, .jac = &r->jac,
+                                             .vectors = {&r->y, NULL}, .ctx = &r->ctx});
     free(r);
 }
 

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "lcac/config.h"
 #include "lcac/propulsion.h"
 #include "lcac/weight.h"
 #include "load.h"
@@ -64,4 +65,32 @@ void assert_close(double a, double b, double tol, const char *what)
         scale = 1.0;
     if (!(fabs(a - b) <= tol * scale))
         fail_msg("%s: %.17g vs %.17g (tolerance %g)", what, a, b, tol);
+}
+
+void fixture_run_start(fixture_run *r, const char *name, const char *text,
+                       enum lcac_visual_mode visual)
+{
+    char err[LCAC_ERR_LEN];
+    r->craft = fixture_craft();
+    assert_int_equal(lcac_load_types(NULL, &r->types, err, sizeof err), 0);
+    const int rc = text ? lcac_config_parse_scenario(name, text, strlen(text), &r->types, &r->sc,
+                                                     err, sizeof err)
+                        : lcac_load_scenario(name, &r->types, &r->sc, err, sizeof err);
+    if (rc != 0)
+        fail_msg("%s", err);
+    if (lcac_sim_init(&r->sim, &r->craft, &r->sc, visual, err, sizeof err) != 0)
+        fail_msg("%s", err);
+}
+
+void fixture_run_frame(fixture_run *r, lcac_frame_record *rec)
+{
+    char err[LCAC_ERR_LEN];
+    if (lcac_sim_frame(&r->sim, rec, err, sizeof err) != 0)
+        fail_msg("%s", err);
+}
+
+void fixture_run_end(fixture_run *r)
+{
+    lcac_sim_destroy(&r->sim);
+    lcac_scenario_free(&r->sc);
 }

@@ -98,39 +98,12 @@ static void sealed_air_spring(void **state)
     assert_close(w_max, w0_fps, 1e-4, "undamped amplitude");
 }
 
-typedef struct run {
-    lcac_craft_params craft;
-    lcac_terrain_types types;
-    lcac_scenario sc;
-    lcac_sim sim;
-} run;
-
-static void coupled_start(run *r, const char *name, const char *text)
+static void coupled_start(fixture_run *r, const char *name, const char *text)
 {
     char err[LCAC_ERR_LEN];
-    r->craft = fixture_craft();
-    assert_int_equal(lcac_load_types(NULL, &r->types, err, sizeof err), 0);
-    const int rc = text ? lcac_config_parse_scenario(name, text, strlen(text), &r->types, &r->sc,
-                                                     err, sizeof err)
-                        : lcac_load_scenario(name, &r->types, &r->sc, err, sizeof err);
-    if (rc != 0)
+    fixture_run_start(r, name, text, LCAC_VISUAL_ALL25);
+    if (lcac_sim_set_coupled(&r->sim, err, sizeof err) != 0)
         fail_msg("%s", err);
-    if (lcac_sim_init(&r->sim, &r->craft, &r->sc, LCAC_VISUAL_ALL25, err, sizeof err) != 0 ||
-        lcac_sim_set_coupled(&r->sim, err, sizeof err) != 0)
-        fail_msg("%s", err);
-}
-
-static void coupled_frame(run *r, lcac_frame_record *rec)
-{
-    char err[LCAC_ERR_LEN];
-    if (lcac_sim_frame(&r->sim, rec, err, sizeof err) != 0)
-        fail_msg("%s", err);
-}
-
-static void coupled_end(run *r)
-{
-    lcac_sim_destroy(&r->sim);
-    lcac_scenario_free(&r->sc);
 }
 
 /* From the trim the coupled system stays at the trim: the trim solves
@@ -138,14 +111,14 @@ static void coupled_end(run *r)
 static void hover_balance(void **state)
 {
     (void)state;
-    static run r;
+    static fixture_run r;
     static lcac_frame_record rec;
     coupled_start(&r, "hover", NULL);
     const lcac_craft_state s0 = r.sim.state;
     double p0[LCAC_COMPARTMENTS];
     memcpy(p0, r.sim.coupled_state.p_psf, sizeof p0);
     for (int k = 0; k < 300; k++)
-        coupled_frame(&r, &rec);
+        fixture_run_frame(&r, &rec);
     double escape_cfs = 0.0;
     for (int c = 0; c < LCAC_COMPARTMENTS; c++) {
         assert_close(rec.overland.p_psf[c], p0[c], 1e-7, "cushion pressure");
@@ -154,7 +127,7 @@ static void hover_balance(void **state)
     assert_close(rec.overland.flows.fan_cfs, escape_cfs, 1e-7, "fan flow = escape flow");
     for (int i = 0; i < 3; i++)
         assert_true(fabs(rec.state.pos_ned_ft[i] - s0.pos_ned_ft[i]) < 1e-6);
-    coupled_end(&r);
+    fixture_run_end(&r);
 }
 
 static const char *const pulse_fmt =
@@ -174,7 +147,7 @@ static const char *const pulse_fmt =
 static void mirror_symmetry(void **state)
 {
     (void)state;
-    static run a, b;
+    static fixture_run a, b;
     static lcac_frame_record ra, rb;
     static char text_a[1024], text_b[1024];
     snprintf(text_a, sizeof text_a, pulse_fmt, "0, 1", "90, 90", "0, 1", "90, 90");
@@ -183,8 +156,8 @@ static void mirror_symmetry(void **state)
     coupled_start(&b, "pulse_port.yaml", text_b);
     double roll_max = 0.0;
     for (int k = 0; k < 120; k++) {
-        coupled_frame(&a, &ra);
-        coupled_frame(&b, &rb);
+        fixture_run_frame(&a, &ra);
+        fixture_run_frame(&b, &rb);
         double roll_a, pitch_a, yaw_a, roll_b, pitch_b, yaw_b;
         lcac_state_euler(&ra.state, &roll_a, &pitch_a, &yaw_a);
         lcac_state_euler(&rb.state, &roll_b, &pitch_b, &yaw_b);
@@ -201,8 +174,8 @@ static void mirror_symmetry(void **state)
            ra.state.pos_ned_ft[1], rb.state.pos_ned_ft[1]);
     assert_true(roll_max > 1e-5);                /* the pulse did roll the craft */
     assert_true(ra.state.pos_ned_ft[1] > 1e-3);  /* and pushed it to starboard */
-    coupled_end(&a);
-    coupled_end(&b);
+    fixture_run_end(&a);
+    fixture_run_end(&b);
 }
 
 /* The roots of x^4 + c[1] x^3 + c[2] x^2 + c[3] x + c[4] (Durand-Kerner). */
@@ -273,7 +246,7 @@ static void heave_rates(const lcac_coupled_frame *f, const lcac_coupled_state *s
 static void linearised_heave(void **state)
 {
     (void)state;
-    static run r;
+    static fixture_run r;
     coupled_start(&r, "hover", NULL);
     lcac_controls controls;
     lcac_scenario_controls_at(&r.sc, 0.0, &controls);
@@ -318,7 +291,7 @@ static void linearised_heave(void **state)
            omega_lin / (2.0 * PI), zeta_lin, fit.freq_hz, fit.zeta);
     assert_true(fabs(fit.omega_rps / omega_lin - 1.0) <= 0.03);
     assert_true(fabs(fit.zeta / zeta_lin - 1.0) <= 0.10);
-    coupled_end(&r);
+    fixture_run_end(&r);
 }
 
 int main(void)

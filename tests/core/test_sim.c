@@ -14,74 +14,40 @@
 #include "load.h"
 #include "sim.h"
 
-typedef struct run {
-    lcac_craft_params craft;
-    lcac_terrain_types types;
-    lcac_scenario sc;
-    lcac_sim sim;
-} run;
-
-static void run_start(run *r, const char *name, const char *text)
-{
-    char err[LCAC_ERR_LEN];
-    r->craft = fixture_craft();
-    assert_int_equal(lcac_load_types(NULL, &r->types, err, sizeof err), 0);
-    const int rc = text ? lcac_config_parse_scenario(name, text, strlen(text), &r->types, &r->sc,
-                                                     err, sizeof err)
-                        : lcac_load_scenario(name, &r->types, &r->sc, err, sizeof err);
-    if (rc != 0)
-        fail_msg("%s", err);
-    if (lcac_sim_init(&r->sim, &r->craft, &r->sc, LCAC_VISUAL_FEEDBACK, err, sizeof err) != 0)
-        fail_msg("%s", err);
-}
-
-static void run_frame(run *r, lcac_frame_record *rec)
-{
-    char err[LCAC_ERR_LEN];
-    if (lcac_sim_frame(&r->sim, rec, err, sizeof err) != 0)
-        fail_msg("%s", err);
-}
-
-static void run_end(run *r)
-{
-    lcac_sim_destroy(&r->sim);
-    lcac_scenario_free(&r->sc);
-}
-
 /* overland(T) reads the visual sample with tick < T (tick 0 at T = 0) and
  * media(T - 5) (media(0) at T = 0), as the brief's schedule says. */
 static void follows_the_schedule(void **state)
 {
     (void)state;
-    static run r;
+    static fixture_run r;
     static lcac_frame_record rec;
-    run_start(&r, "hover", NULL);
+    fixture_run_start(&r, "hover", NULL, LCAC_VISUAL_FEEDBACK);
     for (long long T = 0; T <= 60; T += 5) {
-        run_frame(&r, &rec);
+        fixture_run_frame(&r, &rec);
         assert_int_equal(rec.tick, T);
         const long long visual = T == 0 ? 0 : ((T - 1) / 3) * 3;
         assert_int_equal(rec.visual_tick, visual);
         assert_int_equal(rec.media_tick, T == 0 ? 0 : T - 5);
     }
-    run_end(&r);
+    fixture_run_end(&r);
 }
 
 /* Two runs of the same scenario are bit-identical, frame by frame. */
 static void runs_repeat_exactly(void **state)
 {
     (void)state;
-    static run a, b;
+    static fixture_run a, b;
     static lcac_frame_record ra, rb;
-    run_start(&a, "bump", NULL);
-    run_start(&b, "bump", NULL);
+    fixture_run_start(&a, "bump", NULL, LCAC_VISUAL_FEEDBACK);
+    fixture_run_start(&b, "bump", NULL, LCAC_VISUAL_FEEDBACK);
     for (int f = 0; f < 400; f++) {
-        run_frame(&a, &ra);
-        run_frame(&b, &rb);
+        fixture_run_frame(&a, &ra);
+        fixture_run_frame(&b, &rb);
         assert_memory_equal(&ra.state, &rb.state, sizeof ra.state);
         assert_memory_equal(&ra.overland.total, &rb.overland.total, sizeof ra.overland.total);
     }
-    run_end(&a);
-    run_end(&b);
+    fixture_run_end(&a);
+    fixture_run_end(&b);
 }
 
 /* On a cushion without skirt drag a craft on a plane of slope s
@@ -90,16 +56,16 @@ static void runs_repeat_exactly(void **state)
 static void slope_accelerates_downhill(void **state)
 {
     (void)state;
-    static run r;
+    static fixture_run r;
     static lcac_frame_record rec;
-    run_start(&r, "slope", NULL);
+    fixture_run_start(&r, "slope", NULL, LCAC_VISUAL_FEEDBACK);
     for (int i = 0; i < r.sc.types.n_types; i++)
         r.sc.types.types[i].skirt_drag_coef = 0.0; /* the ground holds nothing back */
     const double s = -r.sc.terrain.slope_east; /* downhill to the east */
     double v0 = 0.0, t0 = 0.0, air_drag_lbf = 0.0;
     int frames = 0;
     for (int f = 0; f <= 300; f++) {
-        run_frame(&r, &rec);
+        fixture_run_frame(&r, &rec);
         if (f == 60) {
             v0 = rec.state.vel_body_fps[1];
             t0 = rec.tick / 150.0;
@@ -115,7 +81,7 @@ static void slope_accelerates_downhill(void **state)
     print_message("slope: %.5f ft/s^2, oracle %.5f\n", a, oracle);
     assert_true(rec.state.pos_ned_ft[1] > 10.0);
     assert_true(fabs(a - oracle) < 0.02 * oracle);
-    run_end(&r);
+    fixture_run_end(&r);
 }
 
 static const char *const sliding =
@@ -139,16 +105,16 @@ static void friction_decelerates_a_sliding_craft(void **state)
     for (int k = 0; k < 2; k++) {
         char text[512];
         snprintf(text, sizeof text, sliding, types[k]);
-        static run r;
+        static fixture_run r;
         static lcac_frame_record rec;
-        run_start(&r, "slide.yaml", text);
+        fixture_run_start(&r, "slide.yaml", text, LCAC_VISUAL_FEEDBACK);
         for (int i = 0; i < r.sc.types.n_types; i++) /* the contact friction alone */
             r.sc.types.types[i].skirt_drag_coef = 0.0;
         const double mu = r.types.types[lcac_terrain_types_find(&r.types, types[k])].friction_coef;
-        run_frame(&r, &rec);
+        fixture_run_frame(&r, &rec);
         const double v0 = rec.state.vel_body_fps[0];
         for (int f = 0; f < 10; f++)
-            run_frame(&r, &rec);
+            fixture_run_frame(&r, &rec);
         const double v1 = rec.state.vel_body_fps[0];
         decel[k] = (v0 - v1) / (10.0 / 30.0);
         const double v = 0.5 * (v0 + v1), band = r.craft.friction_speed_band_fps;
@@ -156,7 +122,7 @@ static void friction_decelerates_a_sliding_craft(void **state)
                               v / sqrt(v * v + band * band);
         print_message("%s: deceleration %.4f ft/s^2, oracle %.4f\n", types[k], decel[k], oracle);
         assert_true(fabs(decel[k] - oracle) < 0.03 * oracle);
-        run_end(&r);
+        fixture_run_end(&r);
     }
     assert_true(decel[1] > decel[0]);
 }
@@ -176,9 +142,9 @@ static void stops_at_the_water(void **state)
         "controls:\n"
         "  - {t_s: 0, lift_throttle: 1, prop_pitch: [-0.5, -0.5]}\n"
         "pilot: {heading_hold_deg: 0, track_hold: true}\n";
-    static run r;
+    static fixture_run r;
     static lcac_frame_record rec;
-    run_start(&r, "astern.yaml", astern);
+    fixture_run_start(&r, "astern.yaml", astern, LCAC_VISUAL_FEEDBACK);
     char err[LCAC_ERR_LEN] = "";
     int frames = 0, rc = 0;
     while (frames < 1800 && (rc = lcac_sim_frame(&r.sim, &rec, err, sizeof err)) == 0)
@@ -188,7 +154,7 @@ static void stops_at_the_water(void **state)
     assert_non_null(strstr(err, "overwater model"));
     /* it stopped where the stern skirt (40 ft behind the centre) reached the sea */
     assert_true(rec.state.pos_ned_ft[0] < 45.0 && rec.state.pos_ned_ft[0] > 20.0);
-    run_end(&r);
+    fixture_run_end(&r);
 }
 
 /* Driven off a small database, the run ends at its edge with the tick,
@@ -206,9 +172,9 @@ static void stops_at_the_database_edge(void **state)
         "start: {mode: trim, heading_deg: 90}\n"
         "controls:\n"
         "  - {t_s: 0, lift_throttle: 1, prop_pitch: [1, 1]}\n";
-    static run r;
+    static fixture_run r;
     static lcac_frame_record rec;
-    run_start(&r, "edge.yaml", east);
+    fixture_run_start(&r, "edge.yaml", east, LCAC_VISUAL_FEEDBACK);
     char err[LCAC_ERR_LEN] = "";
     int frames = 0, rc = 0, finite = 1;
     while (frames < 1800 && (rc = lcac_sim_frame(&r.sim, &rec, err, sizeof err)) == 0) {
@@ -229,7 +195,7 @@ static void stops_at_the_database_edge(void **state)
      * grid point, 40 ft ahead of the centre, is within the margin of it */
     const double e = rec.state.pos_ned_ft[1];
     assert_true(e > 200.0 && e < 300.0);
-    run_end(&r);
+    fixture_run_end(&r);
 }
 
 /* A building in the way is an event, never a force: the run with it is
@@ -251,14 +217,14 @@ static void collision_is_an_event_not_a_force(void **state)
     snprintf(with, sizeof with, base,
              "collisions:\n  - {north_ft: 150, east_ft: 0, radius_ft: 15, height_ft: 20, name: shed}\n");
     snprintf(without, sizeof without, base, "");
-    static run a, b;
+    static fixture_run a, b;
     static lcac_frame_record ra, rb;
-    run_start(&a, "with.yaml", with);
-    run_start(&b, "without.yaml", without);
+    fixture_run_start(&a, "with.yaml", with, LCAC_VISUAL_FEEDBACK);
+    fixture_run_start(&b, "without.yaml", without, LCAC_VISUAL_FEEDBACK);
     long long first = -1;
     for (int f = 0; f < 600; f++) {
-        run_frame(&a, &ra);
-        run_frame(&b, &rb);
+        fixture_run_frame(&a, &ra);
+        fixture_run_frame(&b, &rb);
         assert_memory_equal(&ra.state, &rb.state, sizeof ra.state);
         assert_int_equal(rb.n_collisions, 0);
         if (ra.n_collisions > 0 && first < 0) {
@@ -270,8 +236,8 @@ static void collision_is_an_event_not_a_force(void **state)
         }
     }
     assert_true(first > 0);
-    run_end(&a);
-    run_end(&b);
+    fixture_run_end(&a);
+    fixture_run_end(&b);
 }
 
 /* A scenario file names a database (here the built-in beach, found when
@@ -297,7 +263,7 @@ static void scenario_files_beside_the_scenario(void **state)
                "controls:\n  - {t_s: 0, lift_throttle: 1, prop_pitch: [0.4, 0.4]}\n"
                "pilot: {heading_hold_deg: 0, track_hold: true}\n");
     fclose(f);
-    static run r;
+    static fixture_run r;
     static lcac_frame_record rec;
     char err[LCAC_ERR_LEN];
     r.craft = fixture_craft();
@@ -309,11 +275,11 @@ static void scenario_files_beside_the_scenario(void **state)
     assert_int_equal(r.sim.ground.features.n_collisions, 1);
     int reached = 0;
     for (int i = 0; i < 600 && !reached; i++) {
-        run_frame(&r, &rec);
+        fixture_run_frame(&r, &rec);
         reached = rec.n_collisions > 0;
     }
     assert_true(reached);
-    run_end(&r);
+    fixture_run_end(&r);
     snprintf(path, sizeof path, "%s/in_the_way.features", dir);
     remove(path);
     snprintf(path, sizeof path, "%s/hut.yaml", dir);

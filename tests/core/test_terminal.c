@@ -22,13 +22,6 @@
 #define KN_FPS 1.6878098571011957 /* 1 kn in ft/s */
 #define MAX_FRAMES 1800
 
-typedef struct run {
-    lcac_craft_params craft;
-    lcac_terrain_types types;
-    lcac_scenario sc;
-    lcac_sim sim;
-} run;
-
 /* What a run of n frames leaves: u at every frame, and the means over its
  * last window of the thrust and of the total resistance along body X. */
 typedef struct course {
@@ -37,9 +30,9 @@ typedef struct course {
     double momentum_lbf, profile_lbf, skirt_lbf, friction_lbf, jet_lbf, weight_x_lbf;
 } course;
 
-static void run_start(run *r, double weight_lbf, const char *type, double speed_fps)
+static void run_start(fixture_run *r, double weight_lbf, const char *type, double speed_fps)
 {
-    char text[1024], err[LCAC_ERR_LEN];
+    char text[1024];
     snprintf(text, sizeof text,
              "name: terminal\n"
              "duration_s: 120\n"
@@ -49,12 +42,7 @@ static void run_start(run *r, double weight_lbf, const char *type, double speed_
              "controls:\n"
              "  - {t_s: 0, lift_throttle: 1, prop_pitch: [1, 1]}\n",
              type, weight_lbf, speed_fps);
-    r->craft = fixture_craft();
-    assert_int_equal(lcac_load_types(NULL, &r->types, err, sizeof err), 0);
-    if (lcac_config_parse_scenario("terminal.yaml", text, strlen(text), &r->types, &r->sc, err,
-                                   sizeof err) != 0 ||
-        lcac_sim_init(&r->sim, &r->craft, &r->sc, LCAC_VISUAL_FEEDBACK, err, sizeof err) != 0)
-        fail_msg("%s", err);
+    fixture_run_start(r, "terminal.yaml", text, LCAC_VISUAL_FEEDBACK);
 }
 
 /*
@@ -66,7 +54,7 @@ static void run_start(run *r, double weight_lbf, const char *type, double speed_
 static void fly(double weight_lbf, const char *type, double speed_fps, int n, int window,
                 course *c)
 {
-    static run r;
+    static fixture_run r;
     static lcac_frame_record rec;
     char err[LCAC_ERR_LEN];
     memset(c, 0, sizeof *c);
@@ -88,8 +76,7 @@ static void fly(double weight_lbf, const char *type, double speed_fps, int n, in
         c->jet_lbf += o->jetting.force_body_lbf[0] / window;
         c->weight_x_lbf += weight_x / window;
     }
-    lcac_sim_destroy(&r.sim);
-    lcac_scenario_free(&r.sc);
+    fixture_run_end(&r);
 }
 
 /* Mean du/dt from 10 s to 20 s of a run from speed_fps, ft/s^2 (the
