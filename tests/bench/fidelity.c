@@ -227,13 +227,10 @@ int fidelity_heave_mode(const fidelity_run *r, heave_fit *out)
     for (long i = 1; i + 1 < n && start < 0; i++)
         if (z[i] > rise && z[i] >= z[i - 1] && z[i] >= z[i + 1])
             start = i;
-    if (start < 0 || start + WINDOW > n)
+    if (start < 0)
         return -1;
-    double t_s[WINDOW];
-    for (long i = 0; i < WINDOW; i++)
-        t_s[i] = (double)(start + i) / 30.0;
-    /* a hovercraft's heave: 0.5 to 5 Hz, damping up to critical */
-    return heave_fit_samples(t_s, z + start, WINDOW, 3.0, 31.0, 30.0, out);
+    /* a hovercraft's heave: 0.5 to 5 Hz */
+    return fidelity_mode_fit(r, FID_ALT, start, WINDOW, 3.0, 31.0, out);
 }
 
 int fidelity_mode_fit(const fidelity_run *r, enum fidelity_quantity q, long start, long n,
