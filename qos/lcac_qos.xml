@@ -279,7 +279,7 @@
       static_data: values that change rarely and that a late joiner must get
       at once.  Topics: WeightBalance, InitialConditions.
        - reliable, transient_local: the writer keeps the last sample of each
-         craft and hands it to every reader that joins later (issue 4's
+         craft and hands it to every reader that joins later (the
          late-joiner test);
        - keep_last 1 and durability_service history keep_last 1: the last
          value per craft is the value (Cyclone keeps for late joiners what

@@ -1,6 +1,7 @@
 /*
  * sim.h - the offline executive: the whole model in one process, no DDS,
- * run through exactly the federation's schedule (shared/BRIEF.md, "Time").
+ * run through exactly the federation's schedule (federates/README.md, "The
+ * schedule every federate follows").
  *
  * Logical time is an integer tick of 1/150 s.  Frames T = 0, 5, 10, ...
  * (30 Hz); visual ticks t = 0, 3, 6, ... (50 Hz).  What each step reads:

@@ -1,7 +1,7 @@
 # The LCAC: every parameter of the overland, fan, thrust and mass models.
 # Read by lcac_config_load_craft (core/config).  Every key is required;
 # an unknown or repeated key is an error.  Units are in the key names.
-# Values are the design brief's (shared/BRIEF.md, "Suggested defaults").
+# Where a value has no published source, the line says how it was chosen.
 format: lcac-craft 1
 
 # Air

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# make-pki.sh - the federation's DDS Security material (issue 5, "Security"),
+# make-pki.sh - the federation's DDS Security material (README.md, "Security"),
 # for Cyclone DDS's built-in plugins (authentication PKI-DH, access control
 # Permissions, cryptography AES-GCM-GMAC).
 #

@@ -20,7 +20,7 @@ target_compile_definitions(lcac-instructor PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(lcac-instructor PRIVATE lcac_fedrt)
 install(TARGETS lcac-instructor)
 
-# lcac-deploy: one host's share of a federation manifest (issue 5, deploy/;
+# lcac-deploy: one host's share of a federation manifest (deploy/;
 # lcac_deploy.c, deploy_manifest.c).  The manifest is read with core/config's
 # strict YAML layer (yaml_doc.h, private to core/config, hence the include
 # path) so its errors read like the other configuration files'.

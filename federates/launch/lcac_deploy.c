@@ -1,6 +1,6 @@
 /*
  * lcac-deploy - starts one host's share of a federation manifest
- * (deploy_manifest.h; deploy/manifests/) - issue 5, "deploy/".
+ * (deploy_manifest.h; deploy/manifests/).
  *
  *   lcac-deploy --manifest FILE [--host NAME] [--check] [--timeout S]
  *               [--logs DIR] [--bin DIR] [--systemd-env DIR]

@@ -1,5 +1,5 @@
 /*
- * lcac-federation - the one-command run (issue 4, "The one-command run").
+ * lcac-federation - the one-command run (README.md, "The federation").
  *
  *   lcac-federation [--scenario NAME] [--mode lockstep|realtime] [--out DIR]
  *                   [--domain N] [--exercise NAME] [--reverse] [--timeout S]

@@ -46,8 +46,8 @@
  * from this federate's makes lcac_fed_poll_peers fail with a message that
  * names both, for as long as that peer is there.
  *
- * Time (BRIEF.md, "Time"): logical ticks of 1/150 s.  In real time the
- * federate releases each frame at the absolute CLOCK_MONOTONIC time
+ * Time (federates/README.md, the schedule): logical ticks of 1/150 s.  In
+ * real time the federate releases each frame at the absolute CLOCK_MONOTONIC time
  * epoch + tick / 150 s (clock_nanosleep with TIMER_ABSTIME, so errors do not
  * accumulate) and records |release - schedule| of the last 4096 frames;
  * in lockstep lcac_fed_release_tick returns at once and the federate's

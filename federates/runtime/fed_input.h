@@ -3,7 +3,7 @@
  * federate's craft (its --craft ID .. ID + --craft-count - 1), kept per
  * craft by the tick they carry.
  *
- * The schedule (shared/BRIEF.md, "Time") says exactly which tick each step
+ * The schedule (federates/README.md) says exactly which tick each step
  * reads: overland(T) reads state(T), media(T - 5), fan flow(T), the visual
  * points with tick < T.  An input takes every sample its reader has, refuses
  * the ones that fail their range check or belong to another craft

@@ -1,6 +1,7 @@
 /*
  * fed_rejoin.h - a federate killed mid-run and started again with --rejoin
- * finds its place in logical time and catches up (issue 5, "Faults").
+ * finds its place in logical time and catches up (federates/README.md,
+ * "Rejoin").
  *
  * In lockstep a dead federate stalls the federation: every reader of its
  * outputs waits (fed_input.h's stall reports name it) and reports its loss

@@ -1,7 +1,7 @@
 /*
  * fed_rt.h - opt-in real-time scheduling of a federate's thread
- * (--rt-priority N, --spin-us US, --cpus LIST, --cpu-latency-us US;
- * issue 6, "Benchmarks").
+ * (--rt-priority N, --spin-us US, --cpus LIST, --cpu-latency-us US; README.md,
+ * "Benchmarks").
  *
  * On a shared, loaded host a frame's release is late by however long the
  * kernel keeps the woken thread off a core (ms under a load of 7 on 2

@@ -1,5 +1,5 @@
 /*
- * fed_standby.h - a hot standby's side of exclusive ownership (issue 5,
+ * fed_standby.h - a hot standby's side of exclusive ownership (README.md,
  * "Faults").
  *
  * A standby federate runs beside the primary of its role, reads the same

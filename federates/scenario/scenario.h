@@ -11,7 +11,7 @@
  * CraftState(T - 5) from motion for T > 0.  It is also the instructor
  * (instructor.h): START, and the timeline's and lcac-instructor's FREEZE,
  * RUN, RESET and STOP.  With an external pilot it publishes no
- * PilotControls: another program does (issue 5, another vendor's DDS).
+ * PilotControls: another program does (another vendor's DDS, README.md).
  */
 #ifndef LCAC_FED_SCENARIO_H
 #define LCAC_FED_SCENARIO_H

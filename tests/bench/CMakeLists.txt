@@ -24,7 +24,7 @@ target_link_libraries(bench_fidelity PRIVATE lcac_fidelity)
 add_custom_target(bench COMMAND bench_core COMMAND bench_terrain COMMAND bench_fidelity
   DEPENDS bench_core bench_terrain bench_fidelity USES_TERMINAL)
 
-# The federation benchmarks (issue 6): shell scripts over lcac-federation,
+# The federation benchmarks: shell scripts over lcac-federation,
 # custom targets (never tests): they print figures, bounded in time.
 #   cmake --build build --target bench_federation   # lockstep, both hostings, ddsperf (~3 min)
 #   cmake --build build --target bench_realtime     # 4 x 3 x 60 s in real time (~14 min)

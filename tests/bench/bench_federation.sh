@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # bench_federation.sh - lockstep throughput of the whole federation on
-# loopback against the transport's own limit (issue 6, "Benchmarks").
+# loopback against the transport's own limit (README.md, "Benchmarks").
 #
 # Runs the scenario in lockstep REPEAT times in each hosting (eight processes;
 # the eight processes with lcac-federation --pin, the critical path on a CPU

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bench_fleet.sh - many craft in one federation (issue 6, "Many craft"):
+# bench_fleet.sh - many craft in one federation (README.md, "Many craft"):
 # 1, 10, 100 and 300 craft, one process per federate role (each running all
 # the craft: keyed instances), in lockstep and in real time.
 #

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # bench_realtime.sh - the federation in real time for 60 s: period error,
-# missed deadlines and latencies (issue 6, "Benchmarks").
+# missed deadlines and latencies (README.md, "Benchmarks").
 #
 # Runs the scenario (beach: 60 s, 1800 frames) with --mode realtime REPEAT
 # times in each configuration, interleaved so that a change in the shared

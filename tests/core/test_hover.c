@@ -60,7 +60,7 @@ static void flat_hover_balances(void **state)
     assert_true(fabs(q->fan_cfs - out) < 1e-6 * q->fan_cfs);
     const double in = q->inflow_cfs[0] + q->inflow_cfs[1] + q->inflow_cfs[2];
     assert_true(fabs(q->fan_cfs - in) < 1e-6 * q->fan_cfs);
-    /* a hover gap of a few inches, as the brief expects */
+    /* a hover gap of a few inches, as a hovercraft's skirt runs */
     double gap = 0.0;
     for (int k = 0; k < LCAC_GRID_POINTS; k++)
         gap += o->geom.gap_ft[k] / LCAC_GRID_POINTS;

@@ -1,8 +1,8 @@
 /*
  * test_propulsion.c - lift fans, fan lag, propellers and bow thrusters
- * (core/src/propulsion.c) against closed-form oracles: the design brief's
- * worked example, the fan laws, a finite-difference slope, the exact
- * exponential lag, momentum theory's power balance solved by bisection and
+ * (core/src/propulsion.c) against closed-form oracles: a worked hover
+ * example (300,000 lb on 3,200 ft^2, four fans), the fan laws, a
+ * finite-difference slope, the exact exponential lag, momentum theory's power balance solved by bisection and
  * r x F by hand (the propellers' and rudders' own oracles are in
  * test_propeller.c).
  *

@@ -15,7 +15,7 @@
 #include "sim.h"
 
 /* overland(T) reads the visual sample with tick < T (tick 0 at T = 0) and
- * media(T - 5) (media(0) at T = 0), as the brief's schedule says. */
+ * media(T - 5) (media(0) at T = 0), as the schedule says (sim.h). */
 static void follows_the_schedule(void **state)
 {
     (void)state;

@@ -1,6 +1,6 @@
 # tests/deploy: deployment tests (label deploy), each subject in its own block.
 
-# ---- issue 5, deploy/ and "Several hosts" (tests/deploy/test_*.sh of the
+# ---- deploy/ and "Several hosts" (tests/deploy/test_*.sh of the
 # deploy engineer): label deploy.  Domains 40..44, each test its own, and
 # exercises named after the test and its pid.
 # The manifest reader's every error, with file and line; --help; --check.
@@ -27,7 +27,7 @@ set_tests_properties(deploy_netns PROPERTIES LABELS deploy TIMEOUT 1200 RUN_SERI
 # DDS Security (deploy/security/), its own file.
 include(${CMAKE_CURRENT_SOURCE_DIR}/security.cmake)
 
-# ---- issue 5, another vendor's DDS (tests/deploy/interop/, test_interop.sh) ----
+# ---- another vendor's DDS (tests/deploy/interop/, test_interop.sh) ----
 add_subdirectory(interop)
 if(TARGET lcac-fastdds-pilot)
 add_test(NAME deploy_interop
@@ -41,7 +41,7 @@ set_tests_properties(deploy_interop_pair PROPERTIES LABELS deploy TIMEOUT 300 RU
 endif()
 # ---- end: another vendor's DDS ----
 
-# ---- issue 5, faults: a killed media federate restarted with --rejoin catches
+# ---- faults: a killed media federate restarted with --rejoin catches
 # up (test_rejoin.sh, federates/runtime/fed_rejoin.h); domains 121 and 122.
 add_test(NAME deploy_rejoin
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_rejoin.sh $<TARGET_FILE:lcac-federation>
@@ -49,7 +49,7 @@ add_test(NAME deploy_rejoin
 set_tests_properties(deploy_rejoin PROPERTIES LABELS deploy TIMEOUT 600 RUN_SERIAL ON)
 # ---- end: rejoin ----
 
-# ---- issue 5, faults: a hot standby's takeover in real time within two frames
+# ---- faults: a hot standby's takeover in real time within two frames
 # (fed_standby.h): the primary overland, then the primary motion, killed with
 # SIGKILL mid-hover; the frames whose consumer went on without their output
 # counted from the recording.  Domain 123 (124: test_fed_runtime's status checks).

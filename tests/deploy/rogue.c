@@ -1,6 +1,6 @@
 /*
  * rogue - a participant that is not a federate, for the DDS Security tests
- * (issue 5, tests/deploy/test_security.sh).  It joins a domain and an
+ * (tests/deploy/test_security.sh).  It joins a domain and an
  * exercise's partition with whatever configuration CYCLONEDDS_URI gives it
  * (plain, a forged identity from another CA, or a valid one of
  * deploy/security/make-pki.sh), with the federation's own QoS profiles, so

@@ -1,4 +1,4 @@
-# DDS Security (issue 5), included by tests/deploy/CMakeLists.txt: the PKI
+# DDS Security, included by tests/deploy/CMakeLists.txt: the PKI
 # made by deploy/security/make-pki.sh, a secure lockstep federation and
 # rogue participants (rogue.c) set on it (test_security.sh); label deploy,
 # domains 20..39, partitions sec-PID-..., loopback only.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # deploy_interop: a program built with another vendor's DDS (Fast DDS 2.9,
 # types from Fast DDS-Gen on idl/lcac.idl alone: lcac-fastdds-pilot) flies
-# the craft of a running federation (issue 5, "Another vendor's DDS").
+# the craft of a running federation (README.md, "Another vendor's DDS").
 #     bash tests/deploy/test_interop.sh LCAC_FEDERATION LCAC_SIM LCAC_FASTDDS_PILOT
 #
 # The federation runs a short hover scenario in lockstep with --pilot

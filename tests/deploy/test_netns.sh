@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # deploy_netns: the federation spread over three hosts, tested on one machine
-# (issue 5, "Several hosts, tested on one machine").
+# (README.md, "Several hosts, tested on one machine").
 #
 #     bash tests/deploy/test_netns.sh LCAC_DEPLOY LCAC_SIM DEPLOY_DIR
 #

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # deploy_rejoin: a killed federate that is restarted rejoins and catches up
-# (issue 5, "Faults"; federates/runtime/fed_rejoin.h).  A lockstep beach
+# (README.md, "Faults"; federates/runtime/fed_rejoin.h).  A lockstep beach
 # run through lcac-federation; once the run is past tick 600 the media
 # federate is killed with SIGKILL, and about a second later started again,
 # with the launcher's own command line and environment plus --rejoin; then

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# deploy_security: DDS Security for the federation (issue 5, "Security").
+# deploy_security: DDS Security for the federation (README.md, "Security").
 #     bash tests/deploy/test_security.sh MAKE_PKI LCAC_FEDERATION LCAC_SIM ROGUE
 #
 # Makes the PKI (deploy/security/make-pki.sh) in a temp folder, and a second,

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # deploy_standby_realtime: a hot standby takes over in real time within two
-# frames (issue 5, "Faults"; federates/runtime/fed_standby.h).
+# frames (README.md, "Faults"; federates/runtime/fed_standby.h).
 #
 # hover (600 frames, 20 s) runs in --mode realtime with --standby
 # overland,motion; past tick 1500 the primary overland (one run, domain

@@ -30,7 +30,7 @@ add_test(NAME federation_hosting
           $<TARGET_FILE:lcac-sim>)
 set_tests_properties(federation_hosting PROPERTIES LABELS federation TIMEOUT 600 RUN_SERIAL ON)
 
-# Issue 4, integration tests 3 and 5 (tests/federation/test_late_joiner.sh,
+# Late joiners and bad samples (tests/federation/test_late_joiner.sh,
 # test_bad_samples.sh): late joiners get the static data through durability;
 # a rogue federate's bad samples (inject_bad.c) are refused, counted and
 # reported, and change nothing.  Domains 231 and 232, of their own.
@@ -49,7 +49,7 @@ add_test(NAME federation_bad_samples
 set_tests_properties(federation_bad_samples PROPERTIES LABELS federation TIMEOUT 600
   RUN_SERIAL ON)
 
-# Issue 4, integration test 4: freeze holds the state exactly, reset
+# freeze holds the state exactly, reset
 # returns to the initial conditions (the instructor's timeline of
 # tests/federation/data/freeze_reset.yaml).  Domain 118, its own.
 add_test(NAME federation_freeze_reset
@@ -59,13 +59,13 @@ add_test(NAME federation_freeze_reset
 set_tests_properties(federation_freeze_reset PROPERTIES LABELS federation TIMEOUT 600
   RUN_SERIAL ON)
 
-# Issue 4, integration test 2: 20 s in real time (domain 119, its own).
+# 20 s in real time (domain 119, its own).
 add_test(NAME federation_realtime
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.sh $<TARGET_FILE:lcac-federation>
           $<TARGET_FILE:lcac-sim>)
 set_tests_properties(federation_realtime PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
 
-# Issue 6: the overland federate's --solver reference equals lcac-sim's (domain 116).
+# the overland federate's --solver reference equals lcac-sim's (domain 116).
 add_test(NAME federation_reference_solver
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_solver.sh $<TARGET_FILE:lcac-federation>
           $<TARGET_FILE:lcac-sim>)
@@ -79,21 +79,21 @@ add_test(NAME federation_database_edge
 set_tests_properties(federation_database_edge PROPERTIES LABELS federation TIMEOUT 300
   RUN_SERIAL ON)
 
-# Issue 5, faults: a stalled federate (SIGSTOP) is reported and waited for,
+# faults: a stalled federate (SIGSTOP) is reported and waited for,
 # and a stall past the timeout ends the run with a clear message (domain 115).
 add_test(NAME federation_stall
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_stall.sh $<TARGET_FILE:lcac-federation>
           $<TARGET_FILE:lcac-sim>)
 set_tests_properties(federation_stall PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
 
-# Issue 5, faults: a hot standby overland takes over when the primary is
+# faults: a hot standby overland takes over when the primary is
 # killed with SIGKILL, and the lockstep CSV is unchanged (domain 114).
 add_test(NAME federation_standby
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_standby.sh $<TARGET_FILE:lcac-federation>
           $<TARGET_FILE:lcac-sim>)
 set_tests_properties(federation_standby PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
 
-# Issue 5, save and restore: the run from the restore repeats the run from
+# save and restore: the run from the restore repeats the run from
 # the save byte for byte (domain 113).
 add_test(NAME federation_save_restore
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_save_restore.sh $<TARGET_FILE:lcac-federation>
@@ -101,7 +101,7 @@ add_test(NAME federation_save_restore
           $<TARGET_FILE:lcac-instructor>)
 set_tests_properties(federation_save_restore PROPERTIES LABELS federation TIMEOUT 600 RUN_SERIAL ON)
 
-# Issue 6, "Many craft": lockstep beach with --craft-count 3 (one process
+# "Many craft": lockstep beach with --craft-count 3 (one process
 # per role, each running the three craft): every craft's CSV equals
 # lcac-sim's byte for byte; --craft-count 1 unchanged.  Domain 127.
 add_test(NAME federation_fleet

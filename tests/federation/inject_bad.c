@@ -1,6 +1,6 @@
 /*
- * inject_bad - a rogue federate for the bad-samples test (issue 4,
- * integration test 5): joins an exercise as role "rogue" and, for a
+ * inject_bad - a rogue federate for the bad-samples test
+ * (test_bad_samples.sh): joins an exercise as role "rogue" and, for a
  * bounded time, writes samples every federate input must refuse.
  *
  *   inject_bad --domain N --exercise NAME [--timeout S] [--behind]

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # federation_bad_samples: a sample with NaN, an unknown craft id or an
 # out-of-range tick is refused, counted and reported, and the federation
-# keeps running (issue 4, integration test 5).  A rogue federate
+# keeps running.  A rogue federate
 # (inject_bad.c, role "rogue") joins a lockstep hover federation and writes
 # such samples on the topics without exclusive ownership: PilotControls
 # (read by propulsion), FanFlow, TerrainMedia, TerrainPoints (overland),

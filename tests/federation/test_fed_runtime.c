@@ -532,7 +532,7 @@ static void other_object_model_refused(void **state)
     lcac_fed_resign(a);
 }
 
-/* ---- status samples range-checked (issue 5) ------------------------------- */
+/* ---- status samples range-checked ------------------------------- */
 
 /* A plausible status, every field in range. */
 static void good_status(lcac_fom_FederateStatus *s, const char *name)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # federation_lockstep_beach: a lockstep federation run of beach gives the
 # CSV of lcac-sim byte for byte, and so does a second run with the
-# federates started in reverse order (issue 4, integration test 1).
+# federates started in reverse order.
 #     bash tests/federation/test_federation.sh LCAC_FEDERATION LCAC_SIM
 set -uo pipefail
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# federation_fleet: many craft in one federation (issue 6, "Many craft").
+# federation_fleet: many craft in one federation (README.md, "Many craft").
 # Every craft flies the same scenario from the same initial conditions and
 # the craft do not interact, so the oracle is exact: a lockstep run of beach
 # with --craft-count 3 (one process per federate role, each running all

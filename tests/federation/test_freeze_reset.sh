@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # federation_freeze_reset: freeze holds the state exactly, reset returns
-# to the initial conditions (issue 4, integration test 4).
+# to the initial conditions.
 #
 # The scenario tests/federation/data/freeze_reset.yaml accelerates from the
 # hover; its instructor timeline freezes the run at 1.5 s for 1 s of wall

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The two hostings give the same run: every federate its own process, and
-# all eight as threads of one lcac-host process (issue 4: "a test shows
+# all eight as threads of one lcac-host process ("a test shows
 # they give byte-identical lockstep results"), both equal to lcac-sim.
 # With --pin (federates/launch/cpu_plan.h) too: the same CSV, and every
 # federate says it runs where the plan puts it (motion, overland and

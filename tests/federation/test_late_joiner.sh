@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # federation_late_joiner: federates that start late get the static data
-# through durability (issue 4, integration test 3).  The federation runs
+# through durability.  The federation runs
 # hover with --stagger 1.5: each federate starts 1.5 s after the one
 # before it, so weight and scenario have published WeightBalance and
 # InitialConditions (static_data: transient local, keep last 1) seconds

@@ -7,7 +7,7 @@
  *    constants too), read back with dds_qget_*; inheritance by base_name;
  *  - the errors a user can make in the file, each with its "FILE:LINE:"
  *    and the words that say what is wrong; nothing printed by libxml2;
- *  - the shipped file: the properties issue 4 demands of it (finite
+ *  - the shipped file: the properties the federation needs of it (finite
  *    deadlines on periodic profiles, liveliness on every writer,
  *    transient-local static data, exclusive ownership with strengths 20 and
  *    10 for the hot standby), and a real Cyclone topic, writer and reader

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# federation_realtime: a real-time run of 20 s (issue 4, integration test 2).
+# federation_realtime: a real-time run of 20 s.
 #
 # The federation runs hover (600 frames, 20 s) in real time: frames released
 # at absolute CLOCK_MONOTONIC times from the instructor's START, each step

@@ -4,7 +4,7 @@
 # pressures and terrain-pumping history, the visual points and their ages,
 # the fan speed, the bag pressure and the media the next frame reads, the
 # pilot's state(T - 5), the collision volumes reached); its RESTORE at tick
-# 450 continues the run from 225 (issue 5, "Faults").  The scenario is
+# 450 continues the run from 225 (README.md, "Faults").  The scenario is
 # tests/federation/data/save_restore.yaml.  Oracles, in lockstep and in
 # real time (up to the first late input, as the summary reports it):
 #   - the rows before the restore equal lcac-sim's byte for byte;

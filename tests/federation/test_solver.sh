@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # federation_reference_solver: the overland federate with the SUNDIALS
-# reference solution (--solver reference, issue 6) gives lcac-sim's
+# reference solution (--solver reference) gives lcac-sim's
 # reference run byte for byte, and not the real-time scheme's run (so the
 # option reached the federate).
 #     bash tests/federation/test_solver.sh LCAC_FEDERATION LCAC_SIM

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # federation_stall: a federate that stops publishing, stalled but not dead
-# (issue 5, "Faults").  The motion federate is stopped with SIGSTOP in the
+# (README.md, "Faults").  The motion federate is stopped with SIGSTOP in the
 # middle of a lockstep beach run:
 #   - for 3 s, then SIGCONT: the others report the missed deadline on
 #     CraftState, say every 2 s that they wait for it from motion (with its

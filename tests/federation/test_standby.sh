@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # federation_standby: hot standbys of the overland and motion federates
-# (issue 5, "Faults").  lcac-federation --standby overland,motion starts a
+# (README.md, "Faults").  lcac-federation --standby overland,motion starts a
 # second overland and a second motion ("overland-standby", "motion-standby",
 # ownership strength 10 against the primary's 20, fed_standby.h) beside the
 # eight.  In the middle of a lockstep beach run one primary is killed with

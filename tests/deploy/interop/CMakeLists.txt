@@ -1,5 +1,5 @@
 # tests/deploy/interop: another vendor's DDS reads and writes the federation's
-# topics (issue 5).  lcac-fastdds-pilot is built with eProsima Fast DDS 2.9
+# topics.  lcac-fastdds-pilot is built with eProsima Fast DDS 2.9
 # (Debian: libfastrtps-dev, libfastcdr-dev, fastddsgen) from idl/lcac.idl
 # alone: Fast DDS-Gen runs on the IDL at build time and its output stays in
 # the build tree.  No Cyclone DDS and no project library is linked in.

@@ -1,4 +1,4 @@
-# Issue 4, integration test (4): the instructor freezes the run, holds it
+# The instructor freezes the run, holds it
 # for a second of wall-clock time, lets it run on, then resets it to the
 # initial conditions.  The craft accelerates from the hover, so the state
 # at the freeze and at the reset is far from the trim.

@@ -1,4 +1,4 @@
-# Issue 5, save and restore: the instructor saves every federate's state at
+# save and restore: the instructor saves every federate's state at
 # 1.5 s (tick 225) and restores it at 3.0 s (tick 450); the run from 450
 # repeats the run from 225.  The craft accelerates over an undulating
 # plain, so pressures, terrain pumping, visual point ages and the fan all
