@@ -104,6 +104,7 @@ add_library(lcac_simlib STATIC
   sim/csv.c
   sim/load.c
   sim/ground.c
+  sim/run_files.c
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_files.c)
 target_include_directories(lcac_simlib PUBLIC sim)
 target_compile_definitions(lcac_simlib PRIVATE _POSIX_C_SOURCE=200809L)

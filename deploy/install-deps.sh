@@ -13,6 +13,7 @@ packages=(
   openssl       # deploy/security/make-pki.sh
   time          # tests/bench/bench_fleet.sh: CPU and max RSS of each federate (/usr/bin/time)
   rt-tests      # tests/bench/bench_realtime.sh: the machine's wake-up floor (cyclictest)
+  valgrind      # tests/federation/test_valgrind.sh: no uninitialised byte reaches DDS
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools g++   # tests/deploy/interop: Fast DDS
 )
 

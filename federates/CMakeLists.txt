@@ -7,10 +7,14 @@ add_library(lcac_fedrt STATIC
   runtime/qos.c
   runtime/fom.c
   runtime/fed.c
+  runtime/fed_admit.c
+  runtime/fed_hold.c
   runtime/fed_input.c
   runtime/fed_batch.c
   runtime/fed_args.c
   runtime/fed_fom.c
+  runtime/fom_ranges.c
+  runtime/fom_checks.c
   runtime/fed_run.c
   runtime/fed_rt.c
   runtime/fed_standby.c

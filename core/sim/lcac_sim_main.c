@@ -13,6 +13,7 @@
 
 #include "lcac/config.h"
 #include "load.h"
+#include "run_files.h"
 #include "sim.h"
 
 #define DEFAULT_SCENARIO "beach"
@@ -227,7 +228,6 @@ int main(int argc, char **argv)
     options o;
     char err[LCAC_ERR_LEN];
     lcac_terrain_types types;
-    lcac_craft_params craft;
     const int args = parse_args(argc, argv, &o);
     if (args < 0) {
         fprintf(stderr, "lcac-sim: try 'lcac-sim --help'\n");
@@ -238,17 +238,12 @@ int main(int argc, char **argv)
         usage(stdout, types_ok ? &types : NULL);
         return 0;
     }
-    if (lcac_load_types(o.types, &types, err, sizeof err) != 0 ||
-        lcac_load_craft(o.craft, &craft, err, sizeof err) != 0) {
+    lcac_run_files files;
+    if (lcac_run_files_load(o.scenario, o.craft, o.types, &files, err, sizeof err) != 0) {
         fprintf(stderr, "lcac-sim: %s\n", err);
         return 1;
     }
-    lcac_scenario sc;
-    if (lcac_load_scenario(o.scenario, &types, &sc, err, sizeof err) != 0) {
-        fprintf(stderr, "lcac-sim: %s\n", err);
-        return 1;
-    }
-    const int rc = run(&o, &craft, &sc);
-    lcac_scenario_free(&sc);
+    const int rc = run(&o, &files.craft, &files.scenario);
+    lcac_run_files_free(&files);
     return rc;
 }

@@ -8,7 +8,10 @@
  * do not overlap"; trees and buildings are collision volumes, "not placed
  * within the special feature database".  So the file holds two kinds of
  * record, the reader drops each feature's base onto the terrain, and it
- * refuses overlapping cylinders, naming both lines.
+ * refuses overlapping cylinders, naming both lines.  The last record,
+ * "end FEATURES COLLISIONS", counts the others: a file cut short anywhere
+ * (a copy interrupted, a disk full) lacks it or contradicts it, and is
+ * refused at its last line instead of being read as fewer features.
  *
  * The reader takes any bytes: it never reads past len, never needs a
  * terminating NUL, copies each field into a bounded buffer before
@@ -55,6 +58,7 @@ typedef struct parser {
     size_t *feature_line;           /* file line of each feature, for the overlap message */
     field f[MAX_FIELDS];
     size_t n_fields;
+    size_t end_line;                /* line of the end record; 0 before it */
 } parser;
 
 /* "NAME:LINE: message" (line 0: "NAME: message"); returns -1. */
@@ -194,8 +198,12 @@ static int parse_header(parser *ps)
     if (ps->n_fields != 2)
         return fail(ps, ps->line, "header needs 2 fields ('" HEADER_WORD " %d'), found %zu",
                     LCAC_FEATURE_FORMAT_VERSION, ps->n_fields);
-    if (get_index(ps, 1, "format version", &version) != 0 ||
-        version != LCAC_FEATURE_FORMAT_VERSION)
+    const int is_index = get_index(ps, 1, "format version", &version) == 0;
+    if (is_index && version == 1)
+        return fail(ps, ps->line, "format version 1 has no end record, so a truncated file "
+                    "cannot be told: make the header '" HEADER_WORD " %d' and end the file with "
+                    "'end FEATURES COLLISIONS' (the two counts)", LCAC_FEATURE_FORMAT_VERSION);
+    if (!is_index || version != LCAC_FEATURE_FORMAT_VERSION)
         return fail(ps, ps->line, "unsupported format version '%s' (this reader reads version %d)",
                     shown(&ps->f[1], show), LCAC_FEATURE_FORMAT_VERSION);
     return 0;
@@ -319,6 +327,23 @@ static int parse_collision(parser *ps)
     return 0;
 }
 
+/* "end FEATURES COLLISIONS": the counts of the records above it. */
+static int parse_end(parser *ps)
+{
+    int n[2];
+    if (ps->n_fields != 3)
+        return fail(ps, ps->line, "end needs 2 fields (FEATURES COLLISIONS), found %zu",
+                    ps->n_fields - 1);
+    if (get_index(ps, 1, "FEATURES", &n[0]) != 0 || get_index(ps, 2, "COLLISIONS", &n[1]) != 0)
+        return -1;
+    if ((size_t)n[0] != ps->db->n_features || (size_t)n[1] != ps->db->n_collisions)
+        return fail(ps, ps->line, "end record counts %d features and %d collision volumes, the "
+                    "file has %zu and %zu (lines lost or added)", n[0], n[1],
+                    ps->db->n_features, ps->db->n_collisions);
+    ps->end_line = ps->line;
+    return 0;
+}
+
 static int parse_records(parser *ps)
 {
     char show[48];
@@ -326,17 +351,31 @@ static int parse_records(parser *ps)
         if (ps->n_fields == 0)
             continue;
         int rc;
-        if (field_is(&ps->f[0], "feature"))
+        if (ps->end_line)
+            rc = fail(ps, ps->line, "record after the end record of line %zu", ps->end_line);
+        else if (field_is(&ps->f[0], "end"))
+            rc = parse_end(ps);
+        else if (field_is(&ps->f[0], "feature"))
             rc = parse_feature(ps);
         else if (field_is(&ps->f[0], "collision"))
             rc = parse_collision(ps);
         else
-            rc = fail(ps, ps->line, "unknown record '%s' (expected 'feature' or 'collision')",
+            rc = fail(ps, ps->line, "unknown record '%s' (expected 'feature', 'collision' or 'end')",
                       shown(&ps->f[0], show));
         if (rc != 0)
             return -1;
     }
     return 0;
+}
+
+/* After every other check, as the error at the file's last line. */
+static int check_end(parser *ps)
+{
+    if (ps->end_line)
+        return 0;
+    return fail(ps, ps->line ? ps->line : 1, "no end record: the file is truncated (it must end "
+                "with 'end %zu %zu', the counts of its features and collision volumes)",
+                ps->db->n_features, ps->db->n_collisions);
 }
 
 /*
@@ -496,6 +535,8 @@ int lcac_feature_db_parse(const char *name, const char *text, size_t len,
         rc = fail(&ps, 0, "out of memory building the feature index");
     if (rc == 0)
         rc = check_cylinders(&ps);
+    if (rc == 0)
+        rc = check_end(&ps);
     free(ps.feature_line);
     if (rc != 0)
         lcac_feature_db_free(db);
@@ -539,5 +580,6 @@ int lcac_feature_db_write(const lcac_feature_db *db, FILE *f)
         fprintf(f, "collision %.17g %.17g %.17g %.17g %s\n", c->north_ft, c->east_ft, c->radius_ft,
                 c->height_ft, c->name);
     }
+    fprintf(f, "end %zu %zu\n", db->n_features, db->n_collisions);
     return ferror(f) || fflush(f) != 0 ? -1 : 0;
 }

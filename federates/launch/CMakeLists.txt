@@ -3,7 +3,8 @@
 # federate programs in build/federates/, where it looks for them.
 add_executable(lcac-federation launch/lcac_federation.c launch/cpu_plan.c)
 target_compile_definitions(lcac-federation PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(lcac-federation PRIVATE lcac_fedrt lcac_simlib)
+# lcac_fed_recorder: the summary counts the recording's refused samples.
+target_link_libraries(lcac-federation PRIVATE lcac_fedrt lcac_simlib lcac_fed_recorder)
 install(TARGETS lcac-federation)
 
 # lcac-host: several federates as threads of one process (lcac_host.c).

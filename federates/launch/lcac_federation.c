@@ -15,7 +15,7 @@
  * standby fails by itself) and leaves in DIR:
  *   trajectory.csv     the recorder's CSV, lcac-sim's columns (--craft-count N
  *                      > 1: trajectory-craft-ID.csv for each craft ID 1..N)
- *   recording.sqlite   every sample of every topic
+ *   recording.sqlite   every sample of every topic (refused ones in its table refused)
  *   summary.txt        frames, final state, max pressures, each federate's
  *                      exit status and counters
  *   logs/ROLE.log      each federate's stderr and stdout
@@ -54,6 +54,8 @@
 #include "fom.h"
 #include "lcac/config.h"
 #include "load.h"
+#include "rec_refused.h"
+#include "run_files.h"
 #include "sim.h"
 #include "fed_input.h"
 #include "fed_rt.h"
@@ -574,8 +576,10 @@ static void kill_all(child *kids, int n, int sig)
             kill(kids[i].pid, sig);
 }
 
-/* Read the status samples, keep each role's last. */
-static void read_status(dds_entity_t reader, child *kids, int n)
+/* Read the status samples, keep each role's last: from the participants
+ * our own federate admitted only (a stale or forged status of the same
+ * name is not the federate's). */
+static void read_status(lcac_fed *fed, dds_entity_t reader, child *kids, int n)
 {
     void *ptrs[16] = {NULL};
     dds_sample_info_t infos[16];
@@ -583,8 +587,10 @@ static void read_status(dds_entity_t reader, child *kids, int n)
     while ((got = dds_take(reader, ptrs, infos, 16, 16)) > 0) {
         for (int k = 0; k < got; k++) {
             const lcac_fom_FederateStatus *s = ptrs[k];
-            if (!infos[k].valid_data || lcac_fed_status_check(s, NULL) != 0)
-                continue; /* out of range: nothing of it shown (the federates count it) */
+            if (!infos[k].valid_data || lcac_fed_status_check(s, NULL) != 0 ||
+                !lcac_fed_sample_admitted(fed, reader, LCAC_TOPIC_FEDERATE_STATUS,
+                                          infos[k].publication_handle, NULL))
+                continue; /* out of range or not admitted: the federates count it */
             for (int i = 0; i < n; i++)
                 if (strcmp(s->federate, kids[i].name ? kids[i].name : kids[i].role) == 0) {
                     kids[i].last = *s;
@@ -639,6 +645,16 @@ static long long csv_facts(const char *path, double last[40], double pmax[4])
     return rows;
 }
 
+/* What the recorder took but refused (its table refused), per topic; the
+ * summary puts it before "federates:", whose lines are read as one block. */
+static void summary_recorder_refused(FILE *f, const char *out_dir)
+{
+    char refused[1024], db[PATH_MAX];
+    snprintf(db, sizeof db, "%s/recording.sqlite", out_dir);
+    if (rec_refused_counts(db, refused, sizeof refused) >= 0)
+        fprintf(f, "recorder refused: %s\n", refused);
+}
+
 static void write_summary(const options *o, long long frames, child *kids, int n, double wall_s)
 {
     char path[PATH_MAX], csv[PATH_MAX], csv_name[64];
@@ -686,6 +702,7 @@ static void write_summary(const options *o, long long frames, child *kids, int n
         fprintf(f, "max pressures: bag %.3f, forward %.3f, aft port %.3f, aft starboard %.3f psf\n",
                 pmax[0], pmax[1], pmax[2], pmax[3]);
     }
+    summary_recorder_refused(f, o->out);
     fprintf(f, "federates:\n");
     long long first_late = -1;
     for (int i = 0; i < n; i++) {
@@ -790,25 +807,28 @@ static void plots(const options *o)
         fprintf(stderr, "lcac-federation: plots: %s/{trajectory,pressures,attitude}.png\n", o->out);
 }
 
+/* The run's length in frames, once everything the federates will read
+ * (the built-in craft and types, the scenario, its terrain database and
+ * feature file) has loaded: a bad file is reported here, with its name and
+ * line, before any federate starts.  -1 when one does not load. */
 static long long frames_of(const char *scenario)
 {
     char err[LCAC_ERR_LEN];
-    lcac_terrain_types types;
-    lcac_scenario sc;
-    if (lcac_load_types(NULL, &types, err, sizeof err) != 0 ||
-        lcac_load_scenario(scenario, &types, &sc, err, sizeof err) != 0) {
+    lcac_run_files files;
+    if (lcac_run_files_load(scenario, NULL, NULL, &files, err, sizeof err) != 0) {
         fprintf(stderr, "lcac-federation: %s\n", err);
         return -1;
     }
-    const long long run_ticks = lcac_sim_frame_count(&sc) * LCAC_FRAME_TICKS;
+    const lcac_scenario *sc = &files.scenario;
+    const long long run_ticks = lcac_sim_frame_count(sc) * LCAC_FRAME_TICKS;
     /* the instructor's timeline moves the run's origin (fed_run.h): a
      * reset at R to R, a restore at R of the save at S (origin O) to
      * R - (S - O); the run ends run_ticks after the last origin */
     long long origin = 0, save_tick[16], save_origin[16];
     char save_name[16][LCAC_NAME_LEN];
     int nsaves = 0;
-    for (size_t i = 0; i < sc.n_instructor; i++) {
-        const lcac_instructor_event *e = &sc.instructor[i];
+    for (size_t i = 0; i < sc->n_instructor; i++) {
+        const lcac_instructor_event *e = &sc->instructor[i];
         const long long at =
             lcac_fed_command_tick((long long)llround(e->at_s * LCAC_FED_TICKS_PER_S));
         if (at >= origin + run_ticks)
@@ -827,7 +847,7 @@ static long long frames_of(const char *scenario)
             }
     }
     const long long frames = (origin + run_ticks) / LCAC_FRAME_TICKS;
-    lcac_scenario_free(&sc);
+    lcac_run_files_free(&files);
     return frames;
 }
 
@@ -945,7 +965,7 @@ int main(int argc, char **argv)
     while (reap(waited, n_waited) > 0) {
         const double now = lcac_fed_monotonic_s();
         if (status_reader > 0) {
-            read_status(status_reader, kids, nkids);
+            read_status(fed, status_reader, kids, nkids);
             lcac_fed_poll_peers(fed, err, sizeof err);
             const child *rec = &kids[NFED - 1];
             int frozen = -1;
@@ -998,7 +1018,7 @@ int main(int argc, char **argv)
     }
     const double wall = lcac_fed_monotonic_s() - t0;
     if (status_reader > 0)
-        read_status(status_reader, kids, nkids);
+        read_status(fed, status_reader, kids, nkids);
     if (fed)
         lcac_fed_resign(fed);
     fprintf(stderr, "\nlcac-federation: done in %.2f s\n", wall);

@@ -75,6 +75,21 @@ static void report(const lcac_fed *f)
     }
 }
 
+/* A federate hears a request only from a writer it can name (fed_admit.h):
+ * the console stays LINGER_S after publishing, so that every federate,
+ * polling at its frame rate or faster, learns the console's writer while
+ * it is still there, however late it takes the sample. */
+#define LINGER_S 0.5
+
+static void linger(lcac_fed *f)
+{
+    char err[256];
+    for (int k = 0; k < (int)(LINGER_S / 0.01) && !lcac_fed_should_stop(f); k++) {
+        (void)lcac_fed_poll_peers(f, err, sizeof err);
+        nanosleep(&(struct timespec){0, 10000000}, NULL);
+    }
+}
+
 /* The instructor (the scenario federate) seen alive, in any state (a
  * frozen federation too), within timeout_s: 0, or -1 with a message. */
 static int wait_instructor(lcac_fed *f, double timeout_s, char *err, size_t err_size)
@@ -192,6 +207,7 @@ int main(int argc, char **argv)
                rc == 0 ? "done" : "not done", lcac_fed_monotonic_s() - t0);
         report(f);
     }
+    linger(f);
     lcac_fed_resign(f);
     return rc;
 }

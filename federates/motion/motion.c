@@ -47,6 +47,7 @@
 #include "fed_run.h"
 #include "fed_standby.h"
 #include "fom.h"
+#include "fom_checks.h"
 #include "lcac/vec3.h"
 #include "load.h"
 #include "sim.h"
@@ -55,9 +56,6 @@ const char lcac_motion_usage[] =
     "The motion federate reads the initial conditions, the weight and balance\n"
     "and each frame's overland and propulsion forces, and publishes the craft\n"
     "state of each frame.\n" LCAC_FED_STANDBY_USAGE;
-
-/* A force or moment beyond this is no physical input (lbf, ft lbf). */
-#define MOTION_MAX_WRENCH 1e12
 
 /* One craft of the set: its mass properties, initial and current state. */
 typedef struct motion_craft {
@@ -88,65 +86,6 @@ typedef struct motion_fed {
     double release_s;  /* when the current frame was released (monotonic s) */
     long long held_tick;    /* real time: the tick of every craft's held state; -1 none */
 } motion_fed;
-
-/* ---- range checks of the inputs (fed_input refuses and counts) ----------- */
-
-static int wrench_ok(const double f[3], const double m[3])
-{
-    for (int i = 0; i < 3; i++)
-        if (!isfinite(f[i]) || !isfinite(m[i]) || fabs(f[i]) > MOTION_MAX_WRENCH ||
-            fabs(m[i]) > MOTION_MAX_WRENCH)
-            return 0;
-    return 1;
-}
-
-static int check_overland(const void *sample, char *why, size_t why_size)
-{
-    const lcac_fom_OverlandForces *f = sample;
-    if (!wrench_ok(f->force_body_lbf, f->moment_body_ftlbf)) {
-        snprintf(why, why_size, "tick %lld: force or moment not finite or beyond %g",
-                 (long long)f->tick,
-                 MOTION_MAX_WRENCH);
-        return -1;
-    }
-    for (int i = 0; i < 3; i++)
-        if (!lcac_fed_pressure_ok(f->p_cushion_psf[i])) {
-            snprintf(why, why_size, "tick %lld: cushion pressure %d: %g lb/ft^2 out of range",
-                     (long long)f->tick, i, f->p_cushion_psf[i]);
-            return -1;
-        }
-    if (!lcac_fed_pressure_ok(f->p_bag_psf)) {
-        snprintf(why, why_size, "tick %lld: bag pressure %g lb/ft^2 out of range",
-                 (long long)f->tick,
-                 f->p_bag_psf);
-        return -1;
-    }
-    if (f->tick % LCAC_FRAME_TICKS != 0) {
-        snprintf(why, why_size, "tick %lld is not a frame", (long long)f->tick);
-        return -1;
-    }
-    if (f->status > 0) { /* 0 computed, < 0 a refusal (which stops the run): > 0 is neither */
-        snprintf(why, why_size, "tick %lld: status %d", (long long)f->tick, (int)f->status);
-        return -1;
-    }
-    return 0;
-}
-
-static int check_thrust(const void *sample, char *why, size_t why_size)
-{
-    const lcac_fom_PropulsionForces *p = sample;
-    if (!wrench_ok(p->force_body_lbf, p->moment_body_ftlbf)) {
-        snprintf(why, why_size, "tick %lld: force or moment not finite or beyond %g",
-                 (long long)p->tick,
-                 MOTION_MAX_WRENCH);
-        return -1;
-    }
-    if (p->tick % LCAC_FRAME_TICKS != 0) {
-        snprintf(why, why_size, "tick %lld is not a frame", (long long)p->tick);
-        return -1;
-    }
-    return 0;
-}
 
 /* ---- inputs and time ------------------------------------------------------- */
 
@@ -215,7 +154,7 @@ static int make_endpoints(motion_fed *m, char *err, size_t err_size)
                             LCAC_TOPIC_OVERLAND_FORCES, "lcac::forces_owned_primary",
                             sizeof(lcac_fom_OverlandForces),
                             offsetof(lcac_fom_OverlandForces, tick),
-                            offsetof(lcac_fom_OverlandForces, craft_id), c, check_overland, err,
+                            offsetof(lcac_fom_OverlandForces, craft_id), c, lcac_fed_validate_overland, err,
                             err_size) != 0)
         return -1;
     m->inputs_made = 3;
@@ -223,7 +162,7 @@ static int make_endpoints(motion_fed *m, char *err, size_t err_size)
                             LCAC_TOPIC_PROPULSION_FORCES, "lcac::state_30hz",
                             sizeof(lcac_fom_PropulsionForces),
                             offsetof(lcac_fom_PropulsionForces, tick),
-                            offsetof(lcac_fom_PropulsionForces, craft_id), c, check_thrust, err,
+                            offsetof(lcac_fom_PropulsionForces, craft_id), c, lcac_fed_validate_thrust, err,
                             err_size) != 0)
         return -1;
     m->inputs_made = 4;

@@ -42,6 +42,7 @@
 #include "lcac/overland_input.h"
 #include "lcac/solver.h"
 #include "fom.h"
+#include "fom_checks.h"
 #include "load.h"
 #include "sim.h"
 
@@ -53,11 +54,6 @@ const char lcac_overland_usage[] =
     "                  reference (CVODE BDF over the frame, core/include/lcac/solver.h)\n"
     "  --substeps N    realtime: backward steps per frame (default 1; 5 = 150 Hz)\n"
     LCAC_FED_STANDBY_USAGE;
-
-/* Terrain altitudes beyond this are no terrain (ft). */
-#define OVERLAND_MAX_ALT_FT 1e5
-/* A skirt friction coefficient beyond this is no terrain. */
-#define OVERLAND_MAX_FRICTION 5.0
 
 /* The inputs of a frame that earlier frames produced (frame_terrain): the
  * visual's points and media(T - 5), as read.  What a SAVE keeps. */
@@ -100,97 +96,8 @@ typedef struct overland_fed {
     lcac_cushion_output out;
 } overland_fed;
 
-/* ---- range checks of the inputs (fed_input refuses and counts) ----------- */
-
-/* A sample at a tick its schedule never uses (a frame topic off the 30 Hz
- * frames, points off the 50 Hz visual frames) is refused, not just ignored. */
-static int off_schedule(long long tick, long long step, const char *what, char *why,
-                        size_t why_size)
-{
-    if (tick % step == 0)
-        return 0;
-    snprintf(why, why_size, "tick %lld is not a %s tick", tick, what);
-    return 1;
-}
-
-static int check_points(const void *sample, char *why, size_t why_size)
-{
-    const lcac_fom_TerrainPoints *p = sample;
-    if (off_schedule(p->tick, LCAC_VISUAL_TICKS, "50 Hz visual", why, why_size))
-        return -1;
-    for (int i = 0; i < LCAC_VISUAL_POINTS; i++) {
-        if (p->point_tick[i] < -1 || p->point_tick[i] > p->tick) {
-            snprintf(why, why_size, "tick %lld: point %d measured at tick %lld",
-                     (long long)p->tick, i,
-                     (long long)p->point_tick[i]);
-            return -1;
-        }
-        if (p->point_tick[i] >= 0 &&
-            (!isfinite(p->alt_ft[i]) || fabs(p->alt_ft[i]) > OVERLAND_MAX_ALT_FT)) {
-            snprintf(why, why_size, "tick %lld: point %d altitude %g ft",
-                     (long long)p->tick, i,
-                     p->alt_ft[i]);
-            return -1;
-        }
-    }
-    return 0;
-}
-
-static int check_feature(const lcac_fom_Feature *f)
-{
-    return lcac_fed_all_finite(f->base_ned_ft, 3) && isfinite(f->radius_ft) &&
-           f->radius_ft > 0.0 &&
-           f->radius_ft < LCAC_FEATURE_MAX_RADIUS_FT && isfinite(f->height_ft) && f->type >= 0;
-}
-
-static int check_media(const void *sample, char *why, size_t why_size)
-{
-    const lcac_fom_TerrainMedia *m = sample;
-    if (off_schedule(m->tick, LCAC_FRAME_TICKS, "30 Hz frame", why, why_size))
-        return -1;
-    for (int i = 0; i < LCAC_SKIRT_SEGMENTS; i++)
-        if (!isfinite(m->friction_coef[i]) || m->friction_coef[i] < 0.0 ||
-            m->friction_coef[i] > OVERLAND_MAX_FRICTION || m->terrain_type[i] < -1 ||
-            m->terrain_type[i] >= LCAC_MAX_TERRAIN_TYPES) { /* -1: off the terrain */
-            snprintf(why, why_size, "tick %lld: segment %d friction %g, type %d",
-                     (long long)m->tick, i,
-                     m->friction_coef[i], (int)m->terrain_type[i]);
-            return -1;
-        }
-    if (m->water_segments < 0 || m->water_segments > LCAC_SKIRT_SEGMENTS || m->off_edges < 0 ||
-        m->off_edges > (LCAC_EDGE_NORTH | LCAC_EDGE_SOUTH | LCAC_EDGE_EAST | LCAC_EDGE_WEST) ||
-        m->features._length > LCAC_MAX_FEATURES_PER_STEP ||
-        (m->features._length > 0 && !m->features._buffer) ||
-        m->features_total < (int32_t)m->features._length) {
-        snprintf(why, why_size, "tick %lld: %d water segments, %u features of %d",
-                 (long long)m->tick,
-                 (int)m->water_segments, m->features._length, (int)m->features_total);
-        return -1;
-    }
-    for (uint32_t i = 0; i < m->features._length; i++)
-        if (!check_feature(&m->features._buffer[i])) {
-            snprintf(why, why_size, "tick %lld: feature %u not finite or radius %g ft out of "
-                     "range", (long long)m->tick, i, m->features._buffer[i].radius_ft);
-            return -1;
-        }
-    return 0;
-}
-
-static int check_fan(const void *sample, char *why, size_t why_size)
-{
-    const lcac_fom_FanFlow *f = sample;
-    if (off_schedule(f->tick, LCAC_FRAME_TICKS, "30 Hz frame", why, why_size))
-        return -1;
-    if (!isfinite(f->q_cfs) || f->q_cfs < 0.0 || !isfinite(f->dq_dp_cfs_per_psf) ||
-        f->dq_dp_cfs_per_psf > 0.0 || !lcac_fed_pressure_ok(f->p_ref_psf) ||
-        !isfinite(f->fan_speed_rpm) || f->fan_speed_rpm < 0.0) {
-        snprintf(why, why_size, "tick %lld: flow %g ft^3/s, slope %g, p_ref %g lb/ft^2, "
-                 "speed %g rpm", (long long)f->tick, f->q_cfs, f->dq_dp_cfs_per_psf, f->p_ref_psf,
-                 f->fan_speed_rpm);
-        return -1;
-    }
-    return 0;
-}
+/* The inputs' checks are the object model's (fom_checks.h): fed_input
+ * refuses and counts what fails them. */
 
 /* The overland model's input stage: the 25 grid heights from the 15
  * points the visual measured (each with its tick), brought to the time of
@@ -321,13 +228,13 @@ static int make_inputs(overland_fed *ov, char *err, size_t err_size)
         {&ov->points, &lcac_fom_TerrainPoints_desc, LCAC_TOPIC_TERRAIN_POINTS,
          "lcac::points_50hz", sizeof(lcac_fom_TerrainPoints),
          offsetof(lcac_fom_TerrainPoints, tick), offsetof(lcac_fom_TerrainPoints, craft_id),
-         check_points},
+         lcac_fed_validate_points},
         {&ov->media, &lcac_fom_TerrainMedia_desc, LCAC_TOPIC_TERRAIN_MEDIA, "lcac::state_30hz",
          sizeof(lcac_fom_TerrainMedia), offsetof(lcac_fom_TerrainMedia, tick),
-         offsetof(lcac_fom_TerrainMedia, craft_id), check_media},
+         offsetof(lcac_fom_TerrainMedia, craft_id), lcac_fed_validate_media},
         {&ov->fan, &lcac_fom_FanFlow_desc, LCAC_TOPIC_FAN_FLOW, "lcac::state_30hz",
          sizeof(lcac_fom_FanFlow), offsetof(lcac_fom_FanFlow, tick),
-         offsetof(lcac_fom_FanFlow, craft_id), check_fan},
+         offsetof(lcac_fom_FanFlow, craft_id), lcac_fed_validate_fan},
         {&ov->weight, &lcac_fom_WeightBalance_desc, LCAC_TOPIC_WEIGHT_BALANCE,
          "lcac::static_data", sizeof(lcac_fom_WeightBalance),
          offsetof(lcac_fom_WeightBalance, tick), offsetof(lcac_fom_WeightBalance, craft_id),
@@ -357,8 +264,13 @@ static int publish(overland_fed *ov, const lcac_fom_OverlandForces *f, int with_
     dds_return_t rc = lcac_fed_standby_write(&ov->sb, ov->forces_writer, f);
     const char *topic = LCAC_TOPIC_OVERLAND_FORCES;
     if (rc == DDS_RETCODE_OK && with_bag) {
-        const lcac_fom_BagPressure bag = {
-            .craft_id = f->craft_id, .tick = f->tick, .p_bag_psf = f->p_bag_psf};
+        /* zeroed whole: an initializer leaves the padding after craft_id
+         * undefined, and dds_write reads every byte */
+        lcac_fom_BagPressure bag;
+        memset(&bag, 0, sizeof bag);
+        bag.craft_id = f->craft_id;
+        bag.tick = f->tick;
+        bag.p_bag_psf = f->p_bag_psf;
         rc = lcac_fed_standby_write(&ov->sb, ov->bag_writer, &bag);
         topic = LCAC_TOPIC_BAG_PRESSURE;
     }

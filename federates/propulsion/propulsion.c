@@ -34,60 +34,13 @@
 #include "fed_input.h"
 #include "fed_run.h"
 #include "fom.h"
+#include "fom_checks.h"
 #include "load.h"
 #include "sim.h"
 
 #define PROP_ACK_TIMEOUT DDS_SECS(5)
 
 enum { IN_IC, IN_WEIGHT, IN_CONTROLS, IN_STATE, IN_BAG, IN_COUNT };
-
-/* ---- range checks -------------------------------------------------------- */
-
-static int frame_tick(long long tick, char *why, size_t why_size)
-{
-    if (tick % LCAC_FRAME_TICKS == 0)
-        return 0;
-    snprintf(why, why_size, "tick %lld is not a 30 Hz frame", tick);
-    return -1;
-}
-
-static int pressure_ok(double p, const char *what, long long tick, char *why, size_t why_size)
-{
-    if (lcac_fed_pressure_ok(p))
-        return 0;
-    snprintf(why, why_size, "tick %lld: %s %g lb/ft^2 outside %.0f..%.0f", tick, what, p,
-             LCAC_FED_P_MIN_PSF, LCAC_FED_P_MAX_PSF);
-    return -1;
-}
-
-static int in_range(double v, double lo, double hi)
-{
-    return isfinite(v) && v >= lo && v <= hi;
-}
-
-static int validate_controls(const void *sample, char *why, size_t why_size)
-{
-    const lcac_fom_PilotControls *c = sample;
-    if (frame_tick(c->tick, why, why_size) != 0)
-        return -1;
-    int ok = in_range(c->lift_throttle, 0.0, 1.0) && lcac_fed_all_finite(c->bow_azimuth_rad, 2) &&
-             in_range(c->rudder_deg, -LCAC_RUDDER_MAX_DEG, LCAC_RUDDER_MAX_DEG);
-    for (int i = 0; i < 2; i++)
-        ok = ok && in_range(c->prop_pitch[i], -1.0, 1.0) && in_range(c->bow_thrust[i], 0.0, 1.0);
-    if (!ok) {
-        snprintf(why, why_size, "tick %lld: a control non-finite or out of range", (long long)c->tick);
-        return -1;
-    }
-    return 0;
-}
-
-static int validate_bag(const void *sample, char *why, size_t why_size)
-{
-    const lcac_fom_BagPressure *b = sample;
-    if (frame_tick(b->tick, why, why_size) != 0)
-        return -1;
-    return pressure_ok(b->p_bag_psf, "bag pressure", (long long)b->tick, why, why_size);
-}
 
 /* ---- conversions --------------------------------------------------------- */
 
@@ -144,13 +97,13 @@ static const input_spec inputs[IN_COUNT] = {
                    offsetof(lcac_fom_WeightBalance, craft_id), lcac_fed_validate_weight},
     [IN_CONTROLS] = {&lcac_fom_PilotControls_desc, LCAC_TOPIC_PILOT_CONTROLS, "lcac::state_30hz",
                      sizeof(lcac_fom_PilotControls), offsetof(lcac_fom_PilotControls, tick),
-                     offsetof(lcac_fom_PilotControls, craft_id), validate_controls},
+                     offsetof(lcac_fom_PilotControls, craft_id), lcac_fed_validate_controls},
     [IN_STATE] = {&lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE, "lcac::forces_owned_primary",
                   sizeof(lcac_fom_CraftState), offsetof(lcac_fom_CraftState, tick),
                   offsetof(lcac_fom_CraftState, craft_id), lcac_fed_validate_state},
     [IN_BAG] = {&lcac_fom_BagPressure_desc, LCAC_TOPIC_BAG_PRESSURE, "lcac::forces_owned_primary",
                 sizeof(lcac_fom_BagPressure), offsetof(lcac_fom_BagPressure, tick),
-                offsetof(lcac_fom_BagPressure, craft_id), validate_bag},
+                offsetof(lcac_fom_BagPressure, craft_id), lcac_fed_validate_bag},
 };
 
 static dds_entity_t make_writer(prop_fed *p, const dds_topic_descriptor_t *desc, const char *name,

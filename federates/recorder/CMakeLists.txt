@@ -2,5 +2,5 @@
 # (the columns of lcac-sim) assembled from it.  Included by
 # federates/CMakeLists.txt.
 find_package(SQLite3 REQUIRED)
-lcac_federate(recorder)
+lcac_federate(recorder recorder/rec_refused.c)
 target_link_libraries(lcac_fed_recorder PUBLIC SQLite::SQLite3)

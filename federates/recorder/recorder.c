@@ -37,10 +37,12 @@
 
 #include "fed_run.h"
 #include "fom.h"
+#include "fom_checks.h"
 #include "lcac/config.h"
 #include "load.h"
 #include "sim.h"
 #include "fed_input.h"
+#include "rec_refused.h"
 
 #define REC_TAKE_BATCH 256
 #define REC_DRAIN_S 0.5            /* after the last frame: what else is on the way */
@@ -48,6 +50,7 @@
 #define REC_COMMIT_S 0.05          /* a transaction per 50 ms of frames at most */
 #define REC_STATUS_FRAMES 8        /* the tick published at least every 8 frames */
 #define REC_FEATURE_BYTES 48
+#define REC_REFUSALS_LOGGED 10    /* per topic, as a federate input logs its first ten */
 
 enum col_kind { C_I32, C_I64, C_U64, C_F64, C_BOOL, C_STR, C_F64A, C_I32A, C_I64A, C_FEATURES };
 
@@ -583,7 +586,9 @@ typedef struct recorder {
     sqlite3 *db;
     dds_entity_t readers[T_COUNT];
     sqlite3_stmt *insert[T_COUNT];
+    sqlite3_stmt *refused_insert; /* the refused table (rec_refused.h) */
     long long counts[T_COUNT];
+    long long refused[T_COUNT];   /* samples refused, per topic */
     long long frames;             /* the run's frames: the scenario's, after the last reset */
     long long scenario_frames;    /* the scenario's own */
     int craft_id, ncraft;         /* the set: craft_id .. craft_id + ncraft - 1 */
@@ -598,6 +603,8 @@ static void recorder_close(recorder *r)
     for (int i = 0; i < T_COUNT; i++)
         if (r->insert[i])
             sqlite3_finalize(r->insert[i]);
+    if (r->refused_insert)
+        sqlite3_finalize(r->refused_insert);
     if (r->db) {
         if (r->in_txn)
             sqlite3_exec(r->db, "COMMIT", NULL, NULL, NULL);
@@ -628,6 +635,8 @@ static int recorder_open(recorder *r, const lcac_fed_options *o, const lcac_reco
     for (int i = 0; i < T_COUNT; i++)
         if (table_create(r->db, &topics[i], &r->insert[i], err, err_size) != 0)
             return -1;
+    if (rec_refused_create(r->db, &r->refused_insert, err, err_size) != 0)
+        return -1;
     r->fed = lcac_fed_join(o, err, err_size);
     if (!r->fed)
         return -1;
@@ -716,6 +725,94 @@ static int note_control(recorder *r, const lcac_fom_FederationControl *c, char *
     return 0;
 }
 
+/* Whether the writer of a sample owns its topic (fed_admit.h).  A writer
+ * whose status has not come yet (a federate just joining writes its static
+ * data first) is waited for, at most the runtime's grace: the recorder is
+ * off every step's path, and the wait happens once per participant. */
+static enum lcac_fed_verdict writer_verdict(recorder *r, int topic_index,
+                                            const dds_sample_info_t *info, const char **why)
+{
+    const rec_topic *t = &topics[topic_index];
+    dds_guid_t who;
+    enum lcac_fed_verdict v = lcac_fed_sample_verdict(r->fed, r->readers[topic_index], t->name,
+                                                      info->publication_handle, &who, why);
+    const double t0 = lcac_fed_monotonic_s();
+    for (int guard = 0; v == LCAC_FED_UNKNOWN && guard < 100000; guard++) {
+        nanosleep(&(struct timespec){0, 2000000L}, NULL);
+        lcac_fed_poll_peers(r->fed, NULL, 0);
+        v = lcac_fed_participant_verdict(r->fed, &who, t->name, lcac_fed_monotonic_s() - t0,
+                                         why);
+    }
+    return v;
+}
+
+/* Whether the recording takes this sample as data: its type's check
+ * (fom_checks.h, the federates' own) and, for a per-craft type, a craft of
+ * the set.  1, or 0 with the reason in why. */
+static int sample_accepted(recorder *r, int topic_index, const void *sample,
+                           const dds_sample_info_t *info, char *why, size_t why_size)
+{
+    const rec_topic *t = &topics[topic_index];
+    const char *unowned = NULL;
+    if (writer_verdict(r, topic_index, info, &unowned) != LCAC_FED_ADMITTED) {
+        snprintf(why, why_size, "%s", unowned);
+        return 0;
+    }
+    const lcac_fed_validate_fn check = lcac_fed_validator(t->desc);
+    if (!check) {
+        snprintf(why, why_size, "no check for the type %s", t->desc->m_typename);
+        return 0;
+    }
+    if (check(sample, why, why_size) != 0)
+        return 0;
+    if (t->craft_off != NONE) {
+        const long long craft = get_i32(sample, t->craft_off);
+        if (craft < r->craft_id || craft >= (long long)r->craft_id + r->ncraft) {
+            snprintf(why, why_size, "craft %lld is not recorded (craft %d .. %d)", craft,
+                     r->craft_id, r->craft_id + r->ncraft - 1);
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* A refused sample: into the refused table only, counted, the first few logged. */
+static int refuse_sample(recorder *r, int i, const void *s, const char *why, char *err,
+                         size_t err_size)
+{
+    const rec_topic *t = &topics[i];
+    if (r->refused[i]++ < REC_REFUSALS_LOGGED)
+        lcac_fed_log(r->fed, "%s: sample refused: %s", t->name, why);
+    long long total = 0;
+    for (int k = 0; k < T_COUNT; k++)
+        total += r->refused[k];
+    lcac_fed_set_counters(r->fed, 0, 0, total);
+    const int has_craft = t->craft_off != NONE;
+    return rec_refused_insert(r->refused_insert, t->name, (long long)get_i64(s, t->tick_off),
+                              has_craft, has_craft ? get_i32(s, t->craft_off) : 0, why, err,
+                              err_size);
+}
+
+/* One sample taken from topic i's reader: its row (or its refusal). */
+static int take_sample(recorder *r, int i, const void *s, const dds_sample_info_t *info,
+                       char *err, size_t err_size)
+{
+    if (!r->in_txn) {
+        if (exec_sql(r->db, "BEGIN", err, err_size) != 0)
+            return -1;
+        r->in_txn = 1;
+    }
+    char why[256];
+    if (!sample_accepted(r, i, s, info, why, sizeof why))
+        return refuse_sample(r, i, s, why, err, err_size);
+    int rc = row_insert(r->insert[i], &topics[i], s, info->source_timestamp, err, err_size);
+    r->counts[i]++;
+    if (i == T_CONTROL && rc == 0)
+        rc = note_control(r, s, err, err_size);
+    note_frame(r, i, s);
+    return rc;
+}
+
 /* Take every reader's samples into the database; samples taken, or -1. */
 static int recorder_poll(recorder *r, char *err, size_t err_size)
 {
@@ -729,20 +826,8 @@ static int recorder_poll(recorder *r, char *err, size_t err_size)
             for (int k = 0; k < n && rc == 0; k++) {
                 if (!infos[k].valid_data)
                     continue;
-                if (!r->in_txn) {
-                    if (exec_sql(r->db, "BEGIN", err, err_size) != 0) {
-                        rc = -1;
-                        break;
-                    }
-                    r->in_txn = 1;
-                }
-                rc = row_insert(r->insert[i], &topics[i], ptrs[k], infos[k].source_timestamp,
-                                err, err_size);
-                r->counts[i]++;
+                rc = take_sample(r, i, ptrs[k], &infos[k], err, err_size);
                 taken++;
-                if (i == T_CONTROL && rc == 0)
-                    rc = note_control(r, ptrs[k], err, err_size);
-                note_frame(r, i, ptrs[k]);
             }
             dds_return_loan(r->readers[i], ptrs, n);
             if (rc != 0)
@@ -754,6 +839,20 @@ static int recorder_poll(recorder *r, char *err, size_t err_size)
         }
     }
     return taken;
+}
+
+/* The refusals of the run, per topic, in the log (the status carries the sum). */
+static void log_refused(const recorder *r)
+{
+    char buf[1024] = "";
+    size_t n = 0;
+    for (int i = 0; i < T_COUNT && n < sizeof buf; i++)
+        if (r->refused[i] > 0) {
+            const int w = snprintf(buf + n, sizeof buf - n, "%s%s %lld", n ? ", " : "",
+                                   topics[i].name, r->refused[i]);
+            n += w > 0 ? (size_t)w : 0;
+        }
+    lcac_fed_log(r->fed, "refused samples: %s", n ? buf : "none");
 }
 
 static int recorder_commit(recorder *r, char *err, size_t err_size)
@@ -940,6 +1039,7 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
         total += r.counts[i];
     lcac_fed_log(r.fed, "recorded %lld samples, %lld of %lld frames complete", total, r.complete,
                  r.frames);
+    log_refused(&r);
     if (files->csv_path) {
         char csv_err[256];
         if (write_csvs(&r, files->csv_path, csv_err, sizeof csv_err) != 0 && rc == 0) {

@@ -11,9 +11,13 @@
  * strings TEXT, fixed arrays a BLOB of their elements in host byte order
  * (double: 8 bytes IEEE 754, long: 4, long long: 8), the feature sequence
  * a BLOB of 48 bytes per feature (base_ned_ft[3], radius_ft, height_ft as
- * doubles, type as a 4-byte int, 4 bytes zero).  Every sample taken is a
- * row, in the order taken (the rowid); a frame's rows are committed in one
- * transaction.
+ * doubles, type as a 4-byte int, 4 bytes zero).  Every sample taken that
+ * passes its type's check (fom_checks.h, the federates' own) and belongs
+ * to a craft of the set is a row, in the order taken (the rowid); a frame's
+ * rows are committed in one transaction.  The others go to the table
+ * refused (rec_refused.h) instead, with the reason, so neither the CSV nor
+ * an export ever sees them; the log and the status's rejected_samples
+ * count them.
  *
  * The CSV row of frame T is built from CraftState(T), OverlandForces(T),
  * PropulsionForces(T), FanFlow(T) and TerrainMedia(T) (collision_count),

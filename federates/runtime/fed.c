@@ -74,14 +74,20 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_admit.h"
 #include "fed_rt.h"
 #include "fed_rejoin.h"
+#include "fed_run.h"
 #include "fom.h"
 
-#define FED_MAX_PEERS 64           /* peers tracked; more are logged once and ignored */
+#define FED_MAX_PEERS 64           /* admitted peers tracked (a role's claims bound them) */
+#define FED_MAX_REFUSED 64         /* refused participants remembered, each logged once */
+#define FED_WRITERS_REFRESH_NS INT64_C(5000000) /* the matched writers learnt this often */
 #define FED_TAKE_BATCH 32          /* samples per dds_take */
 #define FED_TAKE_ROUNDS 64         /* dds_take calls per poll, at most */
 #define FED_CONTROL_QUEUE 32       /* control commands held, not yet returned */
+#define FED_ADMIT_GRACE_NS INT64_C(2000000000) /* a control sample waits this long for its
+                                                  writer's status */
 #define FED_STATS_FRAMES 4096      /* release errors kept for the statistics */
 #define FED_HEARTBEAT_NS INT64_C(1000000000) /* status republished at least this often */
 #define FED_STATUS_TICK_NS INT64_C(20000000) /* a new tick alone goes out at most this often... */
@@ -94,6 +100,13 @@
  * every federate of the process.  The only global of the runtime. */
 static volatile sig_atomic_t fed_stop_signalled = 0;
 
+/* A control sample whose writer's status has not come yet. */
+typedef struct fed_held_control {
+    lcac_fom_FederationControl c;
+    dds_guid_t who;
+    int64_t since_ns; /* CLOCK_MONOTONIC when it was taken */
+} fed_held_control;
+
 typedef struct fed_peer {
     char name[sizeof(((lcac_fom_FederateStatus *)0)->federate)];
     char role[sizeof(((lcac_fom_FederateStatus *)0)->role)];
@@ -105,7 +118,7 @@ typedef struct fed_peer {
     int alive;                       /* its writer is alive */
     int lost;                        /* gone without resigning */
     int returned;                    /* back after a loss, not yet RUNNING again (fed_rejoin.h) */
-    int mismatch_logged;             /* the hash message was logged for this presence */
+    dds_guid_t participant;          /* the participant its status came from */
 } fed_peer;
 
 struct lcac_fed {
@@ -127,14 +140,27 @@ struct lcac_fed {
     fed_peer peers[FED_MAX_PEERS];
     size_t npeers;
     int table_full_logged;
+    dds_guid_t self_guid;            /* this federate's participant */
+    dds_guid_t refused[FED_MAX_REFUSED]; /* participants refused admission (a ring) */
+    size_t nrefused;
+    long long peers_refused;         /* participants refused admission so far */
+    long long unowned_rejected;      /* samples refused: not from their topic's owner */
+    lcac_fed_writer_cache writers;   /* writers' participants (fed_admit.h) */
+    int64_t writers_refreshed_ns;    /* the status and control writers last learnt */
 
     lcac_fom_FederationControl control[FED_CONTROL_QUEUE]; /* sorted by serial */
     size_t ncontrol;
     int have_serial;
     int32_t last_serial;             /* the last serial returned */
     int stop;                        /* a STOP command was seen */
+    char held_role[sizeof(((lcac_fom_FederateStatus *)0)->role)]; /* held beside our own; "" none */
+    char held_name[sizeof(((lcac_fom_FederateStatus *)0)->federate)]; /* NAME.ROLE */
+    int have_command_tick;           /* a command other than STOP was queued */
+    long long last_command_tick;     /* its tick: a later command may not go back */
     int cpu_latency_fd;              /* holds --cpu-latency-us (fed_rt.h); -1 none */
-    long long control_rejected;      /* control samples refused (control_ok) */
+    long long control_rejected;      /* control samples refused (control_ok, not the owner's) */
+    fed_held_control held[FED_CONTROL_QUEUE]; /* waiting for their writer's status */
+    size_t nheld;
     long long status_rejected;       /* peers' status samples refused (lcac_fed_status_check) */
     unsigned status_reasons_logged;  /* a bit per reason: each logged once */
     lcac_fom_FederationControl request[FED_CONTROL_QUEUE]; /* requests (serial < 0), in arrival order */
@@ -148,8 +174,10 @@ struct lcac_fed {
     /* dds_take buffers, here so that a poll neither allocates nor uses much stack */
     lcac_fom_FederateStatus status_buf[FED_TAKE_BATCH];
     lcac_fom_FederationControl control_buf[FED_TAKE_BATCH];
-    void *ptrs[FED_TAKE_BATCH];
-    dds_sample_info_t infos[FED_TAKE_BATCH];
+    /* each reader its own: taking the statuses while the control samples
+     * are checked (a writer not yet known) must not overwrite them */
+    void *status_ptrs[FED_TAKE_BATCH], *control_ptrs[FED_TAKE_BATCH];
+    dds_sample_info_t status_infos[FED_TAKE_BATCH], control_infos[FED_TAKE_BATCH];
 
     /* time */
     int epoch_set;
@@ -633,6 +661,12 @@ static void write_status(lcac_fed *f)
                           f->status.state != lcac_fom_RUNNING))
         fill_period_stats(f);
     dds_return_t rc = dds_write(f->status_writer, &f->status);
+    if (rc == DDS_RETCODE_OK && f->held_role[0]) {
+        lcac_fom_FederateStatus held = f->status;
+        memcpy(held.federate, f->held_name, sizeof held.federate);
+        memcpy(held.role, f->held_role, sizeof held.role);
+        rc = dds_write(f->status_writer, &held);
+    }
     f->last_status_ns = mono_ns();
     f->status_pending = 0;
     if (rc != DDS_RETCODE_OK)
@@ -751,6 +785,10 @@ static int join_entities(lcac_fed *f, char *err, size_t err_size)
                  dds_strretcode(f->participant));
         return -1;
     }
+    if (dds_get_guid(f->participant, &f->self_guid) != DDS_RETCODE_OK) {
+        fail_msg(err, err_size, "dds_get_guid of the participant failed");
+        return -1;
+    }
     if ((f->publisher = create_partitioned(f, 1, err, err_size)) < 0 ||
         (f->subscriber = create_partitioned(f, 0, err, err_size)) < 0)
         return -1;
@@ -848,6 +886,20 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
  * delete everything.  Deleting a reliable writer lingers until its readers
  * have acknowledged what it wrote (Cyclone's WriterLingerDuration, 1 s by
  * default), so the resign reaches them before the writer goes. */
+static void control_refuse(lcac_fed *f, const lcac_fom_FederationControl *c, const char *why);
+
+int lcac_fed_hold_role(lcac_fed *f, const char *role)
+{
+    if (!f || !role || !lcac_fed_admit_role_known(role))
+        return -1;
+    const int len = snprintf(f->held_name, sizeof f->held_name, "%s.%s", f->opts.name, role);
+    if (len < 0 || (size_t)len >= sizeof f->held_name || strlen(role) >= sizeof f->held_role)
+        return -1;
+    memcpy(f->held_role, role, strlen(role) + 1);
+    write_status(f);
+    return 0;
+}
+
 void lcac_fed_resign(lcac_fed *f)
 {
     if (!f)
@@ -856,6 +908,9 @@ void lcac_fed_resign(lcac_fed *f)
         f->status.state = lcac_fom_RESIGNED;
         write_status(f);
     }
+    for (size_t i = 0; i < f->nheld; i++)
+        control_refuse(f, &f->held[i].c, "from a participant not admitted to the exercise "
+                                         "(no status came)");
     lcac_fed_log(f, "resigned");
     fed_free(f);
 }
@@ -948,7 +1003,13 @@ void lcac_fed_set_counters(lcac_fed *f, long long late_inputs, long long missed_
         return;
     f->status.late_inputs = late_inputs;
     f->status.missed_deadlines = missed_deadlines;
-    f->status.rejected_samples = rejected_samples + f->control_rejected + f->status_rejected;
+    f->status.rejected_samples =
+        rejected_samples + f->control_rejected + f->status_rejected + f->peers_refused;
+}
+
+long long lcac_fed_peers_refused(const lcac_fed *f)
+{
+    return f ? f->peers_refused : 0;
 }
 
 long long lcac_fed_status_rejected(const lcac_fed *f)
@@ -982,21 +1043,26 @@ static fed_peer *peer_by_writer(lcac_fed *f, dds_instance_handle_t wh)
     return NULL;
 }
 
+static int peer_active(const fed_peer *p)
+{
+    return p->alive && !state_is_leaving(p->state);
+}
+
 /* The writer of p is gone (no writers, disposed, or its lease expired). */
 static void peer_gone(lcac_fed *f, fed_peer *p, const char *how)
 {
     if (!p->alive)
         return;
     p->alive = 0;
-    p->mismatch_logged = 0;
     if (state_is_leaving(p->state))
         return; /* its resign (or refusal) was logged when it was read */
     p->lost = 1;
     lcac_fed_log(f, "'%s' (%s) %s", p->name, p->role, how);
 }
 
-/* A valid status sample of another federate. */
-static void peer_update(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds_sample_info_t *si)
+/* A valid status sample of another federate, admitted, from participant. */
+static void peer_update(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds_sample_info_t *si,
+                        const dds_guid_t *participant)
 {
     fed_peer *p = peer_by_name(f, s->federate);
     int is_new = 0;
@@ -1033,6 +1099,7 @@ static void peer_update(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds
     p->terrain_hash = s->terrain_hash;
     p->instance = si->instance_handle;
     p->writer = si->publication_handle;
+    p->participant = *participant;
     p->alive = 1;
     p->lost = 0;
     if (!was_alive && was_lost)
@@ -1070,44 +1137,42 @@ static void peer_instance_state(lcac_fed *f, fed_peer *p, dds_instance_state_t s
         peer_gone(f, p, "lost liveliness (its status disposed without a resign)");
 }
 
-static int peer_active(const fed_peer *p)
+
+static int refused_before(const lcac_fed *f, const dds_guid_t *participant)
 {
-    return p->alive && !state_is_leaving(p->state);
+    const size_t n = f->nrefused < FED_MAX_REFUSED ? f->nrefused : FED_MAX_REFUSED;
+    for (size_t i = 0; i < n; i++)
+        if (lcac_fed_guid_equal(&f->refused[i], participant))
+            return 1;
+    return 0;
 }
 
-/* The first active peer whose hashes differ from ours: the message, -1. */
-static int check_hashes(lcac_fed *f, char *err, size_t err_size)
+/* Whether the status s from participant is heard (fed_admit.h): a peer
+ * already admitted from that participant is; a refused participant is
+ * not; anyone else is checked, and a refusal is remembered, logged once
+ * and counted.  This federate goes on either way. */
+static int peer_admitted(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds_guid_t *participant)
 {
-    int result = 0;
-    for (size_t i = 0; i < f->npeers; i++) {
-        fed_peer *p = &f->peers[i];
-        if (!peer_active(p)) {
-            p->mismatch_logged = 0; /* logged again if it comes back */
-            continue;
-        }
-        char msg[400];
-        if (p->fom_hash != f->fom_hash)
-            snprintf(msg, sizeof msg,
-                     "federate '%s' refused: object model hash 0x%016" PRIx64 " differs from '%s''s 0x%016" PRIx64
-                     ": rebuild both from the same idl/lcac.idl",
-                     f->opts.name, f->fom_hash, p->name, p->fom_hash);
-        else if (f->opts.terrain_hash != 0 && p->terrain_hash != 0 && p->terrain_hash != f->opts.terrain_hash)
-            snprintf(msg, sizeof msg,
-                     "federate '%s' refused: terrain database hash 0x%016" PRIx64 " differs from '%s''s 0x%016" PRIx64
-                     ": load the same terrain database in both",
-                     f->opts.name, f->opts.terrain_hash, p->name, p->terrain_hash);
-        else {
-            p->mismatch_logged = 0;
-            continue;
-        }
-        if (!p->mismatch_logged)
-            lcac_fed_log(f, "%s", msg);
-        p->mismatch_logged = 1;
-        if (result == 0)
-            fail_msg(err, err_size, "%s", msg);
-        result = -1;
-    }
-    return result;
+    const fed_peer *known = peer_by_name(f, s->federate);
+    if (known && lcac_fed_guid_equal(&known->participant, participant))
+        return 1;
+    if (refused_before(f, participant))
+        return 0;
+    lcac_fed_claim claims[FED_MAX_PEERS + 1];
+    size_t n = 0;
+    if (f->held_role[0])
+        claims[n++] = (lcac_fed_claim){f->held_name, f->held_role};
+    for (size_t i = 0; i < f->npeers; i++)
+        if (peer_active(&f->peers[i]))
+            claims[n++] = (lcac_fed_claim){f->peers[i].name, f->peers[i].role};
+    char why[200];
+    if (lcac_fed_admit_check(s, f->fom_hash, f->opts.terrain_hash, f->opts.name, f->opts.role,
+                             claims, n, why, sizeof why) == 0)
+        return 1;
+    f->refused[f->nrefused++ % FED_MAX_REFUSED] = *participant;
+    f->peers_refused++;
+    lcac_fed_log(f, "'%s' (%s) refused, ignored from now on: %s", s->federate, s->role, why);
+    return 0;
 }
 
 /* The reasons lcac_fed_status_check gives, in the order of its checks
@@ -1173,26 +1238,46 @@ static int status_ok(lcac_fed *f, const lcac_fom_FederateStatus *s)
     return 0;
 }
 
+/* The participant of a status sample's writer; a writer gone by now (its
+ * federate resigned and left) is known by the peer it wrote as before. */
+static int status_writer_participant(lcac_fed *f, const lcac_fom_FederateStatus *s,
+                                     const dds_sample_info_t *si, dds_guid_t *who)
+{
+    if (lcac_fed_writer_participant(&f->writers, f->status_reader, si->publication_handle, who) == 0)
+        return 0;
+    const fed_peer *p = peer_by_name(f, s->federate);
+    if (!p || p->writer != si->publication_handle)
+        return -1;
+    *who = p->participant;
+    return 0;
+}
+
 static void take_status(lcac_fed *f)
 {
     for (size_t i = 0; i < FED_TAKE_BATCH; i++)
-        f->ptrs[i] = &f->status_buf[i];
+        f->status_ptrs[i] = &f->status_buf[i];
     for (int round = 0; round < FED_TAKE_ROUNDS; round++) {
-        dds_return_t n = dds_take(f->status_reader, f->ptrs, f->infos, FED_TAKE_BATCH, FED_TAKE_BATCH);
+        dds_return_t n = dds_take(f->status_reader, f->status_ptrs, f->status_infos, FED_TAKE_BATCH,
+                                  FED_TAKE_BATCH);
         if (n < 0) {
             lcac_fed_log(f, "dds_take (status): %s", dds_strretcode(n));
             return;
         }
         for (dds_return_t i = 0; i < n; i++) {
             const lcac_fom_FederateStatus *s = &f->status_buf[i];
-            const dds_sample_info_t *si = &f->infos[i];
+            const dds_sample_info_t *si = &f->status_infos[i];
             fed_peer *p = NULL;
             if (si->valid_data) {
                 if (!status_ok(f, s))
                     continue; /* nothing of it is used, not even its name */
                 if (strcmp(s->federate, f->opts.name) == 0)
                     continue; /* our own status */
-                peer_update(f, s, si);
+                dds_guid_t who;
+                if (status_writer_participant(f, s, si, &who) != 0 ||
+                    lcac_fed_guid_equal(&who, &f->self_guid) || /* a role we hold */
+                    !peer_admitted(f, s, &who))
+                    continue;
+                peer_update(f, s, si, &who);
                 p = peer_by_name(f, s->federate);
             } else {
                 /* an instance state change only: the key fields are filled in */
@@ -1251,8 +1336,106 @@ int lcac_fed_poll_peers(lcac_fed *f, char *err, size_t err_size)
     /* liveliness first: a writer that lost its lease and came back has its
      * new sample taken after, and is seen to return rather than stay lost */
     check_liveliness(f);
+    const int64_t now = mono_ns();
+    if (now - f->writers_refreshed_ns >= FED_WRITERS_REFRESH_NS) {
+        f->writers_refreshed_ns = now;
+        lcac_fed_writer_cache_refresh(&f->writers, f->status_reader);
+        lcac_fed_writer_cache_refresh(&f->writers, f->control_reader);
+    }
     take_status(f);
-    return check_hashes(f, err, err_size);
+    (void)err;
+    (void)err_size;
+    return 0;
+}
+
+static fed_peer *peer_by_participant(lcac_fed *f, const dds_guid_t *participant)
+{
+    for (size_t i = 0; i < f->npeers; i++)
+        if (lcac_fed_guid_equal(&f->peers[i].participant, participant))
+            return &f->peers[i];
+    return NULL;
+}
+
+/* 1 when role is this federate's or one it holds (lcac_fed_hold_role). */
+static int own_role(const lcac_fed *f, const char *role)
+{
+    return strcmp(role, f->opts.role) == 0 || (f->held_role[0] && strcmp(role, f->held_role) == 0);
+}
+
+/* 1 when the admitted participant who (or this federate, self) holds a
+ * role that publishes topic; role_only, if not NULL, must be that role. */
+static int writer_publishes(const lcac_fed *f, const dds_guid_t *who, int self, const char *topic,
+                            const char *role_only)
+{
+    if (self)
+        return role_only ? own_role(f, role_only)
+                         : lcac_fom_role_publishes(topic, f->opts.role) ||
+                               (f->held_role[0] && lcac_fom_role_publishes(topic, f->held_role));
+    for (size_t i = 0; i < f->npeers; i++) {
+        const fed_peer *p = &f->peers[i];
+        if (lcac_fed_guid_equal(&p->participant, who) &&
+            (role_only ? strcmp(p->role, role_only) == 0 : lcac_fom_role_publishes(topic, p->role)))
+            return 1;
+    }
+    return 0;
+}
+
+enum lcac_fed_verdict lcac_fed_participant_verdict(lcac_fed *f, const dds_guid_t *who,
+                                                  const char *topic, double held_s,
+                                                  const char **why)
+{
+    const int self = lcac_fed_guid_equal(who, &f->self_guid);
+    if (!self && !peer_by_participant(f, who)) {
+        *why = "from a participant not admitted to the exercise";
+        if (refused_before(f, who))
+            return LCAC_FED_REFUSED;
+        if (held_s < (double)FED_ADMIT_GRACE_NS / 1e9)
+            return LCAC_FED_UNKNOWN;
+        /* silent past the grace: refused like a peer, remembered and counted */
+        f->refused[f->nrefused++ % FED_MAX_REFUSED] = *who;
+        f->peers_refused++;
+        lcac_fed_log(f, "a participant that writes %s sent no status within %.0f s: refused, "
+                     "ignored from now on", topic, (double)FED_ADMIT_GRACE_NS / 1e9);
+        return LCAC_FED_REFUSED;
+    }
+    if (writer_publishes(f, who, self, topic, NULL))
+        return LCAC_FED_ADMITTED;
+    *why = "from a federate whose role does not publish it";
+    return LCAC_FED_REFUSED;
+}
+
+enum lcac_fed_verdict lcac_fed_sample_verdict(lcac_fed *f, dds_entity_t reader, const char *topic,
+                                              dds_instance_handle_t writer, dds_guid_t *who,
+                                              const char **why)
+{
+    lcac_fed_writer_entry *e = lcac_fed_writer_find(&f->writers, reader, writer);
+    if (e && e->admitted) { /* the common case: a writer of every frame */
+        *who = e->participant;
+        return LCAC_FED_ADMITTED;
+    }
+    if (lcac_fed_writer_participant(&f->writers, reader, writer, who) != 0) {
+        *why = "its writer is not known to DDS";
+        return LCAC_FED_REFUSED;
+    }
+    if (!lcac_fed_guid_equal(who, &f->self_guid) && !peer_by_participant(f, who) &&
+        !refused_before(f, who))
+        take_status(f); /* its status may be just behind its first sample */
+    const enum lcac_fed_verdict v = lcac_fed_participant_verdict(f, who, topic, 0.0, why);
+    if (v == LCAC_FED_ADMITTED && (e = lcac_fed_writer_find(&f->writers, reader, writer)) != NULL)
+        e->admitted = 1; /* an admitted peer is never refused later */
+    return v;
+}
+
+int lcac_fed_sample_admitted(lcac_fed *f, dds_entity_t reader, const char *topic,
+                             dds_instance_handle_t writer, const char **why)
+{
+    const char *reason = NULL;
+    dds_guid_t who;
+    if (lcac_fed_sample_verdict(f, reader, topic, writer, &who, &reason) == LCAC_FED_ADMITTED)
+        reason = NULL;
+    if (why)
+        *why = reason;
+    return reason == NULL;
 }
 
 int lcac_fed_peer_state(const lcac_fed *f, const char *name, int *alive)
@@ -1300,7 +1483,7 @@ static int role_ready(const lcac_fed *f, const char *role)
     for (size_t i = 0; i < f->npeers; i++) {
         const fed_peer *p = &f->peers[i];
         if (p->alive && strcmp(p->role, role) == 0 &&
-            (p->state == lcac_fom_READY || p->state == lcac_fom_RUNNING) && !p->mismatch_logged)
+            (p->state == lcac_fom_READY || p->state == lcac_fom_RUNNING))
             return 1;
     }
     return 0;
@@ -1452,6 +1635,8 @@ static int control_ok(lcac_fed *f, const lcac_fom_FederationControl *c)
         why = "serial 0";
     else if (c->serial > 0 && (c->tick < 0 || c->tick > (long long)1e15))
         why = "a command's tick out of range";
+    else if (c->serial > 0 && c->command != lcac_fom_STOP && c->tick % LCAC_FED_COMMAND_GRID != 0)
+        why = "a command's tick off the command grid";
     else if (c->serial < 0 && c->tick != -1)
         why = "a request with a tick";
     else if (!memchr(c->argument, '\0', sizeof c->argument))
@@ -1480,6 +1665,13 @@ static void control_queue(lcac_fed *f, const lcac_fom_FederationControl *c)
         at++;
     if (at < f->ncontrol && f->control[at].serial == c->serial)
         return;
+    if (c->command != lcac_fom_STOP && f->have_command_tick && c->tick < f->last_command_tick) {
+        if (f->control_rejected++ < 10)
+            lcac_fed_log(f, "%s: sample refused: a command's tick %lld before the previous "
+                         "command's %lld (serial %d)", LCAC_TOPIC_FEDERATION_CONTROL,
+                         (long long)c->tick, f->last_command_tick, (int)c->serial);
+        return;
+    }
     if (f->ncontrol == FED_CONTROL_QUEUE) {
         lcac_fed_log(f, "control queue full (%d): command serial %d dropped", FED_CONTROL_QUEUE,
                      (int)f->control[FED_CONTROL_QUEUE - 1].serial);
@@ -1491,23 +1683,101 @@ static void control_queue(lcac_fed *f, const lcac_fom_FederationControl *c)
     f->control[at] = *c;
     f->control[at].argument[sizeof f->control[at].argument - 1] = '\0';
     f->ncontrol++;
+    if (c->command != lcac_fom_STOP && (!f->have_command_tick || c->tick > f->last_command_tick)) {
+        f->have_command_tick = 1;
+        f->last_command_tick = c->tick;
+    }
     if (c->command == lcac_fom_STOP)
         f->stop = 1;
 }
 
+/* Commands come from the instructor (the scenario federate), requests
+ * (serial < 0) from the instructor's console: anyone else's are refused
+ * and counted, so every federate applies the same commands.  A sample
+ * from a participant whose status has not come yet (a console writes its
+ * request just after it joins) is held, up to FED_ADMIT_GRACE_NS. */
+enum control_verdict { CONTROL_REFUSED, CONTROL_ACCEPTED, CONTROL_UNKNOWN };
+
+static enum control_verdict control_verdict(lcac_fed *f, const lcac_fom_FederationControl *c,
+                                            const dds_guid_t *who, const char **why)
+{
+    const int self = lcac_fed_guid_equal(who, &f->self_guid);
+    if (!self && !peer_by_participant(f, who)) {
+        *why = "from a participant not admitted to the exercise";
+        return refused_before(f, who) ? CONTROL_REFUSED : CONTROL_UNKNOWN;
+    }
+    if (writer_publishes(f, who, self, LCAC_TOPIC_FEDERATION_CONTROL,
+                         c->serial < 0 ? "instructor-console" : "scenario"))
+        return CONTROL_ACCEPTED;
+    *why = c->serial < 0 ? "a request not from the instructor's console"
+                         : "a command not from the instructor (scenario)";
+    return CONTROL_REFUSED;
+}
+
+static void control_refuse(lcac_fed *f, const lcac_fom_FederationControl *c, const char *why)
+{
+    if (f->control_rejected++ < 10)
+        lcac_fed_log(f, "%s: sample refused: %s (serial %d, command %d, tick %lld)",
+                     LCAC_TOPIC_FEDERATION_CONTROL, why, (int)c->serial, (int)c->command,
+                     (long long)c->tick);
+}
+
+/* Decide a sample from participant who: queued, refused, or held. */
+static void control_take_one(lcac_fed *f, const lcac_fom_FederationControl *c,
+                             const dds_guid_t *who, int64_t since_ns)
+{
+    const char *why = NULL;
+    enum control_verdict v = control_verdict(f, c, who, &why);
+    if (v == CONTROL_UNKNOWN && mono_ns() - since_ns >= FED_ADMIT_GRACE_NS)
+        v = CONTROL_REFUSED;
+    if (v == CONTROL_ACCEPTED)
+        control_queue(f, c);
+    else if (v == CONTROL_REFUSED)
+        control_refuse(f, c, why);
+    else if (f->nheld == FED_CONTROL_QUEUE)
+        control_refuse(f, c, "from a participant not admitted to the exercise (too many held)");
+    else
+        f->held[f->nheld++] = (fed_held_control){*c, *who, since_ns};
+}
+
+/* The held samples again, now that more statuses may have come. */
+static void control_take_held(lcac_fed *f)
+{
+    const size_t n = f->nheld;
+    fed_held_control held[FED_CONTROL_QUEUE];
+    memcpy(held, f->held, n * sizeof held[0]);
+    f->nheld = 0;
+    for (size_t i = 0; i < n; i++)
+        control_take_one(f, &held[i].c, &held[i].who, held[i].since_ns);
+}
+
 static void take_control(lcac_fed *f)
 {
+    if (f->nheld > 0) {
+        take_status(f);
+        control_take_held(f);
+    }
     for (size_t i = 0; i < FED_TAKE_BATCH; i++)
-        f->ptrs[i] = &f->control_buf[i];
+        f->control_ptrs[i] = &f->control_buf[i];
     for (int round = 0; round < FED_TAKE_ROUNDS; round++) {
-        dds_return_t n = dds_take(f->control_reader, f->ptrs, f->infos, FED_TAKE_BATCH, FED_TAKE_BATCH);
+        dds_return_t n = dds_take(f->control_reader, f->control_ptrs, f->control_infos,
+                                  FED_TAKE_BATCH, FED_TAKE_BATCH);
         if (n < 0) {
             lcac_fed_log(f, "dds_take (control): %s", dds_strretcode(n));
             return;
         }
-        for (dds_return_t i = 0; i < n; i++)
-            if (f->infos[i].valid_data)
-                control_queue(f, &f->control_buf[i]);
+        if (n > 0)
+            take_status(f); /* the writers' statuses, before their samples */
+        for (dds_return_t i = 0; i < n; i++) {
+            dds_guid_t who;
+            if (!f->control_infos[i].valid_data)
+                continue;
+            if (lcac_fed_writer_participant(&f->writers, f->control_reader,
+                                            f->control_infos[i].publication_handle, &who) != 0)
+                control_refuse(f, &f->control_buf[i], "its writer is not known to DDS");
+            else
+                control_take_one(f, &f->control_buf[i], &who, mono_ns());
+        }
         if (n < FED_TAKE_BATCH)
             return;
     }

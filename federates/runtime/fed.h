@@ -7,8 +7,9 @@
  *                          writer's liveliness lease, a clean resign on
  *                          SIGINT or SIGTERM
  *   federate identity      the status carries the object model's hash and
- *                          the terrain database's; a federate whose hashes
- *                          differ from the federation's is refused
+ *                          the terrain database's; a newcomer whose hashes
+ *                          differ, or whose role is held, is refused and
+ *                          ignored (fed_admit.h), the exercise goes on
  *   synchronisation point  "all joined": wait until every role named is READY
  *   time                   logical ticks of 1/150 s; in real time, frames
  *                          released at absolute CLOCK_MONOTONIC times
@@ -119,15 +120,14 @@ void lcac_fed_set_counters(lcac_fed *f, long long late_inputs, long long missed_
                            long long rejected_samples);
 
 /*
- * Read the others' status: logs each join, resign and loss of liveliness
- * ("fed overland: motion joined", "... lost liveliness"), and checks their
- * hashes against this federate's: returns -1 with a message naming the
- * other federate and both hashes when the object model (or, both having
- * one, the terrain database) differs, else 0.  Call it in the federate's
- * loop; it does not block.  The -1 holds for as long as such a peer is
- * there (logged once); the caller decides, normally
- * lcac_fed_set_state(f, lcac_fom_REFUSED, tick) and lcac_fed_resign(f).
- * It also republishes this federate's status as a heartbeat.
+ * Read the others' status: admits or refuses each new participant
+ * (fed_admit.h: a role of the federation, the same object model and
+ * terrain database, a role not held already), logs each refusal once,
+ * each join, resign and loss of liveliness ("'motion' (motion) joined",
+ * "... lost liveliness"), and republishes this federate's status as a
+ * heartbeat.  A refused peer is ignored: this federate goes on.  Call it
+ * in the federate's loop; it does not block.  0, or -1 (with a message)
+ * without a federate.
  */
 int lcac_fed_poll_peers(lcac_fed *f, char *err, size_t err_size);
 
@@ -159,6 +159,42 @@ int lcac_fed_peer_at(const lcac_fed *f, size_t i, lcac_fed_peer_view *out);
  * >= 0 (the hashes are compared, not range-checked).  0, or -1 with the
  * reason in *why (a static string). */
 int lcac_fed_status_check(const lcac_fom_FederateStatus *s, const char **why);
+
+/*
+ * Whether a sample read on reader, written by writer (its sample info's
+ * publication_handle), may be used: 1 when the writer belongs to this
+ * federate or to an admitted peer whose role publishes topic
+ * (fed_admit.h); else 0 with the reason in *why (a static string).  The
+ * caller counts and logs the refusal.  Allocates only for a writer not
+ * seen before.
+ */
+int lcac_fed_sample_admitted(lcac_fed *f, dds_entity_t reader, const char *topic,
+                             dds_instance_handle_t writer, const char **why);
+
+/* The same, with a third answer: LCAC_FED_UNKNOWN when the writer's
+ * participant has sent no status yet (a federate just joining writes its
+ * static data at once, and its status may come second).  The caller then
+ * holds the sample (fed_hold.h) and asks again with
+ * lcac_fed_participant_verdict, giving how long it has held it; past 2 s
+ * the participant is refused like a peer.  *who is the participant. */
+enum lcac_fed_verdict { LCAC_FED_REFUSED = 0, LCAC_FED_ADMITTED = 1, LCAC_FED_UNKNOWN = 2 };
+enum lcac_fed_verdict lcac_fed_sample_verdict(lcac_fed *f, dds_entity_t reader, const char *topic,
+                                              dds_instance_handle_t writer, dds_guid_t *who,
+                                              const char **why);
+enum lcac_fed_verdict lcac_fed_participant_verdict(lcac_fed *f, const dds_guid_t *who,
+                                                  const char *topic, double held_s,
+                                                  const char **why);
+
+/* Hold role beside this federate's own: a second status of this
+ * participant, named NAME.ROLE, in this federate's state, so that no
+ * other participant can claim the role while this one is there (the
+ * scenario holds "pilot" while its own timeline flies the craft).  0, or
+ * -1 for a role the federation does not have or a name too long. */
+int lcac_fed_hold_role(lcac_fed *f, const char *role);
+
+/* Participants refused admission so far (fed_admit.h; also in this
+ * federate's rejected_samples). */
+long long lcac_fed_peers_refused(const lcac_fed *f);
 
 /* Peers' status samples refused so far (also in this federate's
  * rejected_samples). */

@@ -11,6 +11,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fom_ranges.h"
 #include "sim.h"
 
 /* ---- conversions ---------------------------------------------------------- */
@@ -80,6 +81,8 @@ void lcac_fed_mass_to_fom(const lcac_mass_props *m, int craft_id, long long tick
 
 int lcac_fed_check_state(const lcac_fom_CraftState *m, char *why, size_t why_size)
 {
+    if (lcac_fom_check(&lcac_fom_CraftState_desc, m, why, why_size) != 0)
+        return -1;
     const long long tick = (long long)m->tick;
     if (!lcac_fed_all_finite(m->pos_ned_ft, 3) || !lcac_fed_all_finite(m->quat_bn, 4) ||
         !lcac_fed_all_finite(m->vel_body_fps, 3) || !lcac_fed_all_finite(m->rate_body_rps, 3) ||
@@ -113,6 +116,8 @@ int lcac_fed_validate_state(const void *sample, char *why, size_t why_size)
 int lcac_fed_validate_weight(const void *sample, char *why, size_t why_size)
 {
     const lcac_fom_WeightBalance *w = sample;
+    if (lcac_fom_check(&lcac_fom_WeightBalance_desc, w, why, why_size) != 0)
+        return -1;
     const double pos[] = {w->gross_weight_lbf, w->mass_slug, w->inertia_slugft2[0],
                           w->inertia_slugft2[1], w->inertia_slugft2[2]};
     for (size_t i = 0; i < sizeof pos / sizeof pos[0]; i++)
@@ -138,6 +143,8 @@ int lcac_fed_validate_weight(const void *sample, char *why, size_t why_size)
 int lcac_fed_validate_initial(const void *sample, char *why, size_t why_size)
 {
     const lcac_fom_InitialConditions *ic = sample;
+    if (lcac_fom_check(&lcac_fom_InitialConditions_desc, ic, why, why_size) != 0)
+        return -1;
     if (lcac_fed_check_state(&ic->state, why, why_size) != 0)
         return -1;
     if (ic->state.tick != 0) {

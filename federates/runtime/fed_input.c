@@ -69,7 +69,7 @@ int lcac_fed_input_init(lcac_fed_input *in, lcac_fed *f, const dds_topic_descrip
     in->asked = malloc((size_t)in->craft_count * sizeof *in->asked);
     in->batch = calloc(LCAC_FED_INPUT_SLOTS, sample_size);
     const int made = in->slots && in->slot_tick && in->free_slots && in->late_by && in->asked &&
-                     in->batch;
+                     in->batch && lcac_fed_hold_init(&in->hold, desc, sample_size) == 0;
     if (made) {
         for (size_t i = 0; i < nslots; i++)
             in->slot_tick[i] = -1;
@@ -128,6 +128,7 @@ void lcac_fed_input_fini(lcac_fed_input *in)
     if (in->batch) /* refused samples keep their sequences in the batch */
         for (int j = 0; j < LCAC_FED_INPUT_SLOTS; j++)
             dds_sample_free(batch_sample(in, j), in->desc, DDS_FREE_CONTENTS);
+    lcac_fed_hold_fini(&in->hold);
     free(in->slots);
     free(in->slot_tick);
     free(in->free_slots);
@@ -178,9 +179,8 @@ static void reclaim(lcac_fed_input *in, int k)
 
 /* Keep batch sample j, of craft k: it moves into a slot (its sequences
  * with it) and the batch's sample is zeroed for the next take. */
-static void file_sample(lcac_fed_input *in, int k, int j)
+static void file_sample(lcac_fed_input *in, int k, void *s)
 {
-    void *s = batch_sample(in, j);
     const long long tick = sample_tick(in, s);
     const int i = slot_for(in, k, tick);
     if (in->slot_tick[at(k, i)] >= 0)
@@ -201,6 +201,23 @@ static int craft_index(const lcac_fed_input *in, const void *s)
     return k >= 0 && k < in->craft_count ? (int)k : -1;
 }
 
+static void refuse(lcac_fed_input *in, const char *why)
+{
+    if (in->rejected++ < 10)
+        lcac_fed_log(in->fed, "%s: sample refused: %s", in->topic, why);
+}
+
+/* A sample whose writer is not its topic's owner (fed_admit.h). */
+static void refuse_unowned(lcac_fed_input *in, const void *s, const char *reason)
+{
+    char why[200];
+    snprintf(why, sizeof why, "%s: craft %d, tick %lld", reason, (int)sample_craft(in, s),
+             sample_tick(in, s));
+    in->unowned++;
+    refuse(in, why);
+}
+
+/* The checks of a sample from its owner: craft, tick, range. */
 static int acceptable(lcac_fed_input *in, const void *s)
 {
     char why[160];
@@ -212,14 +229,52 @@ static int acceptable(lcac_fed_input *in, const void *s)
                      in->craft_id, in->craft_id + in->craft_count - 1);
     } else if (in->tick_offset != LCAC_FED_NO_OFFSET && sample_tick(in, s) < 0) {
         snprintf(why, sizeof why, "negative tick %lld", sample_tick(in, s));
+
     } else if (in->validate && in->validate(s, why, sizeof why) != 0) {
         /* why filled by the check */
     } else {
         return 1;
     }
-    if (in->rejected++ < 10)
-        lcac_fed_log(in->fed, "%s: sample refused: %s", in->topic, why);
+    refuse(in, why);
     return 0;
+}
+
+/* A held sample decided (fed_hold.h): filed when admitted and acceptable. */
+static void decide_held(void *ctx, void *s, const dds_sample_info_t *info,
+                        enum lcac_fed_verdict verdict, const char *why)
+{
+    lcac_fed_input *in = ctx;
+    (void)info;
+    if (verdict != LCAC_FED_ADMITTED)
+        refuse_unowned(in, s, why);
+    else if (acceptable(in, s))
+        file_sample(in, craft_index(in, s), s);
+}
+
+/* Batch sample j: filed, refused or held; 1 when filed. */
+static int take_one(lcac_fed_input *in, int j)
+{
+    void *s = batch_sample(in, j);
+    const dds_sample_info_t *si = &in->batch_infos[j];
+    if (!si->valid_data)
+        return 0;
+    dds_guid_t who;
+    const char *why = NULL;
+    const enum lcac_fed_verdict v =
+        lcac_fed_sample_verdict(in->fed, in->reader, in->topic, si->publication_handle, &who, &why);
+    if (v == LCAC_FED_UNKNOWN) {
+        if (lcac_fed_hold_put(&in->hold, s, si, &who) != 0)
+            refuse_unowned(in, s, "from a participant not admitted yet, with every hold taken");
+        return 0;
+    }
+    if (v == LCAC_FED_REFUSED) {
+        refuse_unowned(in, s, why);
+        return 0;
+    }
+    if (!acceptable(in, s))
+        return 0;
+    file_sample(in, craft_index(in, s), s);
+    return 1;
 }
 
 /* The publisher of the input's topic and what this federate knows of it. */
@@ -260,6 +315,31 @@ static void report_deadlines(lcac_fed_input *in)
     in->deadlines_reported = st.total_count;
 }
 
+/* The sample of exactly this tick in craft k's ring, or NULL. */
+const void *lcac_fed_input_get_k(const lcac_fed_input *in, int k, long long tick);
+
+/* A full ring of craft k without the tick its step waits for gives up the
+ * samples it holds beyond the window ahead of that step (refused, counted
+ * and logged): no step needs them soon, and a ring full of them would
+ * hold back, in the reader, the tick the step waits for. */
+static void refuse_ahead(lcac_fed_input *in, int k)
+{
+    const long long limit = (in->asked[k] < 0 ? 0 : in->asked[k]) + LCAC_FED_INPUT_AHEAD_TICKS;
+    for (int i = 0; i < LCAC_FED_INPUT_SLOTS; i++) {
+        long long *t = &in->slot_tick[at(k, i)];
+        if (*t <= limit)
+            continue;
+        if (in->rejected++ < 10)
+            lcac_fed_log(in->fed, "%s: sample refused: tick %lld beyond %lld, more than %d ticks "
+                         "ahead of the step, in a full buffer", in->topic, *t, limit,
+                         LCAC_FED_INPUT_AHEAD_TICKS);
+        dds_sample_free(slot(in, k, i), in->desc, DDS_FREE_CONTENTS);
+        memset(slot(in, k, i), 0, in->sample_size);
+        *t = -1;
+        in->free_slots[k]++;
+    }
+}
+
 /* The most samples one take may move without a craft's ring losing one it
  * still needs: the fewest free slots of any craft (all of a batch may be
  * one craft's), at most the batch. */
@@ -269,6 +349,9 @@ static int room(lcac_fed_input *in)
     for (int k = 0; k < in->craft_count && least > 0; k++) {
         if (in->free_slots[k] < LCAC_FED_INPUT_SLOTS / 4)
             reclaim(in, k);
+        if (in->free_slots[k] == 0 && in->tick_offset != LCAC_FED_NO_OFFSET &&
+            !lcac_fed_input_get_k(in, k, in->asked[k]))
+            refuse_ahead(in, k);
         if (in->free_slots[k] < least)
             least = in->free_slots[k];
     }
@@ -284,6 +367,8 @@ static void ask(lcac_fed_input *in, int k, long long tick)
 int lcac_fed_input_poll(lcac_fed_input *in)
 {
     report_deadlines(in);
+    if (in->hold.n > 0)
+        lcac_fed_hold_review(&in->hold, in->fed, in->topic, decide_held, in);
     int filed = 0;
     for (int guard = 0; guard < 100000; guard++) {
         const int max = room(in);
@@ -294,13 +379,8 @@ int lcac_fed_input_poll(lcac_fed_input *in)
                                         (uint32_t)max);
         if (n <= 0)
             break;
-        for (int j = 0; j < n; j++) {
-            const void *s = batch_sample(in, j);
-            if (!in->batch_infos[j].valid_data || !acceptable(in, s))
-                continue;
-            file_sample(in, craft_index(in, s), j);
-            filed++;
-        }
+        for (int j = 0; j < n; j++)
+            filed += take_one(in, j);
         if (n < max)
             break; /* the reader is empty */
     }

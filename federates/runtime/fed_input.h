@@ -6,9 +6,9 @@
  * The schedule (federates/README.md) says exactly which tick each step
  * reads: overland(T) reads state(T), media(T - 5), fan flow(T), the visual
  * points with tick < T.  An input takes every sample its reader has, refuses
- * the ones that fail their range check or belong to another craft
- * (counted, and logged once per reason), and files the rest in a small ring
- * by tick, so that
+ * the ones not written by the topic's owner (lcac_fed_sample_admitted),
+ * those that fail their range check or belong to another craft (counted,
+ * and logged), and files the rest in a small ring by tick, so that
  *   lockstep   waits for exactly the tick it needs (lcac_fed_input_wait),
  *   real time  takes the tick if it came within its budget, else the
  *              newest older one held, counted as late (lcac_fed_input_latest).
@@ -32,6 +32,7 @@
 #include <stddef.h>
 
 #include "fed.h"
+#include "fed_hold.h"
 
 #define LCAC_FED_INPUT_SLOTS 64
 #define LCAC_FED_WAIT_REPORT_S 2.0
@@ -41,6 +42,14 @@
  * behind its sources - a hot standby - loses none. */
 #define LCAC_FED_INPUT_KEEP_TICKS 15
 #define LCAC_FED_NO_OFFSET ((size_t)-1)
+/* A full ring gives up the samples it holds more than this many ticks
+ * ahead of the newest tick a step asked for (refused, counted, logged):
+ * the owner's samples within the window always fit (1 s: 50 samples of
+ * the 50 Hz points, with LCAC_FED_INPUT_KEEP_TICKS kept behind), so a
+ * flood of far-future ticks cannot hold back the one a step waits for,
+ * and a craft far behind its sources still loses nothing (the rest wait
+ * in the reader). */
+#define LCAC_FED_INPUT_AHEAD_TICKS 150
 
 /* 0 when the sample may be used; else -1 and a reason in why. */
 typedef int (*lcac_fed_validate_fn)(const void *sample, char *why, size_t why_size);
@@ -63,7 +72,9 @@ typedef struct lcac_fed_input {
     unsigned char *batch;           /* LCAC_FED_INPUT_SLOTS samples to take into */
     void *batch_ptrs[LCAC_FED_INPUT_SLOTS];
     dds_sample_info_t batch_infos[LCAC_FED_INPUT_SLOTS];
-    long long rejected;             /* samples refused: range, craft outside the set */
+    long long rejected;             /* samples refused: owner, range, craft, window */
+    long long unowned;              /* of those: not from the topic's owner */
+    lcac_fed_hold hold;             /* samples whose writer's status has not come yet */
     long long late;                 /* real-time reads that fell back to an older tick, all craft */
     long long *late_by;             /* the same per craft */
     long long *asked;               /* per craft: the newest tick a wait asked for; -1 none yet */

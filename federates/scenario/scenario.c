@@ -336,6 +336,10 @@ int lcac_scenario_federate_with(const lcac_fed_options *o, const lcac_scenario_f
         free(s.prev);
         return -1;
     }
+    /* the timeline flies the craft: its controls are the pilot's, and no
+     * one else may claim the pilot while it runs */
+    if (!s.so.external_pilot && lcac_fed_hold_role(s.f, "pilot") != 0)
+        lcac_fed_log(s.f, "cannot hold the pilot role (name too long)");
     int refused = 0;
     if (load_and_trim(&s, err, err_size) != 0 || make_entities(&s, err, err_size) != 0 ||
         publish_initial(&s, err, err_size) != 0) {

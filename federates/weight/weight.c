@@ -21,15 +21,8 @@
 #include "load.h"
 #include "fed_input.h"
 
-#define WEIGHT_MAX_PEERS 64
 #define WEIGHT_POLL_NS 10000000L  /* 10 ms between polls */
 #define WEIGHT_ACK_TIMEOUT DDS_SECS(5)
-
-typedef struct weight_peers {
-    char name[WEIGHT_MAX_PEERS][sizeof(((lcac_fom_FederateStatus *)0)->federate)];
-    int ever_alive[WEIGHT_MAX_PEERS];
-    size_t n;
-} weight_peers;
 
 /* The scenario's mass properties.  0, or -1 with err. */
 static int mass_of_scenario(const lcac_fed_options *o, lcac_mass_props *mass, char *err,
@@ -49,57 +42,29 @@ static int mass_of_scenario(const lcac_fed_options *o, lcac_mass_props *mass, ch
     return rc;
 }
 
-/* Add the names in the status topic (our own reader, read not taken, so
- * the runtime's table is not disturbed) to peers.  The launcher is not a
- * peer to wait for: it outlives the federates it started, waiting for them. */
-static void learn_peers(dds_entity_t reader, const char *self, weight_peers *peers)
-{
-    enum { BATCH = 16 };
-    void *ptrs[BATCH] = {NULL};
-    dds_sample_info_t infos[BATCH];
-    const dds_return_t n = dds_read(reader, ptrs, infos, BATCH, BATCH);
-    for (dds_return_t i = 0; i < n; i++) {
-        const lcac_fom_FederateStatus *s = ptrs[i];
-        if (!infos[i].valid_data || lcac_fed_status_check(s, NULL) != 0 || /* counted by the runtime */
-            strcmp(s->federate, self) == 0 ||
-            strcmp(s->role, "launcher") == 0)
-            continue;
-        size_t k = 0;
-        while (k < peers->n && strcmp(peers->name[k], s->federate) != 0)
-            k++;
-        if (k == peers->n && peers->n < WEIGHT_MAX_PEERS)
-            snprintf(peers->name[peers->n++], sizeof peers->name[0], "%s", s->federate);
-    }
-    if (n > 0)
-        dds_return_loan(reader, ptrs, n);
-}
-
-/* How many known peers are alive now; a name the runtime has not yet
- * filed counts as alive (it is joining). */
-static size_t peers_alive(const lcac_fed *f, weight_peers *peers, size_t *ever)
+/* How many of the peers the runtime admitted are alive now (*seen: how
+ * many it has admitted at all).  The launcher is not a peer to wait for:
+ * it outlives the federates it started, waiting for them; a participant
+ * the runtime refused is no peer at all, so a stale status of one holds
+ * nobody. */
+static size_t peers_alive(const lcac_fed *f, size_t *seen)
 {
     size_t alive_n = 0;
-    *ever = 0;
-    for (size_t k = 0; k < peers->n; k++) {
-        int alive = 0;
-        const int st = lcac_fed_peer_state(f, peers->name[k], &alive);
-        if (st < 0 || alive) {
-            alive_n++;
-            if (st >= 0)
-                peers->ever_alive[k] = 1;
-        }
-        *ever += (size_t)peers->ever_alive[k];
+    *seen = 0;
+    lcac_fed_peer_view v;
+    for (size_t i = 0; lcac_fed_peer_at(f, i, &v) == 0; i++) {
+        if (strcmp(v.role, "launcher") == 0)
+            continue;
+        (*seen)++;
+        alive_n += v.alive != 0;
     }
     return alive_n;
 }
 
 /* Stay joined until the federation has gone (see weight.h).  0, or -1
  * when a peer is refused (err). */
-static int stay(lcac_fed *f, const lcac_fed_options *o, dds_entity_t status_reader, char *err,
-                size_t err_size)
+static int stay(lcac_fed *f, const lcac_fed_options *o, char *err, size_t err_size)
 {
-    weight_peers peers;
-    memset(&peers, 0, sizeof peers);
     double alone_since = lcac_fed_monotonic_s();
     for (;;) {
         if (lcac_fed_poll_peers(f, err, err_size) != 0)
@@ -111,9 +76,8 @@ static int stay(lcac_fed *f, const lcac_fed_options *o, dds_entity_t status_read
             lcac_fed_log(f, "stop requested");
             return 0;
         }
-        learn_peers(status_reader, o->name, &peers);
         size_t ever = 0;
-        const size_t alive = peers_alive(f, &peers, &ever);
+        const size_t alive = peers_alive(f, &ever);
         const double now = lcac_fed_monotonic_s();
         if (alive > 0) {
             alone_since = now;
@@ -152,12 +116,8 @@ int lcac_weight_federate(const lcac_fed_options *o, char *err, size_t err_size)
     const dds_entity_t topic =
         lcac_fed_topic(f, &lcac_fom_WeightBalance_desc, LCAC_TOPIC_WEIGHT_BALANCE);
     const dds_entity_t writer = topic < 0 ? topic : lcac_fed_writer(f, topic, "lcac::static_data");
-    const dds_entity_t st_topic =
-        lcac_fed_topic(f, &lcac_fom_FederateStatus_desc, LCAC_TOPIC_FEDERATE_STATUS);
-    const dds_entity_t st_reader = st_topic < 0 ? st_topic : lcac_fed_reader(f, st_topic, "lcac::status");
-    if (writer < 0 || st_reader < 0) {
-        snprintf(err, err_size, "%s: %s", writer < 0 ? LCAC_TOPIC_WEIGHT_BALANCE : "status reader",
-                 dds_strretcode(writer < 0 ? writer : st_reader));
+    if (writer < 0) {
+        snprintf(err, err_size, "%s: %s", LCAC_TOPIC_WEIGHT_BALANCE, dds_strretcode(writer));
         lcac_fed_resign(f);
         return -1;
     }
@@ -178,7 +138,7 @@ int lcac_weight_federate(const lcac_fed_options *o, char *err, size_t err_size)
                  mass.gc_offset_body_ft[1], mass.gc_offset_body_ft[2]);
     lcac_fed_set_state(f, lcac_fom_READY, 0);
     lcac_fed_set_state(f, lcac_fom_RUNNING, 0);
-    if (stay(f, o, st_reader, err, err_size) != 0)
+    if (stay(f, o, err, err_size) != 0)
         return fail(f, lcac_fom_REFUSED, err, err_size, NULL);
     const dds_return_t ack = dds_wait_for_acks(writer, WEIGHT_ACK_TIMEOUT);
     if (ack != DDS_RETCODE_OK)

@@ -252,7 +252,7 @@ static void scenario_files_beside_the_scenario(void **state)
     snprintf(path, sizeof path, "%s/in_the_way.features", dir);
     FILE *f = fopen(path, "w");
     assert_non_null(f);
-    fprintf(f, "lcac-features 1\ncollision 200 0 15 30 hut\n");
+    fprintf(f, "lcac-features 2\ncollision 200 0 15 30 hut\nend 0 1\n");
     fclose(f);
     snprintf(path, sizeof path, "%s/hut.yaml", dir);
     f = fopen(path, "w");

@@ -19,9 +19,13 @@
 #      the monitor (valid credentials, the same rogue program) reads both
 #      topics, matching exactly the one real writer of each;
 #   3. controls: the same plain rogues on a plain run read CraftState and
-#      their injected forces take over the craft (the CSV departs from
-#      lcac-sim's at its first row); and with valid credentials (the
-#      overland's) the rogue's injected forces do reach the monitor.
+#      their injected forces reach motion, which refuses them (the rogue
+#      publishes no status: no owner of the topic, idl/README.md "Who may
+#      write a topic"), yet their ownership strength takes the instance
+#      from overland, so the run stalls: without security a foreign writer
+#      cannot steer the craft but can still stop it; and with valid
+#      credentials (the overland's) the rogue's injected forces do reach
+#      the monitor.
 # So (2) cannot pass by accident: the rogue program reads and injects when
 # nothing but security is in its way.  Before all that (0): permissions
 # edited after signing make Cyclone refuse the participant, and the
@@ -215,8 +219,11 @@ check "control: the plain rogue reads a plain run's CraftState ($(field ctl_read
   rogue_says ctl_read samples -gt 0
 check "control: the plain rogue's OverlandForces match a plain run's readers" \
   rogue_says ctl_write matched -ge 1
-check "control: ... and take over the craft (the CSV's first row is not lcac-sim's)" bash -c '
-  [ "$(sed -n 2p "$1")" != "" ] && [ "$(sed -n 2p "$1")" != "$(sed -n 2p "$2")" ]' _ \
+check "control: ... which motion refuses, not its topic owner's" \
+  grep -q "lcac_OverlandForces: sample refused: from a participant not admitted" \
+  "$work/plainattack/logs/motion.log"
+check "control: ... and the rows the stalled run wrote are lcac-sim's: the craft was not steered" \
+  bash -c 'n=$(wc -l < "$1"); [ "$n" -ge 1 ] && cmp -s "$1" <(head -n "$n" "$2")' _ \
   "$work/plainattack/trajectory.csv" "$work/sim.csv"
 
 d=$((base + 4)) ex="sec-$$-valid"

@@ -15,6 +15,11 @@ lcac_add_fed_test(test_qos test_qos.c)
 lcac_add_fed_test(test_fom test_fom.c)
 lcac_add_fed_test(test_fed_runtime test_fed_runtime.c)
 lcac_add_fed_test(test_fed_input test_fed_input.c)
+# The range of every field (federates/runtime/fom_ranges.h), and
+# idl/README.md's list of them.
+lcac_add_fed_test(test_fom_ranges test_fom_ranges.c)
+target_compile_definitions(test_fom_ranges PRIVATE
+  LCAC_IDL_README_PATH="${PROJECT_SOURCE_DIR}/idl/README.md")
 
 # The one-command run: lockstep beach equals lcac-sim byte for byte, in
 # either start order (federates/launch/lcac_federation.c).
@@ -43,6 +48,25 @@ add_test(NAME federation_late_joiner
           $<TARGET_FILE:lcac-federation> $<TARGET_FILE:lcac-sim>)
 set_tests_properties(federation_late_joiner PROPERTIES LABELS federation TIMEOUT 600
   RUN_SERIAL ON)
+# A participant outside the federation writing every bad case on every
+# topic of a running exercise (test_foreign_writer.sh).
+add_executable(foreign_writer foreign_writer.c)
+target_link_libraries(foreign_writer PRIVATE lcac_fedrt)
+target_compile_definitions(foreign_writer PRIVATE _POSIX_C_SOURCE=200809L)
+add_test(NAME federation_foreign_writer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_foreign_writer.sh
+          $<TARGET_FILE:lcac-federation> $<TARGET_FILE:lcac-sim> $<TARGET_FILE:foreign_writer>)
+set_tests_properties(federation_foreign_writer PROPERTIES LABELS federation TIMEOUT 600)
+
+# Every federate of a hover under valgrind: no error in any (the sanitizer
+# build runs AddressSanitizer instead, which valgrind cannot host).
+if(NOT LCAC_SANITIZE)
+  add_test(NAME federation_valgrind
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_valgrind.sh $<TARGET_FILE:lcac-federation>
+            $<TARGET_FILE:lcac-sim> $<TARGET_FILE_DIR:lcac-overland>)
+  set_tests_properties(federation_valgrind PROPERTIES LABELS federation TIMEOUT 900)
+endif()
+
 add_test(NAME federation_bad_samples
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_samples.sh
           $<TARGET_FILE:lcac-federation> $<TARGET_FILE:lcac-sim> $<TARGET_FILE:inject_bad>)
@@ -108,3 +132,11 @@ add_test(NAME federation_fleet
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fleet.sh $<TARGET_FILE:lcac-federation>
           $<TARGET_FILE:lcac-sim> $<TARGET_FILE:lcac-motion>)
 set_tests_properties(federation_fleet PROPERTIES LABELS federation TIMEOUT 900 RUN_SERIAL ON)
+
+# lcac-federation checks every file the run names before it starts a
+# federate: a bad terrain database, scenario or feature file is refused at
+# once, with its file and line, and nothing is started.
+add_test(NAME federation_launch_files
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_launch_files.sh $<TARGET_FILE:lcac-federation>
+          ${LCAC_DEPLOY_DIR} ${PROJECT_BINARY_DIR}/core/terrain/beach.ltdb)
+set_tests_properties(federation_launch_files PROPERTIES LABELS federation TIMEOUT 120)

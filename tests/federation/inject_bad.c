@@ -1,7 +1,10 @@
 /*
  * inject_bad - a rogue federate for the bad-samples test
  * (test_bad_samples.sh): joins an exercise as role "rogue" and, for a
- * bounded time, writes samples every federate input must refuse.
+ * bounded time, writes samples every federate input must refuse.  "rogue"
+ * is no role of the federation: every federate refuses the rogue when its
+ * status comes, and each of its samples as not its topic's owner's
+ * (fed_admit.h), before any of its values is looked at.
  *
  *   inject_bad --domain N --exercise NAME [--timeout S] [--behind]
  *

@@ -5,23 +5,22 @@
 # (inject_bad.c, role "rogue") joins a lockstep hover federation and writes
 # such samples on the topics without exclusive ownership: PilotControls
 # (read by propulsion), FanFlow, TerrainMedia, TerrainPoints (overland),
-# PropulsionForces (motion).  Checked: the federation exits 0 with
+# PropulsionForces (motion).  "rogue" is no role of the federation, so every
+# federate refuses the rogue itself and then each of its samples as not
+# its topic's owner's, whatever it holds (the field ranges are checked by
+# test_fom_ranges.c, the owners by test_fed_input.c and
+# test_foreign_writer.sh).  Checked: the federation exits 0 with
 # lcac-sim's CSV byte for byte; summary.txt reports rejected > 0 for
 # propulsion, overland and motion; each bad sample of the rogue's first
-# round has its "TOPIC: sample refused: ..." line in its reader's log.
+# round has its "TOPIC: sample refused: ..." line, naming its tick or
+# craft, in its reader's log.
 #     bash tests/federation/test_bad_samples.sh LCAC_FEDERATION LCAC_SIM INJECT_BAD
 #
-# Known gaps (reported by the test as KNOWN GAP, not counted as failures;
-# a PASS once fixed):
-#   overland does not check that a FanFlow or TerrainMedia tick is a 30 Hz
-#   frame, nor that a TerrainPoints tick is a 50 Hz frame (a multiple of
-#   3): such a sample is filed, never read by a step, and neither counted
-#   nor logged (federates/overland/overland.c, check_fan, check_media,
-#   check_points).
-# Not covered here: the recorder's CSV takes the last sample received of
-# each (craft, tick) without any check (federates/recorder/recorder.c,
-# last_of), so a NaN sample for craft 1 at a tick the federation has
-# already passed reaches trajectory.csv (inject_bad --behind shows it).
+# The recorder checks every sample as the federates do and keeps a refused
+# one out of its topic's table (in its table refused instead), so a NaN
+# sample for craft 1 at a tick the federation has already passed
+# (inject_bad --behind) never reaches trajectory.csv; summary.txt's line
+# "recorder refused:" counts them per topic.
 set -uo pipefail
 
 if [ $# -ne 3 ]; then
@@ -40,10 +39,9 @@ trap cleanup EXIT
 # rogue): Cyclone's default MaxAutoParticipantIndex (9) leaves no spare,
 # and a participant of another run on this host would take the last one.
 export CYCLONEDDS_URI=${CYCLONEDDS_URI:-'<General><Interfaces><NetworkInterface name="lo"/></Interfaces></General><Discovery><MaxAutoParticipantIndex>30</MaxAutoParticipantIndex></Discovery>'}
-passed=0 failed=0 gaps=0
+passed=0 failed=0
 pass() { echo "PASS: $1"; passed=$((passed + 1)); }
 fail() { echo "FAIL: $1"; failed=$((failed + 1)); }
-gap() { echo "KNOWN GAP: $1"; gaps=$((gaps + 1)); }
 
 # Domain 232 is this test's own (the launcher's default range is 120..230).
 domain=232
@@ -119,22 +117,11 @@ bad_exit=$(sed -n '/^federates:/,$p' "$dir/summary.txt" 2>/dev/null | grep -vE '
   || fail "summary.txt: a federate did not exit 0: $bad_exit"
 
 # Each sample of the rogue's first round: "expect TOPIC READER NEEDLE".
-# A NEEDLE "tick N" with N > 0 not a multiple of 15 is a tick that is not
-# a frame (the rogue's frame ticks are multiples of 15).
-known_gap() { # topic needle: 1 when this refusal is a known gap
-  local topic=$1 needle=$2 tick
-  tick=${needle#tick }
-  [ "$tick" != "$needle" ] && [ "$tick" -gt 0 ] && [ $((tick % 15)) -ne 0 ] || return 1
-  case $topic in lcac_FanFlow|lcac_TerrainMedia|lcac_TerrainPoints) return 0 ;; esac
-  return 1
-}
 expects=0
 while read -r _ topic reader needle; do
   expects=$((expects + 1))
   if grep -qE "${topic}: sample refused: (.* )?${needle}([^0-9]|\$)" "$dir/logs/$reader.log" 2>/dev/null; then
     pass "$reader refused $topic ($needle): $(grep -E "${topic}: sample refused: (.* )?${needle}([^0-9]|\$)" "$dir/logs/$reader.log" | head -1 | sed 's/.*sample refused: //')"
-  elif known_gap "$topic" "$needle"; then
-    gap "$reader accepts $topic at $needle (not a frame): not refused, counted or logged"
   else
     fail "$reader's log has no refusal of $topic ($needle)"
   fi
@@ -148,5 +135,5 @@ if [ $failed -ne 0 ]; then
   done
   echo "--- rogue"; tail -5 "$work/rogue.err"
 fi
-echo "$passed passed, $failed failed ($gaps known gaps)"
+echo "$passed passed, $failed failed"
 [ $failed -eq 0 ]

@@ -9,6 +9,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -23,12 +24,12 @@ static void pause_ms(int ms)
     nanosleep(&ts, NULL);
 }
 
-static lcac_fed *join_set(const char *name, const char *exercise, int domain, int first,
-                         int count)
+static lcac_fed *join_role(const char *name, const char *role, const char *exercise, int domain,
+                           int first, int count)
 {
     lcac_fed_options o;
     memset(&o, 0, sizeof o);
-    snprintf(o.role, sizeof o.role, "test");
+    snprintf(o.role, sizeof o.role, "%s", role);
     snprintf(o.name, sizeof o.name, "%s", name);
     o.domain_id = domain;
     snprintf(o.exercise, sizeof o.exercise, "%s", exercise);
@@ -36,12 +37,21 @@ static lcac_fed *join_set(const char *name, const char *exercise, int domain, in
     o.craft_count = count;
     snprintf(o.qos_path, sizeof o.qos_path, "%s", LCAC_QOS_FILE_PATH);
     o.timeout_s = 5.0;
-    o.quiet = 1;
+    o.quiet = getenv("TEST_VERBOSE") == NULL;
     char err[512];
     lcac_fed *f = lcac_fed_join(&o, err, sizeof err);
     if (!f)
         fail_msg("join: %s", err);
     return f;
+}
+
+/* The reader of these tests is an overland federate; the writer is the
+ * role that owns the topic (motion's states, media's terrain media). */
+static lcac_fed *join_set(const char *name, const char *exercise, int domain, int first,
+                         int count)
+{
+    const char *role = strcmp(name, "reader") == 0 ? "overland" : "motion";
+    return join_role(name, role, exercise, domain, first, count);
 }
 
 static lcac_fed *join(const char *name, const char *exercise)
@@ -58,6 +68,18 @@ static int state_finite(const void *sample, char *why, size_t why_size)
             return -1;
         }
     return 0;
+}
+
+/* f's input of the states of craft first.. (its craft count), NaN refused. */
+static void state_input(lcac_fed_input *in, lcac_fed *f, int first)
+{
+    char err[512];
+    assert_int_equal(lcac_fed_input_init(in, f, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE,
+                                         "lcac::forces_owned_primary", sizeof(lcac_fom_CraftState),
+                                         offsetof(lcac_fom_CraftState, tick),
+                                         offsetof(lcac_fom_CraftState, craft_id), first,
+                                         state_finite, err, sizeof err),
+                     0);
 }
 
 static void write_state(dds_entity_t w, int craft, long long tick, double north)
@@ -78,13 +100,7 @@ static void ticks_kept_and_bad_samples_refused(void **state)
     snprintf(exercise, sizeof exercise, "input-%ld", (long)getpid());
     lcac_fed *f = join("reader", exercise);
     lcac_fed_input in;
-    char err[512];
-    assert_int_equal(lcac_fed_input_init(&in, f, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE,
-                                         "lcac::forces_owned_primary", sizeof(lcac_fom_CraftState),
-                                         offsetof(lcac_fom_CraftState, tick),
-                                         offsetof(lcac_fom_CraftState, craft_id), 1, state_finite,
-                                         err, sizeof err),
-                     0);
+    state_input(&in, f, 1);
     lcac_fed *g = join("writer", exercise);
     const dds_entity_t t = lcac_fed_topic(g, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE);
     const dds_entity_t w = lcac_fed_writer(g, t, "lcac::forces_owned_primary");
@@ -145,7 +161,7 @@ static void sequences_are_owned(void **state)
                                          offsetof(lcac_fom_TerrainMedia, craft_id), 1, NULL, err,
                                          sizeof err),
                      0);
-    lcac_fed *g = join("writer", exercise);
+    lcac_fed *g = join_role("writer", "media", exercise, 102, 1, 1);
     const dds_entity_t t = lcac_fed_topic(g, &lcac_fom_TerrainMedia_desc, LCAC_TOPIC_TERRAIN_MEDIA);
     const dds_entity_t w = lcac_fed_writer(g, t, "lcac::state_30hz");
     dds_publication_matched_status_t m = {0};
@@ -195,13 +211,7 @@ static void a_set_of_craft(void **state)
     snprintf(exercise, sizeof exercise, "set-%ld", (long)getpid());
     lcac_fed *f = join_set("reader", exercise, 128, 5, 3);
     lcac_fed_input in;
-    char err[512];
-    assert_int_equal(lcac_fed_input_init(&in, f, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE,
-                                         "lcac::forces_owned_primary", sizeof(lcac_fom_CraftState),
-                                         offsetof(lcac_fom_CraftState, tick),
-                                         offsetof(lcac_fom_CraftState, craft_id), 5, state_finite,
-                                         err, sizeof err),
-                     0);
+    state_input(&in, f, 5);
     assert_int_equal(in.craft_count, 3);
     lcac_fed *g = join_set("writer", exercise, 128, 1, 1);
     const dds_entity_t t = lcac_fed_topic(g, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE);
@@ -252,12 +262,136 @@ static void a_set_of_craft(void **state)
     lcac_fed_resign(f);
 }
 
+static dds_entity_t matched_state_writer(lcac_fed *g)
+{
+    const dds_entity_t t = lcac_fed_topic(g, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE);
+    const dds_entity_t w = lcac_fed_writer(g, t, "lcac::forces_owned_primary");
+    assert_true(w > 0);
+    dds_publication_matched_status_t m = {0};
+    for (int i = 0; i < 500 && m.current_count == 0; i++) {
+        dds_get_publication_matched_status(w, &m);
+        pause_ms(10);
+    }
+    assert_true(m.current_count > 0);
+    return w;
+}
+
+/* Poll (bounded) until the input has refused n samples. */
+static void await_rejected(lcac_fed_input *in, long long n)
+{
+    for (int i = 0; i < 500 && in->rejected < n; i++) {
+        lcac_fed_input_poll(in);
+        pause_ms(10);
+    }
+}
+
+static dds_entity_t matched_fan_writer(lcac_fed *g)
+{
+    const dds_entity_t t = lcac_fed_topic(g, &lcac_fom_FanFlow_desc, LCAC_TOPIC_FAN_FLOW);
+    const dds_entity_t w = lcac_fed_writer(g, t, "lcac::state_30hz");
+    assert_true(w > 0);
+    dds_publication_matched_status_t m = {0};
+    for (int i = 0; i < 500 && m.current_count == 0; i++) {
+        dds_get_publication_matched_status(w, &m);
+        pause_ms(10);
+    }
+    assert_true(m.current_count > 0);
+    return w;
+}
+
+static void write_fan(dds_entity_t w, long long tick, double q_cfs)
+{
+    lcac_fom_FanFlow s;
+    memset(&s, 0, sizeof s);
+    s.craft_id = 1;
+    s.tick = tick;
+    s.q_cfs = q_cfs;
+    assert_true(dds_write(w, &s) == DDS_RETCODE_OK);
+}
+
+/* Each topic from its owner only: fan flows written by a visual federate
+ * (a role of the federation that does not publish them) and by a
+ * participant of a role the federation does not have are refused and
+ * counted, whatever their values, and cannot replace the owner's sample
+ * of the same tick (FanFlow has shared ownership: DDS delivers every
+ * writer's sample). */
+static void samples_from_their_owner_only(void **state)
+{
+    (void)state;
+    char exercise[64];
+    snprintf(exercise, sizeof exercise, "owner-%ld", (long)getpid());
+    lcac_fed *f = join("reader", exercise);
+    lcac_fed_input in;
+    char err[512];
+    assert_int_equal(lcac_fed_input_init(&in, f, &lcac_fom_FanFlow_desc, LCAC_TOPIC_FAN_FLOW,
+                                         "lcac::state_30hz", sizeof(lcac_fom_FanFlow),
+                                         offsetof(lcac_fom_FanFlow, tick),
+                                         offsetof(lcac_fom_FanFlow, craft_id), 1, NULL, err,
+                                         sizeof err),
+                     0);
+    lcac_fed *owner = join_role("writer", "propulsion", exercise, 102, 1, 1);
+    lcac_fed *visual = join_role("vis", "visual", exercise, 102, 1, 1);
+    lcac_fed *rogue = join_role("rogue", "rogue", exercise, 102, 1, 1);
+    const dds_entity_t w = matched_fan_writer(owner);
+    const dds_entity_t wv = matched_fan_writer(visual);
+    const dds_entity_t wr = matched_fan_writer(rogue);
+    write_fan(w, 0, 1.0);
+    assert_non_null(lcac_fed_input_wait(&in, 0, 5.0));
+    write_fan(wv, 5, 555.0);
+    write_fan(wr, 5, 666.0);
+    write_fan(w, 5, 5.0);
+    write_fan(wv, 5, 777.0); /* after the owner's: would replace it */
+    const lcac_fom_FanFlow *s = lcac_fed_input_wait(&in, 5, 5.0);
+    assert_non_null(s);
+    await_rejected(&in, 3);
+    assert_int_equal(in.rejected, 3);
+    assert_int_equal(in.unowned, 3);
+    s = lcac_fed_input_get(&in, 5);
+    assert_true(s->q_cfs == 5.0);
+    assert_int_equal(lcac_fed_peers_refused(f), 1); /* the rogue's role */
+    assert_int_equal(lcac_fed_peer_state(f, "rogue", NULL), -1);
+    lcac_fed_input_fini(&in);
+    lcac_fed_resign(rogue);
+    lcac_fed_resign(visual);
+    lcac_fed_resign(owner);
+    lcac_fed_resign(f);
+}
+
+/* The owner's own far-future ticks fill the ring (70 of them, more than
+ * it holds): the full ring gives up those beyond the window, counted, and
+ * the tick the step waits for still comes. */
+static void a_far_future_flood_never_stalls(void **state)
+{
+    (void)state;
+    char exercise[64];
+    snprintf(exercise, sizeof exercise, "flood-%ld", (long)getpid());
+    lcac_fed *f = join("reader", exercise);
+    lcac_fed_input in;
+    state_input(&in, f, 1);
+    lcac_fed *g = join("writer", exercise);
+    const dds_entity_t w = matched_state_writer(g);
+    write_state(w, 1, 0, 0.0);
+    assert_non_null(lcac_fed_input_wait(&in, 0, 5.0));
+    for (long long k = 0; k < 70; k++)
+        write_state(w, 1, 1000000 + 5 * k, 1.0);
+    write_state(w, 1, 5, 5.0);
+    const lcac_fom_CraftState *s = lcac_fed_input_wait(&in, 5, 5.0);
+    assert_non_null(s);
+    assert_true(s->pos_ned_ft[0] == 5.0);
+    assert_true(in.rejected >= 64 - LCAC_FED_INPUT_SLOTS / 4);
+    lcac_fed_input_fini(&in);
+    lcac_fed_resign(g);
+    lcac_fed_resign(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(ticks_kept_and_bad_samples_refused),
         cmocka_unit_test(sequences_are_owned),
         cmocka_unit_test(a_set_of_craft),
+        cmocka_unit_test(samples_from_their_owner_only),
+        cmocka_unit_test(a_far_future_flood_never_stalls),
     };
     const int rc = cmocka_run_group_tests(tests, NULL, NULL);
     dds_delete(DDS_CYCLONEDDS_HANDLE);

@@ -61,6 +61,7 @@
 #include <dds/dds.h>
 
 #include "fed.h"
+#include "fed_admit.h"
 #include "fom.h"
 #include "qos.h"
 
@@ -243,12 +244,16 @@ static void raw_close(raw_fed *r)
 }
 
 /* Poll f until it refuses (1, message in err) or the time is up (0). */
-static int wait_refusal(lcac_fed *f, char *err, size_t err_size, double timeout_s)
+/* Poll f's peers (bounded) until it has refused n participants; each
+ * poll must succeed: a refused peer never makes f refuse itself. */
+static int wait_refusals(lcac_fed *f, long long n, double timeout_s)
 {
     const double end = now_s() + timeout_s;
     const long max_polls = (long)(timeout_s * 1e9 / POLL_NS) + 2;
+    char err[512];
     for (long k = 0; k < max_polls && now_s() < end; k++) {
-        if (lcac_fed_poll_peers(f, err, err_size) != 0)
+        assert_int_equal(lcac_fed_poll_peers(f, err, sizeof err), 0);
+        if (lcac_fed_peers_refused(f) >= n)
             return 1;
         nap();
     }
@@ -491,6 +496,9 @@ static void status_ticks_at_most_every_20_ms(void **state)
 
 /* ---- hashes --------------------------------------------------------------- */
 
+/* The newcomer from another object model is refused, never the running
+ * federate: it is ignored (not a peer, its role not READY), counted, and
+ * the federate polls on as before; the message names both hashes. */
 static void other_object_model_refused(void **state)
 {
     (void)state;
@@ -502,34 +510,64 @@ static void other_object_model_refused(void **state)
     const uint64_t mine = lcac_fom_hash(), theirs = mine ^ UINT64_C(0x00ff00ff00ff00ff);
     raw_write(&r, "alien", "motion", lcac_fom_READY, theirs, 0);
 
-    char err[512] = "", hex[32];
-    assert_true(wait_refusal(a, err, sizeof err, WAIT_S));
-    assert_contains(err, "federate 'ov' refused");
-    assert_contains(err, "object model");
-    assert_contains(err, "'alien'");
-    snprintf(hex, sizeof hex, "0x%016" PRIx64, mine);
-    assert_contains(err, hex);
-    snprintf(hex, sizeof hex, "0x%016" PRIx64, theirs);
-    assert_contains(err, hex);
-    assert_contains(err, "idl/lcac.idl");
-    /* the refusal holds while the peer is there ... */
-    err[0] = '\0';
-    assert_int_equal(lcac_fed_poll_peers(a, err, sizeof err), -1);
-    assert_contains(err, "'alien'");
-    /* ... a role it claims is not READY for the synchronisation point ... */
+    assert_true(wait_refusals(a, 1, WAIT_S));
+    assert_int_equal(lcac_fed_peer_state(a, "alien", NULL), -1);
+    char err[512];
     const char *const motion[] = {"motion"};
     assert_int_equal(lcac_fed_wait_for_roles(a, motion, 1, 0.1, err, sizeof err), -1);
-    /* ... and ends when it leaves */
-    raw_dispose(&r, "alien");
-    int ok = 0;
-    for (int k = 0; k < 500 && !ok; k++) {
-        ok = lcac_fed_poll_peers(a, err, sizeof err) == 0;
-        if (!ok)
-            nap();
+    assert_contains(err, "motion");
+    /* logged once, counted once: more of its statuses change nothing */
+    raw_write(&r, "alien", "motion", lcac_fom_RUNNING, theirs, 0);
+    for (int k = 0; k < 20; k++) {
+        assert_int_equal(lcac_fed_poll_peers(a, err, sizeof err), 0);
+        nap();
     }
-    assert_true(ok);
+    assert_int_equal(lcac_fed_peers_refused(a), 1);
+    assert_int_equal(lcac_fed_peer_state(a, "alien", NULL), -1);
     raw_close(&r);
     lcac_fed_resign(a);
+}
+
+/* What a refusal says: the hashes, the role and its holder. */
+static void refusal_names_the_reason(void **state)
+{
+    (void)state;
+    lcac_fom_FederateStatus s;
+    raw_status(&s, "alien", "motion", lcac_fom_READY, UINT64_C(0x1234), UINT64_C(0x99));
+    char msg[200], hex[32];
+    assert_int_equal(lcac_fed_admit_check(&s, UINT64_C(0xabcd), 0, "ov", "overland", NULL, 0,
+                                          msg, sizeof msg), -1);
+    assert_contains(msg, "object model");
+    snprintf(hex, sizeof hex, "0x%016" PRIx64, UINT64_C(0x1234));
+    assert_contains(msg, hex);
+    snprintf(hex, sizeof hex, "0x%016" PRIx64, UINT64_C(0xabcd));
+    assert_contains(msg, hex);
+    s.fom_hash = UINT64_C(0xabcd);
+    assert_int_equal(lcac_fed_admit_check(&s, UINT64_C(0xabcd), UINT64_C(0x77), "ov", "overland",
+                                          NULL, 0, msg, sizeof msg), -1);
+    assert_contains(msg, "terrain");
+    assert_int_equal(lcac_fed_admit_check(&s, UINT64_C(0xabcd), 0, "ov", "overland", NULL, 0,
+                                          msg, sizeof msg), 0);
+    /* motion: two claims (primary and standby); a third is refused */
+    const lcac_fed_claim two[] = {{"mo", "motion"}, {"mo-standby", "motion"}};
+    assert_int_equal(lcac_fed_admit_check(&s, UINT64_C(0xabcd), 0, "ov", "overland", two, 1,
+                                          msg, sizeof msg), 0);
+    assert_int_equal(lcac_fed_admit_check(&s, UINT64_C(0xabcd), 0, "ov", "overland", two, 2,
+                                          msg, sizeof msg), -1);
+    assert_contains(msg, "role 'motion' is held by 'mo-standby'");
+    /* the same name again is that federate restarted, not a second claim */
+    const lcac_fed_claim self_again[] = {{"alien", "motion"}, {"mo", "motion"}};
+    assert_int_equal(lcac_fed_admit_check(&s, UINT64_C(0xabcd), 0, "ov", "overland", self_again,
+                                          2, msg, sizeof msg), 0);
+    /* one recorder */
+    raw_status(&s, "rec2", "recorder", lcac_fom_READY, UINT64_C(0xabcd), 0);
+    const lcac_fed_claim rec[] = {{"recorder", "recorder"}};
+    assert_int_equal(lcac_fed_admit_check(&s, UINT64_C(0xabcd), 0, "ov", "overland", rec, 1, msg,
+                                          sizeof msg), -1);
+    raw_status(&s, "x", "rogue", lcac_fom_READY, UINT64_C(0xabcd), 0);
+    assert_int_equal(lcac_fed_admit_check(&s, UINT64_C(0xabcd), 0, "ov", "overland", NULL, 0, msg,
+                                          sizeof msg), -1);
+    assert_contains(msg, "not a role of the federation");
 }
 
 /* ---- status samples range-checked ------------------------------- */
@@ -673,26 +711,24 @@ static void other_terrain_refused_only_when_both_have_one(void **state)
     assert_true(wait_peer(a, b, "mo", -2, 1, WAIT_S));
     assert_true(wait_peer(b, a, "ov", -2, 1, WAIT_S));
 
-    raw_fed r;
+    raw_fed r, r2;
     raw_open(&r, 95, ex, NULL);
+    raw_open(&r2, 95, ex, NULL);
     /* a peer without a terrain database: no refusal */
     raw_write(&r, "plain", "media", lcac_fom_READY, lcac_fom_hash(), 0);
     assert_true(wait_peer(a, b, "plain", lcac_fom_READY, 1, WAIT_S));
     assert_true(wait_peer(b, a, "plain", lcac_fom_READY, 1, WAIT_S));
 
-    /* another terrain database: a (which has one) refuses, b (none) does not */
-    raw_write(&r, "terra", "visual", lcac_fom_READY, lcac_fom_hash(), t_raw);
-    char err[512] = "", hex[32];
-    assert_true(wait_refusal(a, err, sizeof err, WAIT_S));
-    assert_contains(err, "federate 'ov' refused");
-    assert_contains(err, "terrain");
-    assert_contains(err, "'terra'");
-    snprintf(hex, sizeof hex, "0x%016" PRIx64, t_a);
-    assert_contains(err, hex);
-    snprintf(hex, sizeof hex, "0x%016" PRIx64, t_raw);
-    assert_contains(err, hex);
+    /* another terrain database: a (which has one) refuses it and goes on,
+     * b (none) admits it */
+    raw_write(&r2, "terra", "visual", lcac_fom_READY, lcac_fom_hash(), t_raw);
     assert_true(wait_peer(b, NULL, "terra", lcac_fom_READY, 1, WAIT_S));
+    assert_true(wait_refusals(a, 1, WAIT_S));
+    assert_int_equal(lcac_fed_peer_state(a, "terra", NULL), -1);
+    assert_int_equal(lcac_fed_peers_refused(b), 0);
+    assert_int_equal(lcac_fed_peer_state(a, "plain", NULL), lcac_fom_READY);
 
+    raw_close(&r2);
     raw_close(&r);
     lcac_fed_resign(b);
     lcac_fed_resign(a);
@@ -844,7 +880,7 @@ static void control_in_serial_order_and_stop(void **state)
     assert_true(wait_peer(s, a, "ov", -2, 1, WAIT_S));
     lcac_fom_FederationControl cmd;
     assert_int_equal(lcac_fed_next_control(a, &cmd), 0);
-    write_control(w, 2, lcac_fom_FREEZE, 10);
+    write_control(w, 2, lcac_fom_FREEZE, 45);
     write_control(w, 1, lcac_fom_START, 0);
     assert_int_equal(dds_wait_for_acks(w, DDS_SECS(5)), DDS_RETCODE_OK);
     assert_true(wait_control(a, &cmd));
@@ -855,10 +891,10 @@ static void control_in_serial_order_and_stop(void **state)
     }
     assert_int_equal(cmd.serial, 2);
     assert_int_equal(cmd.command, lcac_fom_FREEZE);
-    assert_int_equal(cmd.tick, 10);
+    assert_int_equal(cmd.tick, 45);
     assert_string_equal(cmd.argument, "arg2");
     /* a repeat (or an older serial) is dropped */
-    write_control(w, 2, lcac_fom_FREEZE, 10);
+    write_control(w, 2, lcac_fom_FREEZE, 45);
     write_control(w, 1, lcac_fom_START, 0);
     assert_int_equal(dds_wait_for_acks(w, DDS_SECS(5)), DDS_RETCODE_OK);
     for (int k = 0; k < 20; k++) {
@@ -874,6 +910,8 @@ static void control_in_serial_order_and_stop(void **state)
     write_control(w, 11, lcac_fom_STOP, -7);               /* a command's tick < 0 */
     write_control(w, -5, lcac_fom_STOP, 30);               /* a request with a tick */
     write_control(w, 0, lcac_fom_STOP, 30);                /* serial 0 */
+    write_control(w, 12, lcac_fom_RUN, 50);                /* off the 45-tick grid */
+    write_control(w, 13, lcac_fom_RESET, 0);               /* before the FREEZE at 45 */
     assert_int_equal(dds_wait_for_acks(w, DDS_SECS(5)), DDS_RETCODE_OK);
     for (int k = 0; k < 20; k++) {
         assert_int_equal(lcac_fed_next_control(a, &cmd), 0);
@@ -881,9 +919,34 @@ static void control_in_serial_order_and_stop(void **state)
         nap();
     }
     assert_false(lcac_fed_should_stop(a));
-    /* a request (serial < 0, tick -1) goes to the request queue, not the commands */
-    write_control(w, -6, lcac_fom_FREEZE, -1);
+    /* commands from anyone but the instructor are refused (the overland
+     * federate's own writer here; test_foreign_writer.sh sends them from a
+     * participant with no status at all), and a request from the instructor
+     * instead of the console too */
+    dds_entity_t wa = lcac_fed_writer(a, lcac_fed_topic(a, &lcac_fom_FederationControl_desc,
+                                                        LCAC_TOPIC_FEDERATION_CONTROL),
+                                      "lcac::control");
+    assert_true(wa > 0);
+    write_control(wa, 20, lcac_fom_STOP, 90);
+    write_control(w, -6, lcac_fom_FREEZE, -1); /* a request, but from the instructor */
+    assert_int_equal(dds_wait_for_acks(wa, DDS_SECS(5)), DDS_RETCODE_OK);
     assert_int_equal(dds_wait_for_acks(w, DDS_SECS(5)), DDS_RETCODE_OK);
+    for (int k = 0; k < 20; k++) {
+        assert_int_equal(lcac_fed_next_control(a, &cmd), 0);
+        assert_int_equal(lcac_fed_next_request(a, &cmd), 0);
+        nap();
+    }
+    assert_false(lcac_fed_should_stop(a));
+    /* a request (serial < 0, tick -1) from the console goes to the request
+     * queue, not the commands */
+    lcac_fed *console = join("instructor-console", "console", 98, ex, 0);
+    dds_entity_t wc = lcac_fed_writer(console, lcac_fed_topic(console, &lcac_fom_FederationControl_desc,
+                                                              LCAC_TOPIC_FEDERATION_CONTROL),
+                                      "lcac::control");
+    assert_true(wc > 0);
+    assert_true(wait_peer(a, console, "console", -2, 1, WAIT_S));
+    write_control(wc, -6, lcac_fom_FREEZE, -1);
+    assert_int_equal(dds_wait_for_acks(wc, DDS_SECS(5)), DDS_RETCODE_OK);
     int got_request = 0;
     for (int k = 0; k < 500 && !got_request; k++) {
         assert_int_equal(lcac_fed_next_control(a, &cmd), 0);
@@ -894,6 +957,7 @@ static void control_in_serial_order_and_stop(void **state)
     assert_true(got_request);
     assert_int_equal(cmd.serial, -6);
     assert_int_equal(cmd.command, lcac_fom_FREEZE);
+    lcac_fed_resign(console);
     write_control(w, 3, lcac_fom_STOP, 20);
     assert_true(wait_control(a, &cmd));
     assert_int_equal(cmd.serial, 3);
@@ -1511,6 +1575,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(status_sample_carries_identity_and_counters),
         cmocka_unit_test(status_ticks_at_most_every_20_ms),
         cmocka_unit_test(other_object_model_refused),
+        cmocka_unit_test(refusal_names_the_reason),
         cmocka_unit_test(other_terrain_refused_only_when_both_have_one),
         cmocka_unit_test(status_check_every_field),
         cmocka_unit_test(bad_status_refused_and_counted),

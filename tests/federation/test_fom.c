@@ -55,6 +55,23 @@ extern const size_t lcac_fom_text_len;
 #define NAME_LIMIT 48 /* the IDL's NAME_LEN: characters, without the NUL */
 #define MAX_FEATURES 64
 
+/* The IDL writes array and string bounds as literals, for Fast DDS-Gen,
+ * with the constants declared beside them: they must stay equal. */
+#define COUNT_OF(type, member) (sizeof(((type *)0)->member) / sizeof(((type *)0)->member[0]))
+_Static_assert(COUNT_OF(lcac_fom_TerrainPoints, alt_ft) == lcac_fom_TERRAIN_POINTS &&
+               COUNT_OF(lcac_fom_TerrainPoints, point_tick) == lcac_fom_TERRAIN_POINTS,
+               "TerrainPoints bounds are TERRAIN_POINTS");
+_Static_assert(COUNT_OF(lcac_fom_TerrainMedia, friction_coef) == lcac_fom_SKIRT_SEGMENTS &&
+               COUNT_OF(lcac_fom_TerrainMedia, terrain_type) == lcac_fom_SKIRT_SEGMENTS,
+               "TerrainMedia bounds are SKIRT_SEGMENTS");
+_Static_assert(COUNT_OF(lcac_fom_OverlandForces, terrain_alt_ft) == lcac_fom_GRID_POINTS,
+               "OverlandForces.terrain_alt_ft is GRID_POINTS");
+_Static_assert(sizeof(((lcac_fom_CollisionEvent *)0)->volume) == lcac_fom_NAME_LEN + 1 &&
+               sizeof(((lcac_fom_FederateStatus *)0)->federate) == lcac_fom_NAME_LEN + 1 &&
+               sizeof(((lcac_fom_FederateStatus *)0)->role) == lcac_fom_NAME_LEN + 1 &&
+               sizeof(((lcac_fom_FederationControl *)0)->argument) == lcac_fom_NAME_LEN + 1,
+               "the strings are NAME_LEN");
+
 static dds_entity_t participant;
 
 /* ---- distinct values ------------------------------------------------------ */

@@ -344,7 +344,7 @@ static void collisions_match_brute_force(void **state)
 
 /* ---- the file --------------------------------------------------------- */
 
-#define HDR "lcac-features 1\n"
+#define HDR "lcac-features 2\n"
 
 /* A tiny terrain, 11 x 11 vertices of 41 ft from (0, 0), altitude 0.1 n +
  * 0.05 e + 3, land (type 0) but for a water strip (type 1) north of 328 ft. */
@@ -385,16 +385,18 @@ static void expect_error(const char *text, size_t len, const lcac_terrain_db *te
 static void file_errors_name_file_and_line(void **state)
 {
     (void)state;
-    ERR("", "t.features:1: ", "empty file", "lcac-features 1");
+    ERR("", "t.features:1: ", "empty file", "lcac-features 2");
     ERR("# nothing\n\n   \n", "t.features:3: ", "empty file", NULL);
     ERR("lcac-terrain 1\n", "t.features:1: ", "not a feature file", "lcac-terrain");
     ERR("\n# c\nfeature 1 2 3 4 0\n", "t.features:3: ", "not a feature file", "'feature'");
     ERR("lcac-features\n", "t.features:1: ", "header needs 2 fields", "found 1");
     ERR("lcac-features 1 2\n", "t.features:1: ", "header needs 2 fields", "found 3");
-    ERR("lcac-features 2\n", "t.features:1: ", "unsupported format version '2'", "version 1");
+    ERR("lcac-features 3\n", "t.features:1: ", "unsupported format version '3'", "version 2");
+    ERR("lcac-features 1\nfeature 1 2 3 4 0\n", "t.features:1: ",
+        "format version 1 has no end record", "'lcac-features 2'");
     ERR("lcac-features one\n", "t.features:1: ", "unsupported format version 'one'", NULL);
     ERR(HDR "feature 1 2 3 4 0\nboulder 1 2 3 4 5\n", "t.features:3: ", "unknown record 'boulder'",
-        "'feature' or 'collision'");
+        "'feature', 'collision' or 'end'");
     ERR(HDR "feature 1 2 3 4\n", "t.features:2: ", "feature needs 5 fields", "found 4");
     ERR(HDR "feature 1 2 3 4 0 7\n", "t.features:2: ", "feature needs 5 fields", "found 6");
     ERR(HDR "feature\n", "t.features:2: ", "feature needs 5 fields", "found 0");
@@ -435,7 +437,7 @@ static void file_errors_name_file_and_line(void **state)
     /* bytes: a NUL inside a field, CRLF lines, no final newline */
     static const char nul[] = HDR "feature 1\0 2 3 4 0\n";
     expect_error(nul, sizeof nul - 1, NULL, "t.features:2: ", "NORTH: '1?' is not a number", NULL);
-    ERR("lcac-features 1\r\nfeature 1 2 3 4 0\r\nfeature 1 2 3 0 0", "t.features:3: ",
+    ERR("lcac-features 2\r\nfeature 1 2 3 4 0\r\nfeature 1 2 3 0 0", "t.features:3: ",
         "HEIGHT must not be zero", NULL);
 }
 
@@ -444,7 +446,7 @@ static void file_terrain_errors(void **state)
     (void)state;
     lcac_terrain_db t;
     small_terrain(&t);
-    const char *outside = HDR "feature 10 50 3 4 0\nfeature 500 50 3 4 0\n";
+    const char *outside = HDR "feature 10 50 3 4 0\nfeature 500 50 3 4 0\nend 2 0\n";
     expect_error(outside, strlen(outside), &t, "t.features:3: ",
                  "feature centre (500, 50) is outside the terrain", NULL);
     const char *west = HDR "feature 10 -0.5 3 4 0\n";
@@ -460,7 +462,8 @@ static void file_terrain_errors(void **state)
     assert_true(db.features[1].base_ned_ft[2] == 0.0);
     lcac_feature_db_free(&db);
     /* over land the base sits on the terrain: Down = -altitude */
-    const char *land = HDR "feature 100 200 3 4 7\ncollision 900 900 50 30 tower # off the terrain is fine\n";
+    const char *land = HDR "feature 100 200 3 4 7\ncollision 900 900 50 30 tower # off the terrain is fine\n"
+                           "end 1 1\n";
     assert_int_equal(lcac_feature_db_parse("t", land, strlen(land), &t, &db, err, sizeof err), 0);
     assert_close(db.features[0].base_ned_ft[2], -(0.1 * 100 + 0.05 * 200 + 3.0), 1e-12, "base Down");
     assert_int_equal(db.features[0].type, 7);
@@ -473,11 +476,12 @@ static void file_terrain_errors(void **state)
 static void file_accepts_comments_and_blank_lines(void **state)
 {
     (void)state;
-    const char text[] = "# a feature file\n\n  lcac-features 1   # header\n"
+    const char text[] = "# a feature file\n\n  lcac-features 2   # header\n"
                         "feature\t1200 850 6 4 3   # a boulder\n"
                         "\n   \t\n#feature 1 1 1 1 1\n"
                         "feature 1600 700 19.999 -3 1\r\n"
-                        "collision 2000 1500 500 40 water_tower";
+                        "collision 2000 1500 500 40 water_tower\n"
+                        "end 2 1  # the counts\n# a comment after it";
     lcac_feature_db db;
     char err[256] = "";
     if (lcac_feature_db_parse("ok", text, sizeof text - 1, NULL, &db, err, sizeof err) != 0)
@@ -503,7 +507,7 @@ static void overlap_names_both_lines(void **state)
     ERR(HDR "feature 70 32 3 1 0\nfeature 58 32 3 1 0\nfeature 64 32 3.5 1 0\n", "t.features:4: ",
         "the feature at line 2", "centres 6 ft apart");
     /* cylinders that just touch are allowed; a hair closer is not */
-    const char touch[] = HDR "feature 0 0 2 1 0\nfeature 0 4 2 1 0\nfeature 3 0 1 1 0\n";
+    const char touch[] = HDR "feature 0 0 2 1 0\nfeature 0 4 2 1 0\nfeature 3 0 1 1 0\nend 3 0\n";
     lcac_feature_db db;
     char err[256];
     assert_int_equal(lcac_feature_db_parse("t", touch, sizeof touch - 1, NULL, &db, err, sizeof err), 0);
@@ -512,20 +516,49 @@ static void overlap_names_both_lines(void **state)
         "overlaps the feature at line 2", NULL);
     /* a pile of 50,000 identical cylinders stops at the first pair, fast */
     const size_t pile = 50000, line_len = strlen("feature 7 7 3 1 0\n");
-    char *text = malloc(strlen(HDR) + pile * line_len + 1);
+    char *text = malloc(strlen(HDR) + pile * line_len + 32);
     assert_non_null(text);
     strcpy(text, HDR);
     for (size_t i = 0; i < pile; i++)
         memcpy(text + strlen(HDR) + i * line_len, "feature 7 7 3 1 0\n", line_len);
-    text[strlen(HDR) + pile * line_len] = '\0';
+    snprintf(text + strlen(HDR) + pile * line_len, 32, "end %zu 0\n", pile);
     const clock_t t0 = clock();
     expect_error(text, strlen(text), NULL, "t.features:3: ", "the feature at line 2", NULL);
     assert_true((double)(clock() - t0) / CLOCKS_PER_SEC < 2.0);
     free(text);
     /* collision volumes may overlap anything */
-    const char coll[] = HDR "feature 0 0 2 1 0\ncollision 0 0 50 30 a\ncollision 1 0 50 30 b\n";
+    const char coll[] = HDR "feature 0 0 2 1 0\ncollision 0 0 50 30 a\ncollision 1 0 50 30 b\n"
+                            "end 1 2\n";
     assert_int_equal(lcac_feature_db_parse("t", coll, sizeof coll - 1, NULL, &db, err, sizeof err), 0);
     lcac_feature_db_free(&db);
+}
+
+/* A file cut short, at every byte, is refused with its name and a line;
+ * so are an end record that miscounts and a record after it. */
+static void truncated_file_is_refused(void **state)
+{
+    (void)state;
+    const char text[] = HDR "# a boulder, a log, a tree\nfeature 1200 850 6 4 3\n"
+                        "feature 1400 900 2.5 1.5 2\ncollision 2000 1500 12 40 water_tower\n"
+                        "end 2 1\n";
+    const size_t whole = sizeof text - 1;
+    lcac_feature_db db;
+    char err[256];
+    if (lcac_feature_db_parse("t", text, whole, NULL, &db, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    lcac_feature_db_free(&db);
+    /* the last newline is the only byte that can go */
+    for (size_t cut = 0; cut < whole - 1; cut++)
+        expect_error(text, cut, NULL, "t.features:", "", NULL);
+    ERR(HDR "feature 1 2 3 4 0\n", "t.features:2: ", "no end record: the file is truncated",
+        "'end 1 0'");
+    ERR(HDR "feature 1 2 3 4 0\n# trailing\n\n", "t.features:4: ", "no end record", NULL);
+    ERR(HDR "feature 1 2 3 4 0\nend 2 0\n", "t.features:3: ",
+        "end record counts 2 features and 0 collision volumes, the file has 1 and 0", NULL);
+    ERR(HDR "feature 1 2 3 4 0\nend 1\n", "t.features:3: ", "end needs 2 fields", "found 1");
+    ERR(HDR "feature 1 2 3 4 0\nend 1 x\n", "t.features:3: ", "COLLISIONS: 'x'", NULL);
+    ERR(HDR "end 0 0\nfeature 1 2 3 4 0\n", "t.features:3: ",
+        "record after the end record of line 2", NULL);
 }
 
 /* A 64 ft square listing more features than the media sends per step is
@@ -542,10 +575,13 @@ static void crowded_square_is_refused(void **state)
                                     2 + 8 * i, 2 + 8 * j);
     lcac_feature_db db;
     char err[256];
-    if (lcac_feature_db_parse("t", text, len, NULL, &db, err, sizeof err) != 0)
+    /* the end record after the 64, then in its place one more and its own */
+    const size_t end = (size_t)snprintf(text + len, sizeof text - len, "end 64 0\n");
+    if (lcac_feature_db_parse("t", text, len + end, NULL, &db, err, sizeof err) != 0)
         fail_msg("%s", err);
     lcac_feature_db_free(&db);
-    len += (size_t)snprintf(text + len, sizeof text - len, "# one more\nfeature 60 60 1 1 0\n");
+    len += (size_t)snprintf(text + len, sizeof text - len,
+                            "# one more\nfeature 60 60 1 1 0\nend 65 0\n");
     expect_error(text, len, NULL, "t.features:67: ", "too many features", "65 lie within 60 ft of (32, 32), more than the 64");
     /* the claim behind it */
     make_db(&db, 65);
@@ -603,16 +639,20 @@ static void big_file_round_trip_and_overlap(void **state)
     }
     lcac_feature_db_free(&back);
 
-    /* an extra feature on top of feature 1234 (file line 1234 + 3) */
+    /* an extra feature on top of feature 1234 (file line 1234 + 3), in
+     * place of the end record, and the end record after it */
     const lcac_feature *victim = &db.features[1234];
-    const int extra = snprintf(text + len, 200, "feature %.17g %.17g 1 1 0\n",
-                               victim->base_ned_ft[0] + 0.5, victim->base_ned_ft[1]);
+    const long body = len - (long)snprintf(NULL, 0, "end %zu 3\n", db.n_features);
+    assert_memory_equal(text + body, "end ", 4);
+    const int extra = snprintf(text + body, 200, "feature %.17g %.17g 1 1 0\nend %zu 3\n",
+                               victim->base_ned_ft[0] + 0.5, victim->base_ned_ft[1],
+                               db.n_features + 1);
     char expect[64];
     snprintf(expect, sizeof expect, "the feature at line %d", 1234 + 3);
     char where[64];
     /* header, comment, the features, 3 collision volumes, then the extra */
     snprintf(where, sizeof where, "t.features:%zu: ", db.n_features + 2 + 3 + 1);
-    expect_error(text, (size_t)len + (size_t)extra, NULL, where, "feature overlaps", expect);
+    expect_error(text, (size_t)body + (size_t)extra, NULL, where, "feature overlaps", expect);
     free(text);
     lcac_feature_db_free(&db);
 }
@@ -639,7 +679,7 @@ static void load_from_path(void **state)
     assert_non_null(strstr(err, prefix));
     f = fopen(path, "wb");
     assert_non_null(f);
-    fputs(HDR "feature 1 2 3 4 5\n", f);
+    fputs(HDR "feature 1 2 3 4 5\nend 1 0\n", f);
     fclose(f);
     assert_int_equal(lcac_feature_db_load(path, NULL, &db, err, sizeof err), 0);
     assert_int_equal(db.n_features, 1);
@@ -659,6 +699,7 @@ int main(void)
         cmocka_unit_test(file_terrain_errors),
         cmocka_unit_test(file_accepts_comments_and_blank_lines),
         cmocka_unit_test(overlap_names_both_lines),
+        cmocka_unit_test(truncated_file_is_refused),
         cmocka_unit_test(crowded_square_is_refused),
         cmocka_unit_test(big_file_round_trip_and_overlap),
         cmocka_unit_test(load_from_path),

@@ -929,9 +929,10 @@ static void test_beach_file_and_features(void **st)
     assert_true(lcac_terrain_hash(&back) == lcac_terrain_hash(&db));
     lcac_terrain_free(&back);
 
-    const char text[] = "lcac-features 1\n"
+    const char text[] = "lcac-features 2\n"
                         "feature 300 -200 6 4 3\n"
-                        "feature 1200 0 3 1 2\n";
+                        "feature 1200 0 3 1 2\n"
+                        "end 2 0\n";
     lcac_feature_db fdb;
     if (lcac_feature_db_parse("f.txt", text, sizeof text - 1, &db, &fdb, err, sizeof err) != 0)
         fail_msg("%s", err);

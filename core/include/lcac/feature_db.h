@@ -24,7 +24,9 @@
 #include "lcac/feature.h"
 #include "lcac/terrain.h"
 
-#define LCAC_FEATURE_FORMAT_VERSION 1
+/* 2: the file ends with the record "end FEATURES COLLISIONS", so that a
+ * truncated file is refused rather than read short */
+#define LCAC_FEATURE_FORMAT_VERSION 2
 
 
 typedef struct lcac_feature_db {

@@ -27,10 +27,9 @@ add_custom_command(OUTPUT ${gen_files}
   COMMENT "Fast DDS-Gen: the Fast DDS types of idl/lcac.idl" VERBATIM)
 
 # The generated code is not ours: compiled without our warnings (-w), in a
-# library of its own so our sources keep -Wall -Wextra (-Werror).
-# lcac.cxx is compiled through fastddsgen_types.cxx, which says why.
-add_library(lcac_fastdds_types STATIC fastddsgen_types.cxx ${gen}/lcacPubSubTypes.cxx)
-set_source_files_properties(fastddsgen_types.cxx PROPERTIES OBJECT_DEPENDS "${gen_files}")
+# library of its own so our sources keep -Wall -Wextra (-Werror).  It is
+# compiled as generated, unchanged.
+add_library(lcac_fastdds_types STATIC ${gen}/lcac.cxx ${gen}/lcacPubSubTypes.cxx)
 target_include_directories(lcac_fastdds_types PUBLIC ${gen})
 target_compile_options(lcac_fastdds_types PRIVATE -w)
 target_compile_features(lcac_fastdds_types PUBLIC cxx_std_14)

@@ -1,0 +1,74 @@
+/*
+ * fed_hold.c - samples held while their writer's status is on its way
+ * (fed_hold.h).
+ */
+#include "fed_hold.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "fed_input.h"
+
+static unsigned char *held(const lcac_fed_hold *h, int i)
+{
+    return h->samples + (size_t)i * h->sample_size;
+}
+
+int lcac_fed_hold_init(lcac_fed_hold *h, const dds_topic_descriptor_t *desc, size_t sample_size)
+{
+    memset(h, 0, sizeof *h);
+    h->desc = desc;
+    h->sample_size = sample_size;
+    h->samples = calloc(LCAC_FED_HOLD_SLOTS, sample_size);
+    return h->samples ? 0 : -1;
+}
+
+void lcac_fed_hold_fini(lcac_fed_hold *h)
+{
+    for (int i = 0; h->samples && i < h->n; i++)
+        dds_sample_free(held(h, i), h->desc, DDS_FREE_CONTENTS);
+    free(h->samples);
+    memset(h, 0, sizeof *h);
+}
+
+int lcac_fed_hold_put(lcac_fed_hold *h, void *sample, const dds_sample_info_t *info,
+                      const dds_guid_t *who)
+{
+    if (h->n == LCAC_FED_HOLD_SLOTS)
+        return -1;
+    memcpy(held(h, h->n), sample, h->sample_size);
+    memset(sample, 0, h->sample_size);
+    h->who[h->n] = *who;
+    h->since_s[h->n] = lcac_fed_monotonic_s();
+    h->info[h->n] = *info;
+    h->n++;
+    return 0;
+}
+
+void lcac_fed_hold_review(lcac_fed_hold *h, lcac_fed *f, const char *topic,
+                          lcac_fed_hold_decide_fn decide, void *ctx)
+{
+    lcac_fed_poll_peers(f, NULL, 0); /* the statuses they wait for */
+    const double now = lcac_fed_monotonic_s();
+    int kept = 0;
+    for (int i = 0; i < h->n; i++) {
+        const char *why = NULL;
+        const enum lcac_fed_verdict v =
+            lcac_fed_participant_verdict(f, &h->who[i], topic, now - h->since_s[i], &why);
+        if (v == LCAC_FED_UNKNOWN) {
+            if (kept != i) { /* keep it, in order */
+                memcpy(held(h, kept), held(h, i), h->sample_size);
+                memset(held(h, i), 0, h->sample_size);
+                h->who[kept] = h->who[i];
+                h->since_s[kept] = h->since_s[i];
+                h->info[kept] = h->info[i];
+            }
+            kept++;
+            continue;
+        }
+        decide(ctx, held(h, i), &h->info[i], v, why);
+        dds_sample_free(held(h, i), h->desc, DDS_FREE_CONTENTS);
+        memset(held(h, i), 0, h->sample_size);
+    }
+    h->n = kept;
+}
