@@ -28,5 +28,7 @@ install(TARGETS lcac-instructor)
 add_executable(lcac-deploy launch/lcac_deploy.c launch/deploy_manifest.c)
 target_include_directories(lcac-deploy PRIVATE ${PROJECT_SOURCE_DIR}/core/config)
 target_compile_definitions(lcac-deploy PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
-target_link_libraries(lcac-deploy PRIVATE lcac_config)
+# lcac_simlib: the scenario and everything it names are checked before any
+# federate starts (core/sim/run_files.h).
+target_link_libraries(lcac-deploy PRIVATE lcac_config lcac_simlib)
 install(TARGETS lcac-deploy)

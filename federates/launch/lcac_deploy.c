@@ -47,6 +47,8 @@
 #include <unistd.h>
 
 #include "deploy_manifest.h"
+#include "lcac/config.h"
+#include "run_files.h"
 
 /* snprintf that says whether it fitted: 0, or -1 when cut. */
 static int fit(char *buf, size_t size, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
@@ -496,6 +498,22 @@ static int run_host(const options *o, const char *dir, const lcac_deploy_manifes
     return failed || deploy_signal ? 1 : 0;
 }
 
+/* Everything the federates will read (the built-in craft and types, the
+ * manifest's scenario, its terrain database and feature file) loads here
+ * first, on every host: a bad file is one message with its name and line,
+ * before any federate starts.  0, or -1 with the message printed. */
+static int scenario_check(const char *manifest, const char *scenario)
+{
+    char err[LCAC_ERR_LEN];
+    lcac_run_files files;
+    if (lcac_run_files_load(scenario, NULL, NULL, &files, err, sizeof err) != 0) {
+        fprintf(stderr, "lcac-deploy: %s: scenario %s: %s\n", manifest, scenario, err);
+        return -1;
+    }
+    lcac_run_files_free(&files);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     options o;
@@ -515,6 +533,10 @@ int main(int argc, char **argv)
     }
     if (lcac_deploy_manifest_load(o.manifest, m, err, sizeof err) != 0) {
         fprintf(stderr, "lcac-deploy: %s\n", err);
+        free(m);
+        return 2;
+    }
+    if (scenario_check(o.manifest, m->scenario) != 0) {
         free(m);
         return 2;
     }

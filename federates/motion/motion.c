@@ -181,7 +181,8 @@ static int make_endpoints(motion_fed *m, char *err, size_t err_size)
 
 /* Every role motion reads from, and every role reading CraftState: the
  * state is volatile, so state(0) must not go out before they listen. */
-#define MOTION_STATE_READERS 4 /* overland, propulsion, visual, media */
+/* overland, propulsion, visual, media, the scenario's pilot, the recorder */
+#define MOTION_STATE_READERS (5 + LCAC_FED_RECORDER_READERS)
 
 static int publish_state(motion_fed *m, int k, const lcac_craft_state *s, long long tick,
                          char *err, size_t err_size)

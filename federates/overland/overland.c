@@ -483,11 +483,14 @@ static int run(overland_fed *ov, char *err, size_t err_size)
         return -1;
     lcac_fed_set_state(ov->fed, lcac_fom_READY, 0);
     if (lcac_fed_wait_all_joined(ov->fed, ov->o->timeout_s, err, err_size) != 0 ||
-        /* each writer matched with its reader (motion's forces reader,
-         * propulsion's bag pressure reader): the topics are volatile */
-        lcac_fed_wait_matched(ov->fed, ov->forces_writer, LCAC_TOPIC_OVERLAND_FORCES, 1,
-                              ov->o->timeout_s, err, err_size) != 0 ||
-        lcac_fed_wait_matched(ov->fed, ov->bag_writer, LCAC_TOPIC_BAG_PRESSURE, 1,
+        /* each writer matched with its readers (motion's forces reader,
+         * propulsion's bag pressure reader, the recorder's): the topics
+         * are volatile */
+        lcac_fed_wait_matched(ov->fed, ov->forces_writer, LCAC_TOPIC_OVERLAND_FORCES,
+                              1 + LCAC_FED_RECORDER_READERS, ov->o->timeout_s, err,
+                              err_size) != 0 ||
+        lcac_fed_wait_matched(ov->fed, ov->bag_writer, LCAC_TOPIC_BAG_PRESSURE,
+                              1 + LCAC_FED_RECORDER_READERS,
                               ov->o->timeout_s, err, err_size) != 0)
         return lcac_fed_should_stop(ov->fed) ? 0 : -1;
     for (int k = 0; k < ov->ncraft; k++) {

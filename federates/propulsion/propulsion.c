@@ -417,9 +417,10 @@ int lcac_propulsion_federate(const lcac_fed_options *o, char *err, size_t err_si
     }
     lcac_fed_set_state(p.f, lcac_fom_READY, 0);
     if (lcac_fed_wait_all_joined(p.f, o->timeout_s, err, err_size) != 0 ||
-        lcac_fed_wait_matched(p.f, p.fan_writer, LCAC_TOPIC_FAN_FLOW, 1, o->timeout_s, err,
-                              err_size) != 0 ||
-        lcac_fed_wait_matched(p.f, p.thrust_writer, LCAC_TOPIC_PROPULSION_FORCES, 1,
+        lcac_fed_wait_matched(p.f, p.fan_writer, LCAC_TOPIC_FAN_FLOW,
+                              1 + LCAC_FED_RECORDER_READERS, o->timeout_s, err, err_size) != 0 ||
+        lcac_fed_wait_matched(p.f, p.thrust_writer, LCAC_TOPIC_PROPULSION_FORCES,
+                              1 + LCAC_FED_RECORDER_READERS,
                               o->timeout_s, err, err_size) != 0 ||
         start_values(&p, err, err_size) != 0 ||
         lcac_fed_run_start(&p.run, p.f, lcac_sim_frame_count(&p.sc) * LCAC_FRAME_TICKS,

@@ -116,6 +116,12 @@ dds_entity_t lcac_fed_open_writer(lcac_fed *f, const dds_topic_descriptor_t *des
  * and how many readers matched, or lcac_fed_poll_peers' message, or the
  * stop when the federate is asked to stop first.
  */
+/* The recorder reads every frame topic besides the steps that need it: a
+ * writer counts it among the readers it waits for before its first sample
+ * (the frame topics are volatile, and a frame the recorder misses holds
+ * the run at the recorder's lag gate, fed_run.h). */
+#define LCAC_FED_RECORDER_READERS 1
+
 int lcac_fed_wait_matched(lcac_fed *f, dds_entity_t writer, const char *topic, uint32_t n,
                           double timeout_s, char *err, size_t err_size);
 

@@ -353,7 +353,8 @@ int lcac_scenario_federate_with(const lcac_fed_options *o, const lcac_scenario_f
      * commands (the control topic is kept for late joiners as well) */
     if (lcac_fed_wait_all_joined(s.f, o->timeout_s, err, err_size) != 0 ||
         (s.controls_writer > 0 &&
-         lcac_fed_wait_matched(s.f, s.controls_writer, LCAC_TOPIC_PILOT_CONTROLS, 1,
+         lcac_fed_wait_matched(s.f, s.controls_writer, LCAC_TOPIC_PILOT_CONTROLS,
+                               1 + LCAC_FED_RECORDER_READERS,
                                o->timeout_s, err, err_size) != 0) ||
         lcac_instructor_start(&s.instructor, err, err_size) != 0 ||
         lcac_fed_wait_matched(s.f, lcac_fed_control_writer(s.f), LCAC_TOPIC_FEDERATION_CONTROL,

@@ -82,6 +82,8 @@ bad timeout 's/^hosts:/timeout: -1\nhosts:/' "5: key 'timeout': seconds > 0"
 bad args 's/        args: .*/        args: --db/' "15: key 'hosts[1].federates[3].args'"
 bad empty_host 's/^    federates: \[scenario, weight, visual, media\]/    federates: []/' "8: key 'hosts[0].federates': a host runs at least one federate"
 bad syntax 's/^  - name: b/  - name: b\n  oops/' "11: YAML syntax error: could not find expected ':' (while scanning a simple key at line 10)"
+# the scenario and what it names load before any federate starts
+bad scenario_file 's|^scenario: .*|scenario: /no/such/scenario.yaml|' " scenario /no/such/scenario.yaml: /no/such/scenario.yaml: cannot open"
 printf 'format: lcac-manifest 2\n' > "$work/format.yaml"
 refused format "1: key 'format'"
 
