@@ -861,6 +861,63 @@ static int wait_control(lcac_fed *f, lcac_fom_FederationControl *cmd)
     return 0;
 }
 
+/* Nothing comes from a's control queues for a while, and nothing stops a. */
+static void assert_no_control(lcac_fed *a)
+{
+    lcac_fom_FederationControl cmd;
+    for (int k = 0; k < 20; k++) {
+        assert_int_equal(lcac_fed_next_control(a, &cmd), 0);
+        assert_int_equal(lcac_fed_next_request(a, &cmd), 0);
+        nap();
+    }
+    assert_false(lcac_fed_should_stop(a));
+}
+
+static dds_entity_t control_writer_of(lcac_fed *f)
+{
+    const dds_entity_t w = lcac_fed_writer(
+        f, lcac_fed_topic(f, &lcac_fom_FederationControl_desc, LCAC_TOPIC_FEDERATION_CONTROL),
+        "lcac::control");
+    assert_true(w > 0);
+    return w;
+}
+
+/* A request for a (bounded); no command comes meanwhile. */
+static int wait_request(lcac_fed *a, lcac_fom_FederationControl *cmd)
+{
+    for (int k = 0; k < 500; k++) {
+        assert_int_equal(lcac_fed_next_control(a, cmd), 0);
+        if (lcac_fed_next_request(a, cmd))
+            return 1;
+        nap();
+    }
+    return 0;
+}
+
+/* A late joiner gets the commands given (transient-local control), in
+ * serial order when they arrive together, up to the STOP of serial last. */
+static void late_joiner_gets_the_commands(const char *ex, int32_t last_serial)
+{
+    lcac_fom_FederationControl cmd;
+    lcac_fed *late = join("media", "me", 98, ex, 0);
+    int32_t last = 0;
+    int got = 0;
+    const double end = now_s() + WAIT_S;
+    for (int k = 0; k < 1000 && now_s() < end && last != last_serial; k++) {
+        if (lcac_fed_next_control(late, &cmd)) {
+            assert_true(cmd.serial > last);
+            last = cmd.serial;
+            got++;
+        } else {
+            nap();
+        }
+    }
+    assert_int_equal(last, last_serial);
+    assert_true(got >= 1);
+    assert_true(lcac_fed_should_stop(late));
+    lcac_fed_resign(late);
+}
+
 static void control_in_serial_order_and_stop(void **state)
 {
     (void)state;
@@ -897,11 +954,7 @@ static void control_in_serial_order_and_stop(void **state)
     write_control(w, 2, lcac_fom_FREEZE, 45);
     write_control(w, 1, lcac_fom_START, 0);
     assert_int_equal(dds_wait_for_acks(w, DDS_SECS(5)), DDS_RETCODE_OK);
-    for (int k = 0; k < 20; k++) {
-        assert_int_equal(lcac_fed_next_control(a, &cmd), 0);
-        nap();
-    }
-    assert_false(lcac_fed_should_stop(a));
+    assert_no_control(a);
     /* bad samples are refused: no command of them, and nothing stops */
     /* (an unknown command cannot be written from here: Cyclone 0.10's
      * serializer refuses an enum value outside the type - and leaks its
@@ -913,48 +966,25 @@ static void control_in_serial_order_and_stop(void **state)
     write_control(w, 12, lcac_fom_RUN, 50);                /* off the 45-tick grid */
     write_control(w, 13, lcac_fom_RESET, 0);               /* before the FREEZE at 45 */
     assert_int_equal(dds_wait_for_acks(w, DDS_SECS(5)), DDS_RETCODE_OK);
-    for (int k = 0; k < 20; k++) {
-        assert_int_equal(lcac_fed_next_control(a, &cmd), 0);
-        assert_int_equal(lcac_fed_next_request(a, &cmd), 0);
-        nap();
-    }
-    assert_false(lcac_fed_should_stop(a));
+    assert_no_control(a);
     /* commands from anyone but the instructor are refused (the overland
      * federate's own writer here; test_foreign_writer.sh sends them from a
      * participant with no status at all), and a request from the instructor
      * instead of the console too */
-    dds_entity_t wa = lcac_fed_writer(a, lcac_fed_topic(a, &lcac_fom_FederationControl_desc,
-                                                        LCAC_TOPIC_FEDERATION_CONTROL),
-                                      "lcac::control");
-    assert_true(wa > 0);
+    const dds_entity_t wa = control_writer_of(a);
     write_control(wa, 20, lcac_fom_STOP, 90);
     write_control(w, -6, lcac_fom_FREEZE, -1); /* a request, but from the instructor */
     assert_int_equal(dds_wait_for_acks(wa, DDS_SECS(5)), DDS_RETCODE_OK);
     assert_int_equal(dds_wait_for_acks(w, DDS_SECS(5)), DDS_RETCODE_OK);
-    for (int k = 0; k < 20; k++) {
-        assert_int_equal(lcac_fed_next_control(a, &cmd), 0);
-        assert_int_equal(lcac_fed_next_request(a, &cmd), 0);
-        nap();
-    }
-    assert_false(lcac_fed_should_stop(a));
+    assert_no_control(a);
     /* a request (serial < 0, tick -1) from the console goes to the request
      * queue, not the commands */
     lcac_fed *console = join("instructor-console", "console", 98, ex, 0);
-    dds_entity_t wc = lcac_fed_writer(console, lcac_fed_topic(console, &lcac_fom_FederationControl_desc,
-                                                              LCAC_TOPIC_FEDERATION_CONTROL),
-                                      "lcac::control");
-    assert_true(wc > 0);
+    const dds_entity_t wc = control_writer_of(console);
     assert_true(wait_peer(a, console, "console", -2, 1, WAIT_S));
     write_control(wc, -6, lcac_fom_FREEZE, -1);
     assert_int_equal(dds_wait_for_acks(wc, DDS_SECS(5)), DDS_RETCODE_OK);
-    int got_request = 0;
-    for (int k = 0; k < 500 && !got_request; k++) {
-        assert_int_equal(lcac_fed_next_control(a, &cmd), 0);
-        got_request = lcac_fed_next_request(a, &cmd);
-        if (!got_request)
-            nap();
-    }
-    assert_true(got_request);
+    assert_true(wait_request(a, &cmd));
     assert_int_equal(cmd.serial, -6);
     assert_int_equal(cmd.command, lcac_fom_FREEZE);
     lcac_fed_resign(console);
@@ -965,25 +995,7 @@ static void control_in_serial_order_and_stop(void **state)
     assert_true(lcac_fed_should_stop(a));
     assert_false(lcac_fed_should_stop(s));
 
-    /* a late joiner gets the commands given (transient-local control), in
-     * serial order when they arrive together */
-    lcac_fed *late = join("media", "me", 98, ex, 0);
-    int32_t last = 0;
-    int got = 0;
-    const double end = now_s() + WAIT_S;
-    for (int k = 0; k < 1000 && now_s() < end && last != 3; k++) {
-        if (lcac_fed_next_control(late, &cmd)) {
-            assert_true(cmd.serial > last);
-            last = cmd.serial;
-            got++;
-        } else {
-            nap();
-        }
-    }
-    assert_int_equal(last, 3);
-    assert_true(got >= 1);
-    assert_true(lcac_fed_should_stop(late));
-    lcac_fed_resign(late);
+    late_joiner_gets_the_commands(ex, 3);
     lcac_fed_resign(s);
     lcac_fed_resign(a);
 }
