@@ -42,9 +42,10 @@
  * on an unread sample instead of adding an invalid one.
  *
  * Each status also carries the hash of the object model (lcac_fom_hash(),
- * the IDL text) and of the terrain database; a peer whose hashes differ
- * from this federate's makes lcac_fed_poll_peers fail with a message that
- * names both, for as long as that peer is there.
+ * the IDL text) and of the terrain database; a newcomer whose hashes
+ * differ from this federate's, whose role the federation does not have or
+ * whose role is held already is refused and ignored from then on, its
+ * samples too (fed_admit.h): the federate itself goes on.
  *
  * Time (federates/README.md, the schedule): logical ticks of 1/150 s.  In
  * real time the federate releases each frame at the absolute CLOCK_MONOTONIC time
@@ -86,8 +87,8 @@
 #define FED_TAKE_BATCH 32          /* samples per dds_take */
 #define FED_TAKE_ROUNDS 64         /* dds_take calls per poll, at most */
 #define FED_CONTROL_QUEUE 32       /* control commands held, not yet returned */
-#define FED_ADMIT_GRACE_NS INT64_C(2000000000) /* a control sample waits this long for its
-                                                  writer's status */
+#define FED_ADMIT_GRACE_NS INT64_C(2000000000) /* a sample waits this long for its writer's
+                                                  status (fed_hold.h) */
 #define FED_STATS_FRAMES 4096      /* release errors kept for the statistics */
 #define FED_HEARTBEAT_NS INT64_C(1000000000) /* status republished at least this often */
 #define FED_STATUS_TICK_NS INT64_C(20000000) /* a new tick alone goes out at most this often... */
@@ -144,7 +145,6 @@ struct lcac_fed {
     dds_guid_t refused[FED_MAX_REFUSED]; /* participants refused admission (a ring) */
     size_t nrefused;
     long long peers_refused;         /* participants refused admission so far */
-    long long unowned_rejected;      /* samples refused: not from their topic's owner */
     lcac_fed_writer_cache writers;   /* writers' participants (fed_admit.h) */
     int64_t writers_refreshed_ns;    /* the status and control writers last learnt */
 
@@ -882,24 +882,12 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
     return f;
 }
 
+static void control_refuse(lcac_fed *f, const lcac_fom_FederationControl *c, const char *why);
+
 /* Publish RESIGNED (a federate that refused itself keeps REFUSED), then
  * delete everything.  Deleting a reliable writer lingers until its readers
  * have acknowledged what it wrote (Cyclone's WriterLingerDuration, 1 s by
  * default), so the resign reaches them before the writer goes. */
-static void control_refuse(lcac_fed *f, const lcac_fom_FederationControl *c, const char *why);
-
-int lcac_fed_hold_role(lcac_fed *f, const char *role)
-{
-    if (!f || !role || !lcac_fed_admit_role_known(role))
-        return -1;
-    const int len = snprintf(f->held_name, sizeof f->held_name, "%s.%s", f->opts.name, role);
-    if (len < 0 || (size_t)len >= sizeof f->held_name || strlen(role) >= sizeof f->held_role)
-        return -1;
-    memcpy(f->held_role, role, strlen(role) + 1);
-    write_status(f);
-    return 0;
-}
-
 void lcac_fed_resign(lcac_fed *f)
 {
     if (!f)
@@ -913,6 +901,18 @@ void lcac_fed_resign(lcac_fed *f)
                                          "(no status came)");
     lcac_fed_log(f, "resigned");
     fed_free(f);
+}
+
+int lcac_fed_hold_role(lcac_fed *f, const char *role)
+{
+    if (!f || !role || !lcac_fed_admit_role_known(role))
+        return -1;
+    const int len = snprintf(f->held_name, sizeof f->held_name, "%s.%s", f->opts.name, role);
+    if (len < 0 || (size_t)len >= sizeof f->held_name || strlen(role) >= sizeof f->held_role)
+        return -1;
+    memcpy(f->held_role, role, strlen(role) + 1);
+    write_status(f);
+    return 0;
 }
 
 /* ---- entities for the federate's own topics ------------------------------ */
@@ -1136,7 +1136,6 @@ static void peer_instance_state(lcac_fed *f, fed_peer *p, dds_instance_state_t s
     else if (st == DDS_IST_NOT_ALIVE_DISPOSED)
         peer_gone(f, p, "lost liveliness (its status disposed without a resign)");
 }
-
 
 static int refused_before(const lcac_fed *f, const dds_guid_t *participant)
 {
@@ -1695,23 +1694,23 @@ static void control_queue(lcac_fed *f, const lcac_fom_FederationControl *c)
  * (serial < 0) from the instructor's console: anyone else's are refused
  * and counted, so every federate applies the same commands.  A sample
  * from a participant whose status has not come yet (a console writes its
- * request just after it joins) is held, up to FED_ADMIT_GRACE_NS. */
-enum control_verdict { CONTROL_REFUSED, CONTROL_ACCEPTED, CONTROL_UNKNOWN };
-
-static enum control_verdict control_verdict(lcac_fed *f, const lcac_fom_FederationControl *c,
-                                            const dds_guid_t *who, const char **why)
+ * request just after it joins) is held, as lcac_fed_participant_verdict
+ * says, up to its grace. */
+static enum lcac_fed_verdict control_verdict(lcac_fed *f, const lcac_fom_FederationControl *c,
+                                             const dds_guid_t *who, int64_t since_ns,
+                                             const char **why)
 {
-    const int self = lcac_fed_guid_equal(who, &f->self_guid);
-    if (!self && !peer_by_participant(f, who)) {
-        *why = "from a participant not admitted to the exercise";
-        return refused_before(f, who) ? CONTROL_REFUSED : CONTROL_UNKNOWN;
-    }
-    if (writer_publishes(f, who, self, LCAC_TOPIC_FEDERATION_CONTROL,
+    const enum lcac_fed_verdict v = lcac_fed_participant_verdict(
+        f, who, LCAC_TOPIC_FEDERATION_CONTROL, (double)(mono_ns() - since_ns) / 1e9, why);
+    if (v != LCAC_FED_ADMITTED)
+        return v;
+    if (writer_publishes(f, who, lcac_fed_guid_equal(who, &f->self_guid),
+                         LCAC_TOPIC_FEDERATION_CONTROL,
                          c->serial < 0 ? "instructor-console" : "scenario"))
-        return CONTROL_ACCEPTED;
+        return LCAC_FED_ADMITTED;
     *why = c->serial < 0 ? "a request not from the instructor's console"
                          : "a command not from the instructor (scenario)";
-    return CONTROL_REFUSED;
+    return LCAC_FED_REFUSED;
 }
 
 static void control_refuse(lcac_fed *f, const lcac_fom_FederationControl *c, const char *why)
@@ -1727,12 +1726,10 @@ static void control_take_one(lcac_fed *f, const lcac_fom_FederationControl *c,
                              const dds_guid_t *who, int64_t since_ns)
 {
     const char *why = NULL;
-    enum control_verdict v = control_verdict(f, c, who, &why);
-    if (v == CONTROL_UNKNOWN && mono_ns() - since_ns >= FED_ADMIT_GRACE_NS)
-        v = CONTROL_REFUSED;
-    if (v == CONTROL_ACCEPTED)
+    const enum lcac_fed_verdict v = control_verdict(f, c, who, since_ns, &why);
+    if (v == LCAC_FED_ADMITTED)
         control_queue(f, c);
-    else if (v == CONTROL_REFUSED)
+    else if (v == LCAC_FED_REFUSED)
         control_refuse(f, c, why);
     else if (f->nheld == FED_CONTROL_QUEUE)
         control_refuse(f, c, "from a participant not admitted to the exercise (too many held)");

@@ -202,8 +202,8 @@ long long lcac_fed_status_rejected(const lcac_fed *f);
 
 /* Synchronisation point: wait until every role in roles[0..n) has a
  * federate READY or RUNNING (polling peers), at most timeout_s.  0, or -1
- * with a message listing the roles still missing (or, when a peer is
- * refused on the way, lcac_fed_poll_peers' message).  This federate's own
+ * with a message listing the roles still missing (or the stop).  A peer
+ * refused admission (fed_admit.h) never counts.  This federate's own
  * role counts when its own state is READY or RUNNING. */
 int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, double timeout_s,
                             char *err, size_t err_size);
@@ -213,8 +213,7 @@ int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, dou
  * (stopped or starved past its lease), has published a tick of at least
  * min_tick, at most timeout_s.  0 when none is behind (or there is
  * none), 1 when one still is after timeout_s (*behind its tick), -1 with
- * lcac_fed_poll_peers' message when a peer is refused or this federate is
- * told to stop. */
+ * a message when this federate is told to stop. */
 int lcac_fed_wait_role_tick(lcac_fed *f, const char *role, long long min_tick, double timeout_s,
                             long long *behind, char *err, size_t err_size);
 

@@ -108,19 +108,19 @@ dds_entity_t lcac_fed_open_writer(lcac_fed *f, const dds_topic_descriptor_t *des
                                   const char *topic, const char *profile, char *err,
                                   size_t err_size);
 
-/*
- * A volatile topic's sample written before its reader is matched never
- * reaches it: wait until writer has at least n matched readers, polling the
- * peers meanwhile (their heartbeat, and a refusal of a peer whose hashes
- * differ), at most timeout_s.  0; or -1 with a message in err: the topic
- * and how many readers matched, or lcac_fed_poll_peers' message, or the
- * stop when the federate is asked to stop first.
- */
 /* The recorder reads every frame topic besides the steps that need it: a
  * writer counts it among the readers it waits for before its first sample
  * (the frame topics are volatile, and a frame the recorder misses holds
  * the run at the recorder's lag gate, fed_run.h). */
 #define LCAC_FED_RECORDER_READERS 1
+
+/*
+ * A volatile topic's sample written before its reader is matched never
+ * reaches it: wait until writer has at least n matched readers, polling the
+ * peers meanwhile (their heartbeat and admission), at most timeout_s.  0;
+ * or -1 with a message in err: the topic and how many readers matched, or
+ * the stop when the federate is asked to stop first.
+ */
 
 int lcac_fed_wait_matched(lcac_fed *f, dds_entity_t writer, const char *topic, uint32_t n,
                           double timeout_s, char *err, size_t err_size);

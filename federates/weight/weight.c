@@ -62,7 +62,7 @@ static size_t peers_alive(const lcac_fed *f, size_t *seen)
 }
 
 /* Stay joined until the federation has gone (see weight.h).  0, or -1
- * when a peer is refused (err). */
+ * (err) when the runtime cannot poll its peers. */
 static int stay(lcac_fed *f, const lcac_fed_options *o, char *err, size_t err_size)
 {
     double alone_since = lcac_fed_monotonic_s();
