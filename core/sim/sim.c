@@ -244,6 +244,8 @@ static int coupled_frame(lcac_sim *sim, lcac_frame_record *rec, char *err, size_
                                   &sim->ground};
     lcac_coupled_state *cs = &sim->coupled_state;
     rec->fan_speed_rpm = cs->fan_speed_rpm;
+    /* the rudders' part of the thrust, for the record (as the real-time frame's) */
+    lcac_rudder_wrench(sim->craft, &rec->controls, &sim->state, &sim->mass, &rec->rudder);
     if (lcac_coupled_evaluate(&f, cs, &rec->overland, &rec->thrust, &rec->fan) != LCAC_OK) {
         snprintf(err, err_size, "tick %lld: the coupled reference refused the state", T);
         return -1;

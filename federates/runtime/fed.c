@@ -76,6 +76,7 @@
 #include <time.h>
 
 #include "fed_admit.h"
+#include "fom_checks.h"
 #include "fed_rt.h"
 #include "fed_rejoin.h"
 #include "fed_run.h"
@@ -113,7 +114,6 @@ typedef struct fed_peer {
     char role[sizeof(((lcac_fom_FederateStatus *)0)->role)];
     lcac_fom_FederateState state;
     long long tick;
-    uint64_t fom_hash, terrain_hash;
     dds_instance_handle_t instance;  /* the status instance on our reader */
     dds_instance_handle_t writer;    /* publication handle of its last sample */
     int alive;                       /* its writer is alive */
@@ -1095,8 +1095,6 @@ static void peer_update(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds
     p->role[sizeof p->role - 1] = '\0';
     p->state = s->state;
     p->tick = s->tick;
-    p->fom_hash = s->fom_hash;
-    p->terrain_hash = s->terrain_hash;
     p->instance = si->instance_handle;
     p->writer = si->publication_handle;
     p->participant = *participant;
@@ -1239,13 +1237,12 @@ static int status_ok(lcac_fed *f, const lcac_fom_FederateStatus *s)
 
 /* The participant of a status sample's writer; a writer gone by now (its
  * federate resigned and left) is known by the peer it wrote as before. */
-static int status_writer_participant(lcac_fed *f, const lcac_fom_FederateStatus *s,
-                                     const dds_sample_info_t *si, dds_guid_t *who)
+static int status_writer_participant(lcac_fed *f, const dds_sample_info_t *si, dds_guid_t *who)
 {
     if (lcac_fed_writer_participant(&f->writers, f->status_reader, si->publication_handle, who) == 0)
         return 0;
-    const fed_peer *p = peer_by_name(f, s->federate);
-    if (!p || p->writer != si->publication_handle)
+    const fed_peer *p = peer_by_writer(f, si->publication_handle);
+    if (!p)
         return -1;
     *who = p->participant;
     return 0;
@@ -1272,7 +1269,7 @@ static void take_status(lcac_fed *f)
                 if (strcmp(s->federate, f->opts.name) == 0)
                     continue; /* our own status */
                 dds_guid_t who;
-                if (status_writer_participant(f, s, si, &who) != 0 ||
+                if (status_writer_participant(f, si, &who) != 0 ||
                     lcac_fed_guid_equal(&who, &f->self_guid) || /* a role we hold */
                     !peer_admitted(f, s, &who))
                     continue;
@@ -1622,30 +1619,16 @@ static void request_queue(lcac_fed *f, const lcac_fom_FederationControl *c)
     f->nrequest++;
 }
 
-/* A control sample is data like any other: a command outside the enum, a
- * tick that is no tick of a run, a request for a tick, an argument without
- * its end, or a command that is neither, is refused and counted. */
+/* A control sample is data like any other: it passes the same check the
+ * recorder applies (lcac_fed_validate_control: the field ranges, a command
+ * on the command grid, a request without a tick), or it is refused and
+ * counted. */
 static int control_ok(lcac_fed *f, const lcac_fom_FederationControl *c)
 {
-    const char *why = NULL;
-    if ((int)c->command < (int)lcac_fom_START || (int)c->command > (int)lcac_fom_STOP)
-        why = "unknown command";
-    else if (c->serial == 0)
-        why = "serial 0";
-    else if (c->serial > 0 && (c->tick < 0 || c->tick > (long long)1e15))
-        why = "a command's tick out of range";
-    else if (c->serial > 0 && c->command != lcac_fom_STOP && c->tick % LCAC_FED_COMMAND_GRID != 0)
-        why = "a command's tick off the command grid";
-    else if (c->serial < 0 && c->tick != -1)
-        why = "a request with a tick";
-    else if (!memchr(c->argument, '\0', sizeof c->argument))
-        why = "argument not terminated";
-    if (!why)
+    char why[200];
+    if (lcac_fed_validate_control(c, why, sizeof why) == 0)
         return 1;
-    if (f->control_rejected++ < 10)
-        lcac_fed_log(f, "%s: sample refused: %s (serial %d, command %d, tick %lld)",
-                     LCAC_TOPIC_FEDERATION_CONTROL, why, (int)c->serial, (int)c->command,
-                     (long long)c->tick);
+    control_refuse(f, c, why);
     return 0;
 }
 

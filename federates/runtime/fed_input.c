@@ -315,9 +315,6 @@ static void report_deadlines(lcac_fed_input *in)
     in->deadlines_reported = st.total_count;
 }
 
-/* The sample of exactly this tick in craft k's ring, or NULL. */
-const void *lcac_fed_input_get_k(const lcac_fed_input *in, int k, long long tick);
-
 /* A full ring of craft k without the tick its step waits for gives up the
  * samples it holds beyond the window ahead of that step (refused, counted
  * and logged): no step needs them soon, and a ring full of them would

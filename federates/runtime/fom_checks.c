@@ -8,6 +8,7 @@
 
 #include "fed.h"
 #include "fed_fom.h"
+#include "fed_run.h"
 #include "fom_ranges.h"
 #include "lcac/craft.h"
 #include "lcac/feature.h"
@@ -106,12 +107,19 @@ int lcac_fed_validate_control(const void *sample, char *why, size_t why_size)
     const lcac_fom_FederationControl *c = sample;
     if (RANGES(FederationControl, c) != 0)
         return -1;
-    if (c->serial == 0) {
-        snprintf(why, why_size, "tick %lld: serial 0, neither a command nor a request",
-                 (long long)c->tick);
-        return -1;
-    }
-    return 0;
+    const char *rule = NULL;
+    if (c->serial == 0)
+        rule = "serial 0, neither a command nor a request";
+    else if (c->serial > 0 && c->tick < 0)
+        rule = "a command without a tick";
+    else if (c->serial > 0 && c->command != lcac_fom_STOP && c->tick % LCAC_FED_COMMAND_GRID != 0)
+        rule = "a command's tick off the command grid";
+    else if (c->serial < 0 && c->tick != -1)
+        rule = "a request with a tick";
+    if (!rule)
+        return 0;
+    snprintf(why, why_size, "tick %lld: %s", (long long)c->tick, rule);
+    return -1;
 }
 
 lcac_fed_validate_fn lcac_fed_validator(const dds_topic_descriptor_t *desc)

@@ -167,7 +167,9 @@ static long long case_ticks(fw *w)
     const long long base = (w->newest + FW_AHEAD_TICKS) / 15 * 15;
     for (int k = 0; k < FW_TOPICS; k++) {
         const struct { int craft; long long tick; } cases[] = {
-            {77, base}, {FW_CRAFT, -base}, {FW_CRAFT, base + 1}, {FW_CRAFT, 4600000000000000000LL},
+            /* off the schedule: one tick past a frame of a scheduled topic */
+            {77, base}, {FW_CRAFT, -base}, {FW_CRAFT, base + (topics[k].step > 1)},
+            {FW_CRAFT, 4600000000000000000LL},
         };
         for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
             unsigned char s[FW_SAMPLE_MAX] = {0};
@@ -321,6 +323,11 @@ static int open_all(fw *w)
         if (w->status_writer[i] < 0)
             return -1;
     }
+    for (int k = 0; k < FW_TOPICS; k++)
+        if (topics[k].size > FW_SAMPLE_MAX) { /* the cases' samples live in FW_SAMPLE_MAX bytes */
+            fprintf(stderr, "foreign_writer: %s needs %zu bytes\n", topics[k].name, topics[k].size);
+            return -1;
+        }
     for (int k = 0; k < FW_TOPICS; k++)
         if ((topics[k].writer = endpoint(w, w->pp, w->pub, topics[k].desc, topics[k].name,
                                          topics[k].profile, LCAC_QOS_WRITER)) < 0)

@@ -243,7 +243,6 @@ static void raw_close(raw_fed *r)
     assert_int_equal(dds_delete(r->pp), DDS_RETCODE_OK);
 }
 
-/* Poll f until it refuses (1, message in err) or the time is up (0). */
 /* Poll f's peers (bounded) until it has refused n participants; each
  * poll must succeed: a refused peer never makes f refuse itself. */
 static int wait_refusals(lcac_fed *f, long long n, double timeout_s)
@@ -518,6 +517,7 @@ static void other_object_model_refused(void **state)
     assert_contains(err, "motion");
     /* logged once, counted once: more of its statuses change nothing */
     raw_write(&r, "alien", "motion", lcac_fom_RUNNING, theirs, 0);
+    assert_int_equal(dds_wait_for_acks(r.writer, DDS_SECS(5)), DDS_RETCODE_OK);
     for (int k = 0; k < 20; k++) {
         assert_int_equal(lcac_fed_poll_peers(a, err, sizeof err), 0);
         nap();

@@ -25,7 +25,8 @@ for r in $roles; do
   chmod +x "$work/wrap/lcac-$r"
 done
 "$sim" --scenario hover --out "$work/A.csv" --quiet || fail "lcac-sim hover"
-LCAC_FEDERATES_DIR="$work/wrap" timeout 900 "$fed" --scenario hover --mode lockstep \
+# 780 s: below ctest's 900, so that a hang still prints each federate's report
+LCAC_FEDERATES_DIR="$work/wrap" timeout 780 "$fed" --scenario hover --mode lockstep \
   --out "$work/D" --domain 112 --exercise "valgrind-$$" --timeout 300 > "$work/fed.out" 2>&1 \
   && pass "the hover ran with every federate under valgrind (exit 0)" \
   || { fail "the federation under valgrind: $(tail -3 "$work/fed.out")"; }

@@ -547,9 +547,17 @@ static void truncated_file_is_refused(void **state)
     if (lcac_feature_db_parse("t", text, whole, NULL, &db, err, sizeof err) != 0)
         fail_msg("%s", err);
     lcac_feature_db_free(&db);
-    /* the last newline is the only byte that can go */
-    for (size_t cut = 0; cut < whole - 1; cut++)
+    /* the last newline is the only byte that can go; every cut is refused
+     * with the file and a line */
+    for (size_t cut = 0; cut < whole - 1; cut++) {
         expect_error(text, cut, NULL, "t.features:", "", NULL);
+        char msg[256];
+        int line = 0;
+        assert_int_not_equal(lcac_feature_db_parse("t.features", text, cut, NULL, &db, msg,
+                                                   sizeof msg), 0);
+        assert_int_equal(sscanf(msg, "t.features:%d: ", &line), 1);
+        assert_true(line >= 1);
+    }
     ERR(HDR "feature 1 2 3 4 0\n", "t.features:2: ", "no end record: the file is truncated",
         "'end 1 0'");
     ERR(HDR "feature 1 2 3 4 0\n# trailing\n\n", "t.features:4: ", "no end record", NULL);

@@ -97,8 +97,10 @@ typedef struct recorder {
 static double record(const void *ctx, double n, double e)
 {
     recorder *r = (recorder *)ctx;
-    r->ne[r->n][0] = n;
-    r->ne[r->n][1] = e;
+    if (r->n < LCAC_GRID_POINTS) { /* more asks than points: the count's assertion fails */
+        r->ne[r->n][0] = n;
+        r->ne[r->n][1] = e;
+    }
     r->n++;
     return 0.0;
 }
