@@ -1,6 +1,8 @@
 # core/: the models, pure C11, no DDS.
 #   lcac_core    the overland cushion model, motion, fans, weight, trim (no I/O)
 #   lcac_config  the craft, terrain-type and scenario files (libyaml)
+#   lcac_world   what a run loads: those files (or the built-in copies), the
+#                ground, the schedule's constants (lcac-sim and the federates)
 #   lcac_simlib  the offline executive that lcac-sim and the tests run
 add_library(lcac_core STATIC
   src/state.c
@@ -94,21 +96,30 @@ set(LCAC_BUILTIN_FILES ${LCAC_DEPLOY_DIR}/craft/lcac.yaml ${LCAC_DEPLOY_DIR}/ter
 string(REPLACE ";" "|" LCAC_BUILTIN_FILES_ARG "${LCAC_BUILTIN_FILES}")
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_files.c
   COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/builtin_files.c
-          -DFILES=${LCAC_BUILTIN_FILES_ARG} -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/embed_files.cmake
-  DEPENDS ${LCAC_BUILTIN_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/sim/embed_files.cmake
+          -DFILES=${LCAC_BUILTIN_FILES_ARG} -P ${CMAKE_CURRENT_SOURCE_DIR}/world/embed_files.cmake
+  DEPENDS ${LCAC_BUILTIN_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/world/embed_files.cmake
   COMMENT "Embedding the built-in craft, terrain types and scenarios" VERBATIM)
 
-add_library(lcac_simlib STATIC
-  sim/builtin.c
-  sim/sim.c
-  sim/csv.c
-  sim/load.c
-  sim/ground.c
-  sim/run_files.c
+# lcac_world: the craft, the types, a scenario and its ground, and the run's
+# files checked before it starts: what lcac-sim and every federate load.
+add_library(lcac_world STATIC
+  world/world.c
+  world/initial.c
+  world/builtin.c
+  world/load.c
+  world/ground.c
+  world/run_files.c
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_files.c)
+target_include_directories(lcac_world PUBLIC world)
+target_compile_definitions(lcac_world PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(lcac_world PUBLIC lcac_config)
+
+add_library(lcac_simlib STATIC
+  sim/sim.c
+  sim/csv.c)
 target_include_directories(lcac_simlib PUBLIC sim)
 target_compile_definitions(lcac_simlib PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(lcac_simlib PUBLIC lcac_config)
+target_link_libraries(lcac_simlib PUBLIC lcac_world)
 
 add_executable(lcac-sim sim/lcac_sim_main.c)
 target_compile_definitions(lcac-sim PRIVATE _POSIX_C_SOURCE=200809L)

@@ -3,14 +3,27 @@
 # status and liveliness, logical time, signals).
 find_package(LibXml2 REQUIRED)
 
+# the role table alone, without DDS: lcac-deploy checks manifests with it
+add_library(lcac_fed_roles STATIC runtime/fed_roles.c)
+target_include_directories(lcac_fed_roles PUBLIC runtime)
+
 add_library(lcac_fedrt STATIC
   runtime/qos.c
+  runtime/qos_xml.c
+  runtime/qos_policies.c
   runtime/fom.c
+  runtime/fom_topics.c
   runtime/fed.c
+  runtime/fed_options.c
+  runtime/fed_peers.c
+  runtime/fed_control.c
+  runtime/fed_clock.c
   runtime/fed_admit.c
+  runtime/fed_ddslog.c
   runtime/fed_hold.c
   runtime/fed_input.c
   runtime/fed_batch.c
+  runtime/fed_frames.c
   runtime/fed_args.c
   runtime/fed_fom.c
   runtime/fom_ranges.c
@@ -23,10 +36,12 @@ add_library(lcac_fedrt STATIC
 target_include_directories(lcac_fedrt PUBLIC runtime)
 target_compile_definitions(lcac_fedrt PRIVATE _POSIX_C_SOURCE=200809L
   LCAC_QOS_SOURCE_FILE="${PROJECT_SOURCE_DIR}/qos/lcac_qos.xml")
-# lcac_simlib: the craft's C structs and the frame length (sim.h) that
-# fed_fom.c converts to and checks against.
-target_link_libraries(lcac_fedrt PUBLIC lcac_idl lcac_simlib CycloneDDS::ddsc LibXml2::LibXml2
-  Threads::Threads)
+# lcac_world: what a run loads (the craft, the types, the scenario and its
+# ground) and the schedule's constants, which every federate takes as
+# lcac-sim does; the federates never link lcac-sim's executive (lcac_simlib)
+# but the recorder, which writes lcac-sim's CSV.
+target_link_libraries(lcac_fedrt PUBLIC lcac_fed_roles lcac_idl lcac_world CycloneDDS::ddsc
+  LibXml2::LibXml2 Threads::Threads)
 
 # The object model's text, compiled in so every federate hashes the same IDL.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fom_text.c
@@ -43,7 +58,7 @@ function(lcac_federate role)
   add_library(lcac_fed_${role} STATIC ${role}/${role}.c ${ARGN})
   target_include_directories(lcac_fed_${role} PUBLIC ${role})
   target_compile_definitions(lcac_fed_${role} PRIVATE _POSIX_C_SOURCE=200809L)
-  target_link_libraries(lcac_fed_${role} PUBLIC lcac_fedrt lcac_simlib)
+  target_link_libraries(lcac_fed_${role} PUBLIC lcac_fedrt)
   add_executable(lcac-${role} ${role}/main.c)
   target_compile_definitions(lcac-${role} PRIVATE _POSIX_C_SOURCE=200809L)
   target_link_libraries(lcac-${role} PRIVATE lcac_fed_${role})

@@ -147,18 +147,16 @@ int lcac_config_parse_craft(const char *name, const char *text, size_t len, lcac
 }
 
 /* Contract (config.h): the file's path labels messages; on error *out is zeroed. */
+static int parse_craft(void *out, const char *path, const char *text, size_t len, char *err,
+                       size_t err_size)
+{
+    return lcac_config_parse_craft(path, text, len, out, err, err_size);
+}
+
 int lcac_config_load_craft(const char *path, lcac_craft_params *out, char *err, size_t err_size)
 {
-    char *text;
-    size_t len;
-    int rc;
-
     memset(out, 0, sizeof *out);
-    if (lcac_ydoc_read_file(path, &text, &len, err, err_size) != 0)
-        return -1;
-    rc = lcac_config_parse_craft(path, text, len, out, err, err_size);
-    free(text);
-    return rc;
+    return lcac_ydoc_load(path, parse_craft, out, err, err_size);
 }
 
 #undef FIELD_ENTRY

@@ -753,17 +753,22 @@ int lcac_config_parse_scenario(const char *name, const char *text, size_t len,
 }
 
 /* Contract (config.h): the file's path labels messages; on error *out is zeroed. */
+typedef struct scenario_load {
+    const lcac_terrain_types *types;
+    lcac_scenario *out;
+} scenario_load;
+
+static int parse_scenario(void *ctx, const char *path, const char *text, size_t len, char *err,
+                          size_t err_size)
+{
+    const scenario_load *l = ctx;
+    return lcac_config_parse_scenario(path, text, len, l->types, l->out, err, err_size);
+}
+
 int lcac_config_load_scenario(const char *path, const lcac_terrain_types *types, lcac_scenario *out,
                               char *err, size_t err_size)
 {
-    char *text;
-    size_t len;
-    int rc;
-
     memset(out, 0, sizeof *out);
-    if (lcac_ydoc_read_file(path, &text, &len, err, err_size) != 0)
-        return -1;
-    rc = lcac_config_parse_scenario(path, text, len, types, out, err, err_size);
-    free(text);
-    return rc;
+    scenario_load l = {types, out};
+    return lcac_ydoc_load(path, parse_scenario, &l, err, err_size);
 }

@@ -89,16 +89,14 @@ int lcac_config_parse_types(const char *name, const char *text, size_t len, lcac
 }
 
 /* Contract (config.h): the file's path labels messages; on error *out is zeroed. */
+static int parse_types(void *out, const char *path, const char *text, size_t len, char *err,
+                       size_t err_size)
+{
+    return lcac_config_parse_types(path, text, len, out, err, err_size);
+}
+
 int lcac_config_load_types(const char *path, lcac_terrain_types *out, char *err, size_t err_size)
 {
-    char *text;
-    size_t len;
-    int rc;
-
     memset(out, 0, sizeof *out);
-    if (lcac_ydoc_read_file(path, &text, &len, err, err_size) != 0)
-        return -1;
-    rc = lcac_config_parse_types(path, text, len, out, err, err_size);
-    free(text);
-    return rc;
+    return lcac_ydoc_load(path, parse_types, out, err, err_size);
 }

@@ -6,6 +6,8 @@
  */
 #include "yaml_doc.h"
 
+#include "lcac/text_file.h"
+
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
@@ -219,75 +221,29 @@ void lcac_ydoc_free(lcac_ydoc *d)
 
 int lcac_ydoc_read_file(const char *path, char **text, size_t *len, char *err, size_t err_size)
 {
-    FILE *f;
-    char *buf = NULL;
-    size_t cap = 0, n = 0;
-    int saved;
-
-    *text = NULL;
     *len = 0;
     if (err && err_size > 0)
         err[0] = '\0';
     if (!path) {
+        *text = NULL;
         if (err && err_size > 0)
             snprintf(err, err_size, "(null): no file name given");
         return -1;
     }
-    errno = 0;
-    f = fopen(path, "rb");
-    if (!f) {
-        saved = errno;
-        if (err && err_size > 0)
-            snprintf(err, err_size, "%s: cannot open: %s", path,
-                     saved ? strerror(saved) : "unknown error");
-        return -1;
-    }
-    for (;;) {
-        size_t got;
-        if (n + 1 >= cap) {
-            size_t ncap = cap ? cap * 2 : 4096;
-            char *nbuf;
-            if (ncap > LCAC_YDOC_MAX_FILE_BYTES + 1)
-                ncap = LCAC_YDOC_MAX_FILE_BYTES + 1;
-            if (n + 1 >= ncap) {
-                if (err && err_size > 0)
-                    snprintf(err, err_size, "%s: file larger than %u bytes", path,
-                             LCAC_YDOC_MAX_FILE_BYTES);
-                goto fail;
-            }
-            nbuf = realloc(buf, ncap);
-            if (!nbuf) {
-                if (err && err_size > 0)
-                    snprintf(err, err_size, "%s: out of memory reading the file", path);
-                goto fail;
-            }
-            buf = nbuf;
-            cap = ncap;
-        }
-        errno = 0;
-        got = fread(buf + n, 1, cap - 1 - n, f);
-        n += got;
-        if (got == 0) {
-            if (ferror(f)) {
-                saved = errno;
-                if (err && err_size > 0)
-                    snprintf(err, err_size, "%s: read error: %s", path,
-                             saved ? strerror(saved) : "unknown error");
-                goto fail;
-            }
-            break;
-        }
-    }
-    fclose(f);
-    buf[n] = '\0';
-    *text = buf;
-    *len = n;
-    return 0;
+    *text = lcac_text_file_read(path, LCAC_YDOC_MAX_FILE_BYTES, len, err, err_size);
+    return *text ? 0 : -1;
+}
 
-fail:
-    fclose(f);
-    free(buf);
-    return -1;
+int lcac_ydoc_load(const char *path, lcac_ydoc_parse_fn parse, void *ctx, char *err,
+                   size_t err_size)
+{
+    char *text;
+    size_t len;
+    if (lcac_ydoc_read_file(path, &text, &len, err, err_size) != 0)
+        return -1;
+    const int rc = parse(ctx, path, text, len, err, err_size);
+    free(text);
+    return rc;
 }
 
 /* ---- mappings ---------------------------------------------------------- */

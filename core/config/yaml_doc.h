@@ -80,6 +80,15 @@ void lcac_ydoc_free(lcac_ydoc *d);
  */
 int lcac_ydoc_read_file(const char *path, char **text, size_t *len, char *err, size_t err_size);
 
+/* A parser of one configuration text: path labels its messages. */
+typedef int (*lcac_ydoc_parse_fn)(void *ctx, const char *path, const char *text, size_t len,
+                                  char *err, size_t err_size);
+
+/* The file at path read (lcac_ydoc_read_file) and given to parse(ctx, ...):
+ * parse's result, or -1 with the reading's message. */
+int lcac_ydoc_load(const char *path, lcac_ydoc_parse_fn parse, void *ctx, char *err,
+                   size_t err_size);
+
 /* 1-based line of a node (start_mark.line + 1). */
 int lcac_ydoc_line(const yaml_node_t *n);
 

@@ -37,10 +37,9 @@
 #include "lcac/solver.h"
 #include "lcac/state.h"
 #include "lcac/visual.h"
+#include "initial.h"
+#include "world.h"
 
-#define LCAC_TICKS_PER_S 150
-#define LCAC_FRAME_TICKS 5
-#define LCAC_VISUAL_TICKS 3
 
 /* Everything one frame produced, for the CSV and the tests. */
 typedef struct lcac_frame_record {
@@ -85,21 +84,6 @@ typedef struct lcac_sim {
     lcac_coupled_state coupled_state;
 } lcac_sim;
 
-/* The initial conditions (what a federation takes from before tick 0). */
-typedef struct lcac_initial {
-    lcac_craft_state state;        /* state(0) */
-    double p_psf[LCAC_COMPARTMENTS]; /* cushion pressures, gauge */
-    double p_bag_psf;
-    double fan_speed_rpm;
-} lcac_initial;
-
-/* The scenario's start: the KINSOL hover trim, or resting on the hull with
- * the fans stopped, on the ground and with the features near the start.
- * 0, or -1 with a message in err. */
-int lcac_initial_conditions(const lcac_craft_params *craft, const lcac_scenario *sc,
-                            const lcac_ground *ground, const lcac_mass_props *mass,
-                            lcac_initial *out, char *err, size_t err_size);
-
 /* Build the ground and set up the scenario's initial state (trim or
  * resting).  Returns 0, or -1 with a message in err. */
 int lcac_sim_init(lcac_sim *sim, const lcac_craft_params *craft, const lcac_scenario *scenario,
@@ -132,9 +116,6 @@ long long lcac_sim_overland_input(const lcac_sim *sim, const lcac_fan_flow *fan,
  * water (the overwater model is outside this project: the run stops and
  * says where). */
 int lcac_sim_frame(lcac_sim *sim, lcac_frame_record *rec, char *err, size_t err_size);
-
-/* Frames in the scenario's duration. */
-long long lcac_sim_frame_count(const lcac_scenario *scenario);
 
 /* ---- the CSV (csv.c) ------------------------------------------------------
  * Header and one row per frame, every number %.17g.  A row is a plain

@@ -22,7 +22,7 @@
  */
 #include "lcac/feature_db.h"
 #include "lcac/media.h"
-#include "text_file.h"
+#include "lcac/text_file.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -552,7 +552,7 @@ int lcac_feature_db_load(const char *path, const lcac_terrain_db *terrain, lcac_
     if (!db)
         return -1;
     memset(db, 0, sizeof *db);
-    char *text = path ? lcac_text_file_read(path, &len, err, err_size) : NULL;
+    char *text = path ? lcac_text_file_read(path, 0, &len, err, err_size) : NULL;
     if (!text)
         return -1;
     const int rc = lcac_feature_db_parse(path, text, len, terrain, db, err, err_size);

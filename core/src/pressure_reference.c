@@ -1,9 +1,9 @@
 /*
  * pressure_reference.c - the reference solution of the cushion and bag
  * equations: the four continuity equations of flows.c as one stiff ODE
- * system, integrated continuously over the frame by SUNDIALS CVODE (the
- * brief: "a simultaneous solution with SUNDIALS ... is the reference that
- * measures how close the real-time scheme is").
+ * system, integrated continuously over the frame by SUNDIALS CVODE: a
+ * simultaneous solution, the reference that measures how close the
+ * real-time scheme is.
  *
  * The continuity equation of a volume V at gauge pressure P, adiabatic
  * perfect gas (mass rho V, rho ~ (P_atm + P)^(1/gamma)), is

@@ -39,7 +39,7 @@
 #include <string.h>
 
 #include "lcac/craft.h"
-#include "text_file.h"
+#include "lcac/text_file.h"
 
 #define MAGIC "lcac-terrain"
 #define NUMBER_MAX 64    /* longest number token read */
@@ -168,6 +168,17 @@ static int number_text(reader *r, const char *what, const char *t, size_t n,
     return 0;
 }
 
+/* The next token of the current line, a number's text (number_text) into
+ * buf; 0, or -1 with the message. */
+static int number_token(reader *r, const char *what, const char **t, size_t *n, char *buf)
+{
+    if (!token(r, t, n))
+        return fail(r, "expected %s, the line ends", what);
+    r->tok = *t;
+    r->tok_len = *n;
+    return number_text(r, what, *t, *n, buf);
+}
+
 /* Reads one finite number from the current line. */
 static int read_double(reader *r, const char *what, double *out)
 {
@@ -175,11 +186,7 @@ static int read_double(reader *r, const char *what, double *out)
     size_t n;
     char buf[NUMBER_MAX + 1], s[SHOW_MAX + 4], *endp;
 
-    if (!token(r, &t, &n))
-        return fail(r, "expected %s, the line ends", what);
-    r->tok = t;
-    r->tok_len = n;
-    if (number_text(r, what, t, n, buf) != 0)
+    if (number_token(r, what, &t, &n, buf) != 0)
         return -1;
     const double v = strtod(buf, &endp);
     if (endp != buf + n || n == 0)
@@ -197,11 +204,7 @@ static int read_long(reader *r, const char *what, long lo, long hi, long *out)
     size_t n;
     char buf[NUMBER_MAX + 1], s[SHOW_MAX + 4], *endp;
 
-    if (!token(r, &t, &n))
-        return fail(r, "expected %s, the line ends", what);
-    r->tok = t;
-    r->tok_len = n;
-    if (number_text(r, what, t, n, buf) != 0)
+    if (number_token(r, what, &t, &n, buf) != 0)
         return -1;
     const long v = strtol(buf, &endp, 10);
     if (endp != buf + n || n == 0)
@@ -584,7 +587,7 @@ int lcac_terrain_load(const char *path, lcac_terrain_db *db, char *err, size_t e
     size_t len;
 
     memset(db, 0, sizeof *db);
-    if (!(text = lcac_text_file_read(path, &len, err, err_size)))
+    if (!(text = lcac_text_file_read(path, 0, &len, err, err_size)))
         return -1;
     const int rc = lcac_terrain_parse(path, text, len, db, err, err_size);
     free(text);

@@ -1,10 +1,21 @@
-# lcac-federation: the one-command run (federates/launch/lcac_federation.c).
-# Included by federates/CMakeLists.txt, so the program lands beside the
-# federate programs in build/federates/, where it looks for them.
-add_executable(lcac-federation launch/lcac_federation.c launch/cpu_plan.c)
+# Included by federates/CMakeLists.txt, so the programs land beside the
+# federate programs in build/federates/, where they look for them.
+
+# The child-process supervision lcac-federation and lcac-deploy share
+# (child.h): start, reap, stop.
+add_library(lcac_launch_child STATIC launch/child.c)
+target_include_directories(lcac_launch_child PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/launch)
+target_compile_definitions(lcac_launch_child PRIVATE _POSIX_C_SOURCE=200809L)
+
+# lcac-federation: the one-command run (lcac_federation.c; its command line
+# fedl_args.c, its federates fedl_federate.c, its summary and plots
+# fedl_summary.c).
+add_executable(lcac-federation launch/lcac_federation.c launch/fedl_args.c
+  launch/fedl_federate.c launch/fedl_summary.c launch/cpu_plan.c)
 target_compile_definitions(lcac-federation PRIVATE _POSIX_C_SOURCE=200809L)
 # lcac_fed_recorder: the summary counts the recording's refused samples.
-target_link_libraries(lcac-federation PRIVATE lcac_fedrt lcac_simlib lcac_fed_recorder)
+target_link_libraries(lcac-federation PRIVATE lcac_fedrt lcac_world lcac_fed_recorder
+  lcac_launch_child)
 install(TARGETS lcac-federation)
 
 # lcac-host: several federates as threads of one process (lcac_host.c).
@@ -28,7 +39,7 @@ install(TARGETS lcac-instructor)
 add_executable(lcac-deploy launch/lcac_deploy.c launch/deploy_manifest.c)
 target_include_directories(lcac-deploy PRIVATE ${PROJECT_SOURCE_DIR}/core/config)
 target_compile_definitions(lcac-deploy PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
-# lcac_simlib: the scenario and everything it names are checked before any
-# federate starts (core/sim/run_files.h).
-target_link_libraries(lcac-deploy PRIVATE lcac_config lcac_simlib)
+# lcac_world: the scenario and everything it names are checked before any
+# federate starts (core/world/run_files.h).
+target_link_libraries(lcac-deploy PRIVATE lcac_config lcac_world lcac_fed_roles lcac_launch_child)
 install(TARGETS lcac-deploy)

@@ -18,6 +18,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "fed_roles.h"
 #include "yaml_doc.h"
 
 /* snprintf that says whether it fitted: 0, or -1 when cut (a key path in
@@ -30,17 +31,6 @@ static int fit(char *buf, size_t size, const char *fmt, ...)
     const int n = vsnprintf(buf, size, fmt, ap);
     va_end(ap);
     return n < 0 || (size_t)n >= size ? -1 : 0;
-}
-
-const char *const lcac_deploy_roles[LCAC_DEPLOY_NROLES] = {
-    "scenario", "weight", "visual", "media", "propulsion", "overland", "motion", "recorder"};
-
-static int role_index(const char *role)
-{
-    for (int i = 0; i < LCAC_DEPLOY_NROLES; i++)
-        if (strcmp(role, lcac_deploy_roles[i]) == 0)
-            return i;
-    return -1;
 }
 
 /* [A-Za-z0-9._-]+: safe in file names, systemd instance names, messages. */
@@ -216,7 +206,7 @@ static int read_federate(const lcac_ymap *hm, yaml_node_t *seq, size_t i, lcac_d
             return -1;
         snprintf(where, sizeof where, "%srole", fm.path);
     }
-    if (role_index(f->role) < 0)
+    if (lcac_fed_role_index(f->role) < 0)
         return lcac_ydoc_fail(hm->d, line, where,
                               "unknown role '%s' (the roles: scenario, weight, visual, media, "
                               "propulsion, overland, motion, recorder)",
@@ -345,14 +335,14 @@ static int read_manifest(lcac_ydoc *d, const char *dir, lcac_deploy_manifest *m)
         if (read_host(&root, hosts, i, dir, m) != 0)
             return -1;
     m->nhosts = (int)nhosts;
-    for (int r = 0; r < LCAC_DEPLOY_NROLES; r++) {
+    for (int r = 0; r < LCAC_FED_N_ROLES; r++) {
         int found = 0;
         for (int k = 0; k < m->nfederates && !found; k++)
-            found = strcmp(m->federates[k].role, lcac_deploy_roles[r]) == 0;
+            found = strcmp(m->federates[k].role, lcac_fed_roles[r]) == 0;
         if (!found)
             return lcac_ymap_fail(&root, "hosts",
                                   "no host runs the %s federate (the others would wait for it)",
-                                  lcac_deploy_roles[r]);
+                                  lcac_fed_roles[r]);
     }
     return 0;
 }

@@ -49,10 +49,6 @@
 #define LCAC_DEPLOY_MAX_ARGS 16      /* a federate's own extra arguments */
 #define LCAC_DEPLOY_MAX_ENV 16       /* a host's environment entries */
 #define LCAC_DEPLOY_MAX_PEERS 16
-#define LCAC_DEPLOY_NROLES 8
-
-/* The eight roles, in lcac-federation's start order. */
-extern const char *const lcac_deploy_roles[LCAC_DEPLOY_NROLES];
 
 typedef struct lcac_deploy_federate {
     char role[LCAC_DEPLOY_NAME_LEN];

@@ -30,22 +30,18 @@
  * else beside this program (build/federates/, where the build puts both).
  */
 #include <errno.h>
-#include <fcntl.h>
 #include <getopt.h>
 #include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/types.h>
-#include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "child.h"
 #include "deploy_manifest.h"
 #include "lcac/config.h"
 #include "run_files.h"
@@ -64,10 +60,7 @@ static int fit(char *buf, size_t size, const char *fmt, ...)
     return -1;
 }
 
-extern char **environ;
-
 #define KILL_GRACE_S 5.0
-#define POLL_NS 20000000L
 
 typedef struct options {
     const char *manifest, *logs, *bin, *systemd_env;
@@ -78,9 +71,8 @@ typedef struct options {
 
 typedef struct child {
     const lcac_deploy_federate *f;
-    pid_t pid;
-    int done, status;
-    double started, ended;
+    lcac_child proc;
+    int reported; /* its exit told on stderr */
 } child;
 
 /* The signal to forward, set by the handler; the only global. */
@@ -89,13 +81,6 @@ static volatile sig_atomic_t deploy_signal = 0;
 static void on_signal(int sig)
 {
     deploy_signal = sig;
-}
-
-static double mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 static void usage(FILE *f)
@@ -202,17 +187,7 @@ static int programs_dir(const options *o, char *dir, size_t size)
         snprintf(dir, size, "%s", o->bin ? o->bin : env);
         return 0;
     }
-    char exe[PATH_MAX];
-    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n <= 0)
-        return -1;
-    exe[n] = '\0';
-    char *slash = strrchr(exe, '/');
-    if (!slash)
-        return -1;
-    *slash = '\0';
-    snprintf(dir, size, "%s", exe);
-    return 0;
+    return lcac_child_exe_dir(dir, size);
 }
 
 /* The host's environment, set in this process so the children inherit it
@@ -358,7 +333,7 @@ static int write_systemd_env(const options *o, const lcac_deploy_manifest *m,
 
 static int spawn_child(const options *o, const char *dir, const lcac_deploy_manifest *m, child *c)
 {
-    char program[PATH_MAX], log[PATH_MAX];
+    char program[PATH_MAX], log[PATH_MAX], err[PATH_MAX + 64];
     lcac_deploy_argv_scratch s;
     const char *args[LCAC_DEPLOY_MAX_ARGV + 1];
     char *argv[LCAC_DEPLOY_MAX_ARGV + 2];
@@ -371,64 +346,78 @@ static int spawn_child(const options *o, const char *dir, const lcac_deploy_mani
     argv[0] = program;
     for (int i = 0; i <= n; i++)
         argv[i + 1] = (char *)args[i];
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    if (o->logs) {
-        posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-    }
-    const int rc = posix_spawn(&c->pid, program, &fa, NULL, argv, environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0) {
-        fprintf(stderr, "lcac-deploy: cannot start %s: %s\n", program, strerror(rc));
-        c->pid = 0;
+    /* the host's environment is already this process's (apply_environment) */
+    if (lcac_child_spawn(&c->proc, program, argv, NULL, o->logs ? log : NULL, err,
+                         sizeof err) != 0) {
+        fprintf(stderr, "lcac-deploy: %s\n", err);
         return -1;
     }
-    c->started = mono_s();
     return 0;
 }
 
-static void signal_all(child *kids, int n, int sig)
+/* Each child's exit on stderr, once, as it is reaped; *failed set when
+ * one did not exit 0. */
+static void report_ended(const char *host, child *kids, int n, int *failed)
 {
-    for (int i = 0; i < n; i++)
-        if (kids[i].pid > 0 && !kids[i].done)
-            kill(kids[i].pid, sig);
-}
-
-static void report(const char *host, const child *c)
-{
-    char how[64];
-    if (WIFEXITED(c->status))
-        snprintf(how, sizeof how, "exit %d", WEXITSTATUS(c->status));
-    else if (WIFSIGNALED(c->status))
-        snprintf(how, sizeof how, "killed by signal %d", WTERMSIG(c->status));
-    else
-        snprintf(how, sizeof how, "status %d", c->status);
-    fprintf(stderr, "lcac-deploy: host %s: %s (pid %ld) %s after %.2f s\n", host, c->f->name,
-            (long)c->pid, how, c->ended - c->started);
-}
-
-/* Reap what has exited; returns how many still run, *failed set when one did not exit 0. */
-static int reap(const char *host, child *kids, int n, int *failed)
-{
-    int running = 0;
     for (int i = 0; i < n; i++) {
-        if (kids[i].pid <= 0 || kids[i].done)
+        child *c = &kids[i];
+        if (!c->proc.done || c->reported)
             continue;
-        int st;
-        if (waitpid(kids[i].pid, &st, WNOHANG) == kids[i].pid) {
-            kids[i].done = 1;
-            kids[i].status = st;
-            kids[i].ended = mono_s();
-            report(host, &kids[i]);
-            if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)
-                *failed = 1;
-        } else {
-            running++;
-        }
+        char how[64];
+        fprintf(stderr, "lcac-deploy: host %s: %s (pid %ld) %s after %.2f s\n", host, c->f->name,
+                (long)c->proc.pid, lcac_child_exit_text(&c->proc, how, sizeof how),
+                c->proc.ended_s - c->proc.started_s);
+        c->reported = 1;
+        if (!lcac_child_succeeded(&c->proc))
+            *failed = 1;
     }
-    return running;
+}
+
+/* SIGINT and SIGTERM set deploy_signal, to be passed on to the federates. */
+static void catch_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+/* One poll's decisions: pass a signal on, stop the others when one
+ * failed or at the bound, SIGKILL those still there after the grace.
+ * *stopping: 0, the signal passed on, -1 after a failure, -2 at the bound. */
+static void check_stops(const options *o, const lcac_deploy_host *h, lcac_child_set *set,
+                   int *stopping, int *failed, double t0)
+{
+    const double now = lcac_child_clock_s();
+    const int sig = deploy_signal;
+    if (sig && *stopping != sig) {
+        fprintf(stderr, "lcac-deploy: host %s: %s: passing it on to the federates\n", h->name,
+                sig == SIGINT ? "SIGINT" : "SIGTERM");
+        /* a stop already under way keeps its SIGKILL's time */
+        if (lcac_child_set_stopping(set))
+            lcac_child_set_signal(set, sig);
+        else
+            lcac_child_set_stop(set, sig, now);
+        *stopping = sig;
+    }
+    if (*failed && !*stopping) {
+        fprintf(stderr, "lcac-deploy: host %s: a federate failed: stopping the others\n",
+                h->name);
+        lcac_child_set_stop(set, SIGTERM, now);
+        *stopping = -1;
+    }
+    if (!*stopping && now - t0 > o->timeout_s) {
+        fprintf(stderr, "lcac-deploy: host %s: timeout after %.0f s: stopping the federates\n",
+                h->name, o->timeout_s);
+        lcac_child_set_stop(set, SIGTERM, now);
+        *stopping = -2;
+        *failed = 1;
+    }
+    if (lcac_child_set_kill_due(set, now))
+        fprintf(stderr, "lcac-deploy: host %s: still running %.0f s later: SIGKILL\n", h->name,
+                KILL_GRACE_S);
 }
 
 /* Start the host's federates and wait for them; the exit status. */
@@ -436,65 +425,37 @@ static int run_host(const options *o, const char *dir, const lcac_deploy_manifes
                     const lcac_deploy_host *h)
 {
     child kids[LCAC_DEPLOY_MAX_FEDERATES];
+    lcac_child *procs[LCAC_DEPLOY_MAX_FEDERATES];
     memset(kids, 0, sizeof kids);
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    catch_signals();
 
     int failed = 0;
-    const double t0 = mono_s();
+    const double t0 = lcac_child_clock_s();
     for (int k = 0; k < h->count; k++) {
         kids[k].f = &m->federates[h->first + k];
+        procs[k] = &kids[k].proc;
+    }
+    for (int k = 0; k < h->count; k++)
         if (spawn_child(o, dir, m, &kids[k]) != 0) {
             failed = 1;
             break;
         }
-    }
     fprintf(stderr, "lcac-deploy: host %s: %d federates of exercise %s (domain %d, %s) started\n",
             h->name, h->count, m->exercise, m->domain, m->mode);
+    lcac_child_set set;
+    lcac_child_set_init(&set, procs, h->count, KILL_GRACE_S);
     int stopping = 0;
-    double kill_at = -1.0;
-    while (reap(h->name, kids, h->count, &failed) > 0) {
-        const double now = mono_s();
-        const int sig = deploy_signal;
-        if (sig && stopping != sig) {
-            fprintf(stderr, "lcac-deploy: host %s: %s: passing it on to the federates\n", h->name,
-                    sig == SIGINT ? "SIGINT" : "SIGTERM");
-            signal_all(kids, h->count, sig);
-            stopping = sig;
-            if (kill_at < 0.0)
-                kill_at = now + KILL_GRACE_S;
-        }
-        if (failed && !stopping) {
-            fprintf(stderr, "lcac-deploy: host %s: a federate failed: stopping the others\n",
-                    h->name);
-            signal_all(kids, h->count, SIGTERM);
-            stopping = -1;
-            kill_at = now + KILL_GRACE_S;
-        }
-        if (!stopping && now - t0 > o->timeout_s) {
-            fprintf(stderr, "lcac-deploy: host %s: timeout after %.0f s: stopping the federates\n",
-                    h->name, o->timeout_s);
-            signal_all(kids, h->count, SIGTERM);
-            stopping = -2;
-            failed = 1;
-            kill_at = now + KILL_GRACE_S;
-        }
-        if (kill_at > 0.0 && now > kill_at) {
-            fprintf(stderr, "lcac-deploy: host %s: still running %.0f s later: SIGKILL\n", h->name,
-                    KILL_GRACE_S);
-            signal_all(kids, h->count, SIGKILL);
-            kill_at = now + 3600.0;
-        }
-        const struct timespec pause = {0, POLL_NS};
-        nanosleep(&pause, NULL);
+    for (;;) {
+        const int running = lcac_child_set_reap(&set);
+        report_ended(h->name, kids, h->count, &failed);
+        if (running == 0)
+            break;
+        check_stops(o, h, &set, &stopping, &failed, t0);
+        lcac_child_poll_pause();
     }
     fprintf(stderr, "lcac-deploy: host %s: %s after %.2f s\n", h->name,
             failed || deploy_signal ? "done, not all federates succeeded" : "all federates exited 0",
-            mono_s() - t0);
+            lcac_child_clock_s() - t0);
     return failed || deploy_signal ? 1 : 0;
 }
 

@@ -24,7 +24,6 @@
 #include "fed.h"
 #include "fed_args.h"
 #include "fed_fom.h"
-#include "fed_input.h"
 #include "fed_run.h"
 #include "fom.h"
 
@@ -109,6 +108,105 @@ static int wait_instructor(lcac_fed *f, double timeout_s, char *err, size_t err_
     return -1;
 }
 
+/* Take the command word (and a save's or a restore's name) out of argv,
+ * so that what is left is the federate options: *command the command or
+ * -1 when there is none, *save_name the name or NULL.  0, or -1 with a
+ * message on stderr.  The command is the first word that is neither an
+ * option nor an option's value. */
+static int take_command(int *argc, char **argv, int *command, const char **save_name)
+{
+    *command = -1;
+    *save_name = NULL;
+    for (int i = 1; i < *argc; i++) {
+        if (argv[i][0] == '-' || (i > 1 && argv[i - 1][0] == '-' && !strchr(argv[i - 1], '=')))
+            continue;
+        *command = command_of(argv[i]);
+        if (*command < 0) {
+            fprintf(stderr, "lcac-instructor: unknown command '%s' (freeze, run, reset, stop, "
+                    "save, restore)\n", argv[i]);
+            return -1;
+        }
+        int taken = 1;
+        if (*command == lcac_fom_SAVE || *command == lcac_fom_RESTORE) {
+            if (i + 1 >= *argc || argv[i + 1][0] == '-' ||
+                strlen(argv[i + 1]) >= sizeof(((lcac_fom_FederationControl *)0)->argument)) {
+                fprintf(stderr, "lcac-instructor: %s needs the save's name\n", argv[i]);
+                return -1;
+            }
+            *save_name = argv[i + 1];
+            taken = 2;
+        }
+        memmove(&argv[i], &argv[i + taken], (size_t)(*argc - i - taken + 1) * sizeof argv[0]);
+        *argc -= taken;
+        return 0;
+    }
+    return 0;
+}
+
+/* The request for command (save_name: a save's or a restore's argument). */
+static lcac_fom_FederationControl request_of(int command, const char *save_name)
+{
+    lcac_fom_FederationControl req;
+    memset(&req, 0, sizeof req);
+    /* a request's serial: negative and, with the time in it, not a repeat
+     * of an earlier console's */
+    req.serial = -(int32_t)(1 + (lcac_fed_wall_ns() / 1000000) % 2000000000);
+    req.command = (lcac_fom_ControlCommand)command;
+    req.tick = -1;
+    if (save_name)
+        snprintf(req.argument, sizeof req.argument, "%s", save_name);
+    return req;
+}
+
+/* Publish req once the instructor can hear it (its control reader, and
+ * the others', matched): 0 when a federation acknowledged it, else 1,
+ * with a message. */
+static int send_request(lcac_fed *f, const lcac_fed_options *o,
+                        const lcac_fom_FederationControl *req)
+{
+    char err[512];
+    if (lcac_fed_open_control_writer(f, err, sizeof err) < 0 ||
+        wait_instructor(f, o->timeout_s, err, sizeof err) != 0 ||
+        lcac_fed_wait_matched(f, lcac_fed_control_writer(f), LCAC_TOPIC_FEDERATION_CONTROL, 2,
+                              o->timeout_s, err, sizeof err) != 0 ||
+        lcac_fed_publish_control(f, req, o->timeout_s, err, sizeof err) != 0) {
+        fprintf(stderr, "lcac-instructor: %s\n", err);
+        return 1;
+    }
+    dds_publication_matched_status_t m = {0};
+    dds_get_publication_matched_status(lcac_fed_control_writer(f), &m);
+    printf("lcac-instructor: %s requested (%u readers acknowledged)\n",
+           lcac_fed_command_name((int)req->command), (unsigned)m.current_count);
+    if (m.current_count > 1) /* our own reader is one of them */
+        return 0;
+    fprintf(stderr, "lcac-instructor: no federation in domain %d, exercise '%s'\n", o->domain_id,
+            o->exercise);
+    return 1;
+}
+
+/* --wait: up to wait_s seconds until the frame federates report command
+ * done, then each one's state (t0: when the request began).  0 when done,
+ * else 1. */
+static int wait_done(lcac_fed *f, int command, double wait_s, double t0)
+{
+    char err[256];
+    int rc = 1;
+    const long long polls = (long long)(wait_s / 0.01) + 1;
+    for (long long k = 0; k < polls && !lcac_fed_should_stop(f); k++) {
+        (void)lcac_fed_poll_peers(f, err, sizeof err);
+        if (k > 20 && done(f, command)) { /* 0.2 s: peers' states learnt */
+            rc = 0;
+            break;
+        }
+        const struct timespec pause = {0, 10000000};
+        nanosleep(&pause, NULL);
+    }
+    printf("lcac-instructor: %s %s after %.2f s\n", lcac_fed_command_name(command),
+           rc == 0 ? "done" : "not done", lcac_fed_monotonic_s() - t0);
+    report(f);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     const char *wait_arg = NULL;
@@ -116,30 +214,10 @@ int main(int argc, char **argv)
         fprintf(stderr, "lcac-instructor: --wait needs seconds (try --help)\n");
         return 2;
     }
-    int command = -1;
-    const char *save_name = NULL;
-    for (int i = 1; i < argc; i++)
-        if (argv[i][0] != '-' && (i == 1 || argv[i - 1][0] != '-' || strchr(argv[i - 1], '='))) {
-            command = command_of(argv[i]);
-            if (command < 0) {
-                fprintf(stderr, "lcac-instructor: unknown command '%s' (freeze, run, reset, stop, "
-                        "save, restore)\n", argv[i]);
-                return 2;
-            }
-            int taken = 1;
-            if (command == lcac_fom_SAVE || command == lcac_fom_RESTORE) {
-                if (i + 1 >= argc || argv[i + 1][0] == '-' ||
-                    strlen(argv[i + 1]) >= sizeof(((lcac_fom_FederationControl *)0)->argument)) {
-                    fprintf(stderr, "lcac-instructor: %s needs the save's name\n", argv[i]);
-                    return 2;
-                }
-                save_name = argv[i + 1];
-                taken = 2;
-            }
-            memmove(&argv[i], &argv[i + taken], (size_t)(argc - i - taken + 1) * sizeof argv[0]);
-            argc -= taken;
-            break;
-        }
+    int command;
+    const char *save_name;
+    if (take_command(&argc, argv, &command, &save_name) != 0)
+        return 2;
     lcac_fed_options o;
     const int a = lcac_fed_parse_args(argc, argv, "instructor-console", extra_usage, &o);
     if (a != 0)
@@ -160,53 +238,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "lcac-instructor: %s\n", err);
         return 1;
     }
-    int rc = 1;
-    lcac_fom_FederationControl req;
-    memset(&req, 0, sizeof req);
-    /* a request's serial: negative and, with the time in it, not a repeat
-     * of an earlier console's */
-    req.serial = -(int32_t)(1 + (lcac_fed_wall_ns() / 1000000) % 2000000000);
-    req.command = (lcac_fom_ControlCommand)command;
-    req.tick = -1;
-    if (save_name)
-        snprintf(req.argument, sizeof req.argument, "%s", save_name);
+    const lcac_fom_FederationControl req = request_of(command, save_name);
     lcac_fed_set_state(f, lcac_fom_RUNNING, -1);
-    /* the instructor must hear it: wait for its control reader (and the others') */
     const double t0 = lcac_fed_monotonic_s();
-    dds_entity_t w = 0;
-    if (lcac_fed_open_control_writer(f, err, sizeof err) < 0 ||
-        wait_instructor(f, o.timeout_s, err, sizeof err) != 0 ||
-        lcac_fed_wait_matched(f, lcac_fed_control_writer(f), LCAC_TOPIC_FEDERATION_CONTROL, 2,
-                              o.timeout_s, err, sizeof err) != 0 ||
-        lcac_fed_publish_control(f, &req, o.timeout_s, err, sizeof err) != 0) {
-        fprintf(stderr, "lcac-instructor: %s\n", err);
-    } else {
-        w = lcac_fed_control_writer(f);
-        dds_publication_matched_status_t m = {0};
-        dds_get_publication_matched_status(w, &m);
-        printf("lcac-instructor: %s requested (%u readers acknowledged)\n",
-               lcac_fed_command_name(command), (unsigned)m.current_count);
-        rc = m.current_count > 1 ? 0 : 1; /* our own reader is one of them */
-        if (rc != 0)
-            fprintf(stderr, "lcac-instructor: no federation in domain %d, exercise '%s'\n",
-                    o.domain_id, o.exercise);
-    }
-    if (rc == 0 && wait_s > 0.0) {
-        rc = 1;
-        const long long polls = (long long)(wait_s / 0.01) + 1;
-        for (long long k = 0; k < polls && !lcac_fed_should_stop(f); k++) {
-            (void)lcac_fed_poll_peers(f, err, sizeof err);
-            if (k > 20 && done(f, command)) { /* 0.2 s: peers' states learnt */
-                rc = 0;
-                break;
-            }
-            const struct timespec pause = {0, 10000000};
-            nanosleep(&pause, NULL);
-        }
-        printf("lcac-instructor: %s %s after %.2f s\n", lcac_fed_command_name(command),
-               rc == 0 ? "done" : "not done", lcac_fed_monotonic_s() - t0);
-        report(f);
-    }
+    int rc = send_request(f, &o, &req);
+    if (rc == 0 && wait_s > 0.0)
+        rc = wait_done(f, command, wait_s, t0);
     linger(f);
     lcac_fed_resign(f);
     return rc;

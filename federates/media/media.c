@@ -27,6 +27,7 @@
 
 #include "fed_batch.h"
 #include "fed_fom.h"
+#include "fed_frames.h"
 #include "fed_input.h"
 #include "fed_rejoin.h"
 #include "fed_run.h"
@@ -34,8 +35,7 @@
 #include "fom.h"
 #include "ground.h"
 #include "lcac/media.h"
-#include "load.h"
-#include "sim.h"
+#include "world.h"
 
 /* One craft of the set: the collision volumes it reached at the previous
  * frame (its GC offset is the world's, fed_world.h). */
@@ -59,8 +59,9 @@ typedef struct media_fed {
 
 /* ---- set-up ---------------------------------------------------------------- */
 
-static int open_io(media_fed *v, char *err, size_t err_size)
+static int open_io(void *ctx, char *err, size_t err_size)
 {
+    media_fed *v = ctx;
     if (lcac_fed_world_inputs(&v->w, v->fed, v->opt.craft_id, v->ncraft, err, err_size) != 0)
         return -1;
     lcac_fed_batch_init(&v->batch, v->w.state_in.reader, v->ncraft);
@@ -168,19 +169,14 @@ static int collision_events(media_fed *v, int k, long long T, char *err, size_t 
 
 /* One frame T of craft k: state(T), the media step, TerrainMedia(T), the
  * events; the budget ends budget_end_s (from the frame's release). */
-static int media_craft_frame(media_fed *v, int k, long long T, double budget_end_s, char *err,
+static int media_craft_frame(void *ctx, int k, long long T, double budget_end_s, char *err,
                              size_t err_size)
 {
-    char why[256];
+    media_fed *v = ctx;
     const lcac_fom_CraftState *m =
-        lcac_fed_input_frame_k(&v->w.state_in, k, T, v->opt.mode, budget_end_s, v->opt.timeout_s,
-                               why, sizeof why);
-    if (!m) {
-        if (lcac_fed_should_stop(v->fed))
-            return 1;
-        snprintf(err, err_size, "media tick %lld, craft %d: %s", T, v->opt.craft_id + k, why);
+        lcac_fed_world_state(&v->w, &v->opt, k, T, T, budget_end_s, err, err_size);
+    if (!m)
         return -1;
-    }
     lcac_craft_state s;
     lcac_fed_state_from_fom(m, &s);
     if (lcac_media_step(&v->w.ground.terrain, &v->w.ground.features, &s,
@@ -193,29 +189,23 @@ static int media_craft_frame(media_fed *v, int k, long long T, double budget_end
     if (publish_media(v, k, T, err, err_size) != 0 ||
         collision_events(v, k, T, err, err_size) != 0)
         return -1;
-    lcac_fed_batch_craft_done(&v->batch);
     return 0;
 }
 
-/* One frame T: every craft after the other. */
-static int media_frame(media_fed *v, long long T, char *err, size_t err_size)
+/* RESET: the collision volumes reached are forgotten, as at frame 0. */
+static void media_reset(void *ctx, long long T)
 {
-    lcac_fed_release_tick(v->fed, T);
-    const double budget_end_s = lcac_fed_monotonic_s() + LCAC_FED_BUDGET_MEDIA *
-                                                             LCAC_FRAME_TICKS /
-                                                             (double)LCAC_TICKS_PER_S;
-    lcac_fed_batch_begin(&v->batch);
-    int rc = 0;
-    for (int k = 0; k < v->ncraft && rc == 0; k++)
-        rc = media_craft_frame(v, k, T, budget_end_s, err, err_size);
-    lcac_fed_batch_end(&v->batch);
-    return rc;
+    media_fed *v = ctx;
+    (void)T;
+    for (int k = 0; k < v->ncraft; k++)
+        v->crafts[k].n_reached = 0;
 }
 
-static void wait_for_acks(media_fed *v)
+static void media_report(void *ctx, int last)
 {
-    dds_wait_for_acks(v->media_wr, DDS_SECS(5));
-    dds_wait_for_acks(v->event_wr, DDS_SECS(5));
+    media_fed *v = ctx;
+    if (!last)
+        lcac_fed_world_report(&v->w, v->fed);
 }
 
 /* SAVE: every craft's collision volumes reached (the events are changes
@@ -273,7 +263,7 @@ static int rejoin(void *ctx, lcac_fed_run *run, long long *first, char *err, siz
 {
     media_fed *v = ctx;
     lcac_fed_rejoin_place place;
-    if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->w.scenario),
+    if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * v->w.world.frames,
                               media_readers, sizeof media_readers / sizeof media_readers[0],
                               v->opt.timeout_s, &place, err, err_size) != 0)
         return -1;
@@ -305,37 +295,18 @@ static int rejoin(void *ctx, lcac_fed_run *run, long long *first, char *err, siz
     return 0;
 }
 
-static int run(media_fed *v, char *err, size_t err_size)
+/* Media's part of the frame loop (fed_frames.h): a 30 Hz step per craft. */
+static void media_frames(void *ctx, lcac_fed_frames *fr)
 {
-    lcac_fed_run run;
-    long long first = 0;
-    const int started =
-        lcac_fed_world_start(&v->w, v->fed, &v->opt, &run, rejoin, v, &first, err, err_size);
-    if (started != 0)
-        return started > 0 ? 0 : -1;
-    lcac_fed_run_set_hooks(&run, &media_hooks, v);
-    /* the frames to the run's end (fed_run.h); a reset forgets the
-     * collision volumes reached, as at frame 0 */
-    for (long long T = first;; T += LCAC_FRAME_TICKS) {
-        const enum lcac_fed_gate g = lcac_fed_run_gate(&run, T, NULL, NULL);
-        if (g == LCAC_FED_END)
-            break;
-        for (int k = 0; g == LCAC_FED_RESET && k < v->ncraft; k++)
-            v->crafts[k].n_reached = 0;
-        const int rc = media_frame(v, T, err, err_size);
-        if (rc < 0)
-            return -1;
-        if (rc > 0)
-            break; /* asked to stop */
-        lcac_fed_world_report(&v->w, v->fed);
-        lcac_fed_set_state(v->fed, lcac_fom_RUNNING, T);
-        if (lcac_fed_poll_peers(v->fed, err, err_size) != 0) {
-            lcac_fed_set_state(v->fed, lcac_fom_REFUSED, T);
-            return -1;
-        }
-    }
-    wait_for_acks(v); /* the last media and events reach their readers first */
-    return 0;
+    media_fed *v = ctx;
+    fr->period_ticks = LCAC_FRAME_TICKS;
+    fr->budget = LCAC_FED_BUDGET_MEDIA;
+    fr->batch = &v->batch;
+    fr->reset = media_reset;
+    fr->craft = media_craft_frame;
+    fr->report = media_report;
+    fr->ack[fr->nack++] = v->media_wr;
+    fr->ack[fr->nack++] = v->event_wr;
 }
 
 int lcac_media_federate(const lcac_fed_options *o, char *err, size_t err_size)
@@ -345,24 +316,11 @@ int lcac_media_federate(const lcac_fed_options *o, char *err, size_t err_size)
         snprintf(err, err_size, "out of memory");
         return -1;
     }
-    v->ncraft = o->craft_count > 0 ? o->craft_count : 1;
-    v->crafts = calloc((size_t)v->ncraft, sizeof *v->crafts);
-    int rc = v->crafts ? lcac_fed_world_load(&v->w, o, &v->opt, err, err_size) : -1;
-    if (!v->crafts)
-        snprintf(err, err_size, "out of memory");
-    if (rc == 0) {
-        v->fed = lcac_fed_join(&v->opt, err, err_size);
-        rc = v->fed ? 0 : -1;
-    }
-    if (rc == 0)
-        rc = open_io(v, err, err_size);
-    if (rc == 0)
-        rc = run(v, err, err_size);
-    lcac_fed_world_close_inputs(&v->w);
-    if (v->fed)
-        lcac_fed_resign(v->fed);
-    lcac_fed_world_free(&v->w);
-    free(v->crafts);
+    const lcac_fed_world_life life = {
+        .w = &v->w, .opt = &v->opt, .fed = &v->fed, .crafts = (void **)&v->crafts,
+        .craft_size = sizeof *v->crafts, .ncraft = &v->ncraft, .open = open_io,
+        .rejoin = rejoin, .hooks = &media_hooks, .frames = media_frames, .ctx = v};
+    const int rc = lcac_fed_world_federate(&life, o, err, err_size);
     free(v);
     return rc;
 }

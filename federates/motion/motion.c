@@ -42,6 +42,7 @@
 #include <time.h>
 
 #include "fed_batch.h"
+#include "fed_frames.h"
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
@@ -49,8 +50,9 @@
 #include "fom.h"
 #include "fom_checks.h"
 #include "lcac/vec3.h"
-#include "load.h"
-#include "sim.h"
+#include "lcac/motion.h"
+#include "lcac/media.h"
+#include "world.h"
 
 const char lcac_motion_usage[] =
     "The motion federate reads the initial conditions, the weight and balance\n"
@@ -68,17 +70,13 @@ typedef struct motion_craft {
 typedef struct motion_fed {
     const lcac_fed_options *o;
     lcac_fed *fed;
-    lcac_craft_params craft;
-    lcac_terrain_types types;
-    lcac_scenario scenario;
-    int scenario_loaded;
+    lcac_world world;          /* the craft, the types, the scenario, its frames */
     motion_craft *crafts;     /* o->craft_count, allocated once at the start */
     int ncraft;
     lcac_motion *motion;
     lcac_fed_input ic, weight, overland, thrust;
     int inputs_made;
     dds_entity_t state_writer;
-    long long frames;
     lcac_fed_run run;
     lcac_fed_standby sb;      /* a standby's kept states (fed_standby.h) */
     lcac_fed_batch batch;     /* many craft: a frame's states in few packets (fed_batch.h) */
@@ -86,14 +84,6 @@ typedef struct motion_fed {
     double release_s;  /* when the current frame was released (monotonic s) */
     long long held_tick;    /* real time: the tick of every craft's held state; -1 none */
 } motion_fed;
-
-/* ---- inputs and time ------------------------------------------------------- */
-
-static void release(motion_fed *m, long long tick)
-{
-    lcac_fed_release_tick(m->fed, tick);
-    m->release_s = lcac_fed_monotonic_s();
-}
 
 /* A frame input of craft k (lcac_fed_input_frame_k) with this federate's budget. */
 static const void *frame_input(motion_fed *m, lcac_fed_input *in, int k, long long tick,
@@ -115,16 +105,8 @@ static void report_counters(motion_fed *m, int final)
 
 static int load_models(motion_fed *m, char *err, size_t err_size)
 {
-    if (lcac_load_craft(NULL, &m->craft, err, err_size) != 0 ||
-        lcac_load_types(NULL, &m->types, err, err_size) != 0 ||
-        lcac_load_scenario(m->o->scenario, &m->types, &m->scenario, err, err_size) != 0)
+    if (lcac_world_load(&m->world, m->o->scenario, err, err_size) != 0)
         return -1;
-    m->scenario_loaded = 1;
-    m->frames = lcac_sim_frame_count(&m->scenario);
-    if (m->frames < 1) {
-        snprintf(err, err_size, "scenario '%s' has no frame", m->scenario.name);
-        return -1;
-    }
     m->motion = lcac_motion_new();
     if (!m->motion) {
         snprintf(err, err_size, "cannot create the CVODE integrator");
@@ -135,37 +117,14 @@ static int load_models(motion_fed *m, char *err, size_t err_size)
 
 static int make_endpoints(motion_fed *m, char *err, size_t err_size)
 {
-    const int c = m->o->craft_id;
-    if (lcac_fed_input_init(&m->ic, m->fed, &lcac_fom_InitialConditions_desc,
-                            LCAC_TOPIC_INITIAL_CONDITIONS, "lcac::static_data",
-                            sizeof(lcac_fom_InitialConditions), LCAC_FED_NO_OFFSET,
-                            offsetof(lcac_fom_InitialConditions, craft_id), c, lcac_fed_validate_initial, err,
-                            err_size) != 0)
+    /* its inputs (fom_topics.h), in the order report_counters lists them */
+    lcac_fed_input *const in[] = {&m->ic, &m->weight, &m->overland, &m->thrust};
+    const dds_topic_descriptor_t *const topics[] = {
+        &lcac_fom_InitialConditions_desc, &lcac_fom_WeightBalance_desc,
+        &lcac_fom_OverlandForces_desc, &lcac_fom_PropulsionForces_desc};
+    if (lcac_fed_inputs_open(in, topics, 4, m->fed, m->o->craft_id, &m->inputs_made, err,
+                             err_size) != 0)
         return -1;
-    m->inputs_made = 1;
-    if (lcac_fed_input_init(&m->weight, m->fed, &lcac_fom_WeightBalance_desc,
-                            LCAC_TOPIC_WEIGHT_BALANCE, "lcac::static_data",
-                            sizeof(lcac_fom_WeightBalance), offsetof(lcac_fom_WeightBalance, tick),
-                            offsetof(lcac_fom_WeightBalance, craft_id), c, lcac_fed_validate_weight, err,
-                            err_size) != 0)
-        return -1;
-    m->inputs_made = 2;
-    if (lcac_fed_input_init(&m->overland, m->fed, &lcac_fom_OverlandForces_desc,
-                            LCAC_TOPIC_OVERLAND_FORCES, "lcac::forces_owned_primary",
-                            sizeof(lcac_fom_OverlandForces),
-                            offsetof(lcac_fom_OverlandForces, tick),
-                            offsetof(lcac_fom_OverlandForces, craft_id), c, lcac_fed_validate_overland, err,
-                            err_size) != 0)
-        return -1;
-    m->inputs_made = 3;
-    if (lcac_fed_input_init(&m->thrust, m->fed, &lcac_fom_PropulsionForces_desc,
-                            LCAC_TOPIC_PROPULSION_FORCES, "lcac::state_30hz",
-                            sizeof(lcac_fom_PropulsionForces),
-                            offsetof(lcac_fom_PropulsionForces, tick),
-                            offsetof(lcac_fom_PropulsionForces, craft_id), c, lcac_fed_validate_thrust, err,
-                            err_size) != 0)
-        return -1;
-    m->inputs_made = 4;
     lcac_fed_batch_init(&m->batch, m->ic.reader, m->ncraft);
     lcac_fed_batch_writers(&m->batch, 1);
     m->state_writer = lcac_fed_open_writer(m->fed, &lcac_fom_CraftState_desc,
@@ -274,19 +233,6 @@ static int step(motion_fed *m, int k, long long T, char *err, size_t err_size)
     return emit_state(m, k, s, T + LCAC_FRAME_TICKS, err, err_size);
 }
 
-/* 1: the loop should end here (stop, refusal: rc in *rc), 0: go on. */
-static int frame_end(motion_fed *m, long long T, int *rc, char *err, size_t err_size)
-{
-    lcac_fed_set_state(m->fed, lcac_fom_RUNNING, T);
-    report_counters(m, 0);
-    if (lcac_fed_poll_peers(m->fed, err, err_size) != 0) {
-        lcac_fed_set_state(m->fed, lcac_fom_REFUSED, T);
-        *rc = -1;
-        return 1;
-    }
-    return lcac_fed_should_stop(m->fed);
-}
-
 /*
  * The frames T = 0, 5, ... to the run's end (fed_run.h).  Motion's output
  * of frame T is state(T + 5): when a RESET is scheduled at T + 5 that
@@ -333,46 +279,60 @@ static int restore_frame(motion_fed *m, FILE *saved, long long next, long long f
     return bad ? -1 : 0;
 }
 
+/* Frame T after its release: the held state out first (and state(0) at
+ * the run's start, sent at once: frame 0's steps wait for what it causes),
+ * the standby's check, then the next state: a RESTORE's or a RESET's at
+ * T + 5, else every craft's step, craft after craft. */
+static int motion_frame(void *ctx, long long T, double release_s, char *err, size_t err_size)
+{
+    motion_fed *m = ctx;
+    m->release_s = release_s;
+    lcac_fed_batch_begin(&m->batch);
+    if (publish_held(m, T, err, err_size) != 0)
+        return -1;
+    for (int k = 0; T == 0 && k < m->ncraft; k++)
+        if (publish_state(m, k, &m->crafts[k].state, 0, err, err_size) != 0)
+            return -1;
+    if (T == 0)
+        lcac_fed_batch_end(&m->batch);
+    if (T > 0) /* a standby in real time: the primary's state(T) by 0.25 of frame T */
+        lcac_fed_standby_check(&m->sb, T, m->release_s + LCAC_FED_STANDBY_DEADLINE_MOTION *
+                                              LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S);
+    const long long next = T + LCAC_FRAME_TICKS;
+    long long from = -1;
+    FILE *saved = lcac_fed_run_restore_at(&m->run, next, &from);
+    if (saved) {
+        if (restore_frame(m, saved, next, from, err, err_size) != 0)
+            return -1;
+    } else if (lcac_fed_run_reset_at(&m->run, next)) {
+        for (int k = 0; k < m->ncraft; k++) {
+            m->crafts[k].state = m->crafts[k].initial;
+            if (emit_state(m, k, &m->crafts[k].state, next, err, err_size) != 0)
+                return -1;
+        }
+    } else if (next < m->run.end) {
+        for (int k = 0; k < m->ncraft; k++) /* craft after craft, in the same frame */
+            if (step(m, k, T, err, err_size) != 0)
+                return -1;
+    }
+    lcac_fed_batch_end(&m->batch);
+    return 0;
+}
+
+static void report(void *ctx, int last)
+{
+    report_counters(ctx, last);
+}
+
 static int run_frames(motion_fed *m, char *err, size_t err_size)
 {
     lcac_fed_run_set_hooks(&m->run, &motion_hooks, m);
-    for (long long T = 0;; T += LCAC_FRAME_TICKS) {
-        if (lcac_fed_run_gate(&m->run, T, motion_frozen, m) == LCAC_FED_END)
-            return 0;
-        release(m, T);
-        lcac_fed_batch_begin(&m->batch);
-        if (publish_held(m, T, err, err_size) != 0)
-            return -1;
-        for (int k = 0; T == 0 && k < m->ncraft; k++)
-            if (publish_state(m, k, &m->crafts[k].state, 0, err, err_size) != 0)
-                return -1;
-        if (T == 0) /* frame 0's steps wait for what state(0) causes: out with it first */
-            lcac_fed_batch_end(&m->batch);
-        if (T > 0) /* a standby in real time: the primary's state(T) by 0.25 of frame T */
-            lcac_fed_standby_check(&m->sb, T, m->release_s + LCAC_FED_STANDBY_DEADLINE_MOTION *
-                                                  LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S);
-        const long long next = T + LCAC_FRAME_TICKS;
-        long long from = -1;
-        FILE *saved = lcac_fed_run_restore_at(&m->run, next, &from);
-        if (saved) {
-            if (restore_frame(m, saved, next, from, err, err_size) != 0)
-                return -1;
-        } else if (lcac_fed_run_reset_at(&m->run, next)) {
-            for (int k = 0; k < m->ncraft; k++) {
-                m->crafts[k].state = m->crafts[k].initial;
-                if (emit_state(m, k, &m->crafts[k].state, next, err, err_size) != 0)
-                    return -1;
-            }
-        } else if (next < m->run.end) {
-            for (int k = 0; k < m->ncraft; k++) /* craft after craft, in the same frame */
-                if (step(m, k, T, err, err_size) != 0)
-                    return lcac_fed_should_stop(m->fed) ? 0 : -1;
-        }
-        lcac_fed_batch_end(&m->batch);
-        int rc = 0;
-        if (frame_end(m, T, &rc, err, err_size))
-            return rc;
-    }
+    const lcac_fed_frames frames = {
+        .fed = m->fed, .run = &m->run, .first = 0, .period_ticks = LCAC_FRAME_TICKS,
+        .budget = LCAC_FED_BUDGET_MOTION, .ncraft = m->ncraft, .batch = &m->batch, .ctx = m,
+        .frozen = motion_frozen, .frame = motion_frame, .report = report,
+        .ack = {m->state_writer}, .nack = 1};
+    return lcac_fed_frames_run(&frames, err, err_size);
 }
 
 static int run(motion_fed *m, char *err, size_t err_size)
@@ -398,31 +358,22 @@ static int run(motion_fed *m, char *err, size_t err_size)
             return lcac_fed_should_stop(m->fed) ? 0 : -1;
         lcac_fed_mass_from_fom(w, &c->mass);
     }
-    if (lcac_fed_run_start(&m->run, m->fed, m->frames * LCAC_FRAME_TICKS, m->o->timeout_s, err,
+    if (lcac_fed_run_start(&m->run, m->fed, m->world.frames * LCAC_FRAME_TICKS, m->o->timeout_s, err,
                            err_size) != 0)
         return lcac_fed_should_stop(m->fed) ? 0 : -1;
     lcac_fed_set_state(m->fed, lcac_fom_RUNNING, 0);
-    const int rc = run_frames(m, err, err_size);
-    lcac_fed_batch_end(&m->batch); /* a frame left early: what it wrote goes out */
-    report_counters(m, 1); /* before the ack wait: deadlines run on once the frames end */
-    /* the last states reach their readers before the writer goes */
-    const dds_return_t ack = dds_wait_for_acks(m->state_writer, DDS_SECS(5));
-    if (ack != DDS_RETCODE_OK)
-        lcac_fed_log(m->fed, "%s: not all readers acknowledged within 5 s (%s)",
-                     LCAC_TOPIC_CRAFT_STATE, dds_strretcode(ack));
-    return rc;
+    return run_frames(m, err, err_size);
 }
 
 static void motion_fed_free(motion_fed *m)
 {
     lcac_fed_input *ins[] = {&m->ic, &m->weight, &m->overland, &m->thrust};
     for (int i = 0; i < m->inputs_made; i++)
-        lcac_fed_input_fini(ins[i]);
+        lcac_fed_input_destroy(ins[i]);
     lcac_motion_free(m->motion);
     free(m->crafts);
-    lcac_fed_standby_fini(&m->sb);
-    if (m->scenario_loaded)
-        lcac_scenario_free(&m->scenario);
+    lcac_fed_standby_destroy(&m->sb);
+    lcac_world_free(&m->world);
     free(m);
 }
 

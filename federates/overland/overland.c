@@ -35,6 +35,7 @@
 #include <time.h>
 
 #include "fed_batch.h"
+#include "fed_frames.h"
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
@@ -43,8 +44,8 @@
 #include "lcac/solver.h"
 #include "fom.h"
 #include "fom_checks.h"
-#include "load.h"
-#include "sim.h"
+#include "lcac/visual.h"
+#include "world.h"
 
 const char lcac_overland_usage[] =
     "The overland federate reads each frame's craft state, terrain points, media\n"
@@ -75,16 +76,12 @@ typedef struct overland_craft {
 typedef struct overland_fed {
     const lcac_fed_options *o;
     lcac_fed *fed;
-    lcac_craft_params craft;
-    lcac_terrain_types types;
-    lcac_scenario scenario;
-    int scenario_loaded;
+    lcac_world world;          /* the craft, the types, the scenario, its frames */
     overland_craft *crafts;        /* o->craft_count, allocated once at the start */
     int ncraft;
     lcac_fed_input state, points, media, fan, weight, ic;
     int inputs_made;
     dds_entity_t forces_writer, bag_writer;
-    long long frames;
     lcac_solver solver;            /* the pressure solution (solver.h) */
     lcac_fed_standby sb;           /* a standby's kept outputs (fed_standby.h) */
     lcac_fed_batch batch;          /* many craft: a frame's outputs in few packets (fed_batch.h) */
@@ -92,7 +89,7 @@ typedef struct overland_fed {
     int solver_made;
     lcac_fed_run run;
     long long restored_tick;       /* a RESTORE's frame (every craft's); -1 none */
-    double release_s;                          /* when the frame was released (monotonic s) */
+    double budget_end_s;                       /* the frame's inputs waited for until (monotonic s) */
     lcac_cushion_output out;
 } overland_fed;
 
@@ -170,20 +167,13 @@ static void forces_to_fom(const lcac_cushion_input *in, const lcac_cushion_outpu
 
 /* ---- inputs and time ------------------------------------------------------- */
 
-static void release(overland_fed *ov, long long tick)
-{
-    lcac_fed_release_tick(ov->fed, tick);
-    ov->release_s = lcac_fed_monotonic_s();
-}
 
 /* A frame input of craft k (lcac_fed_input_frame_k) with this federate's budget. */
 static const void *frame_input(overland_fed *ov, lcac_fed_input *in, int k, long long tick,
                                char *err, size_t err_size)
 {
-    const double budget_end_s =
-        ov->release_s + LCAC_FED_BUDGET_OVERLAND * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
-    return lcac_fed_input_frame_k(in, k, tick, ov->o->mode, budget_end_s, ov->o->timeout_s, err,
-                                  err_size);
+    return lcac_fed_input_frame_k(in, k, tick, ov->o->mode, ov->budget_end_s, ov->o->timeout_s,
+                                  err, err_size);
 }
 
 static void report_counters(overland_fed *ov, int final)
@@ -197,61 +187,21 @@ static void report_counters(overland_fed *ov, int final)
 
 static int load_models(overland_fed *ov, char *err, size_t err_size)
 {
-    if (lcac_load_craft(NULL, &ov->craft, err, err_size) != 0 ||
-        lcac_load_types(NULL, &ov->types, err, err_size) != 0 ||
-        lcac_load_scenario(ov->o->scenario, &ov->types, &ov->scenario, err, err_size) != 0)
+    if (lcac_world_load(&ov->world, ov->o->scenario, err, err_size) != 0)
         return -1;
-    ov->scenario_loaded = 1;
-    ov->frames = lcac_sim_frame_count(&ov->scenario);
-    if (ov->frames < 1) {
-        snprintf(err, err_size, "scenario '%s' has no frame", ov->scenario.name);
-        return -1;
-    }
     return 0;
 }
 
-typedef struct input_spec {
-    lcac_fed_input *in;
-    const dds_topic_descriptor_t *desc;
-    const char *topic, *profile;
-    size_t size, tick_offset, craft_offset;
-    lcac_fed_validate_fn validate;
-} input_spec;
-
+/* Overland's inputs (fom_topics.h), in the order report_counters lists them. */
 static int make_inputs(overland_fed *ov, char *err, size_t err_size)
 {
-    const input_spec specs[] = {
-        {&ov->state, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE,
-         "lcac::forces_owned_primary", sizeof(lcac_fom_CraftState),
-         offsetof(lcac_fom_CraftState, tick), offsetof(lcac_fom_CraftState, craft_id),
-         lcac_fed_validate_state},
-        {&ov->points, &lcac_fom_TerrainPoints_desc, LCAC_TOPIC_TERRAIN_POINTS,
-         "lcac::points_50hz", sizeof(lcac_fom_TerrainPoints),
-         offsetof(lcac_fom_TerrainPoints, tick), offsetof(lcac_fom_TerrainPoints, craft_id),
-         lcac_fed_validate_points},
-        {&ov->media, &lcac_fom_TerrainMedia_desc, LCAC_TOPIC_TERRAIN_MEDIA, "lcac::state_30hz",
-         sizeof(lcac_fom_TerrainMedia), offsetof(lcac_fom_TerrainMedia, tick),
-         offsetof(lcac_fom_TerrainMedia, craft_id), lcac_fed_validate_media},
-        {&ov->fan, &lcac_fom_FanFlow_desc, LCAC_TOPIC_FAN_FLOW, "lcac::state_30hz",
-         sizeof(lcac_fom_FanFlow), offsetof(lcac_fom_FanFlow, tick),
-         offsetof(lcac_fom_FanFlow, craft_id), lcac_fed_validate_fan},
-        {&ov->weight, &lcac_fom_WeightBalance_desc, LCAC_TOPIC_WEIGHT_BALANCE,
-         "lcac::static_data", sizeof(lcac_fom_WeightBalance),
-         offsetof(lcac_fom_WeightBalance, tick), offsetof(lcac_fom_WeightBalance, craft_id),
-         lcac_fed_validate_weight},
-        {&ov->ic, &lcac_fom_InitialConditions_desc, LCAC_TOPIC_INITIAL_CONDITIONS,
-         "lcac::static_data", sizeof(lcac_fom_InitialConditions), LCAC_FED_NO_OFFSET,
-         offsetof(lcac_fom_InitialConditions, craft_id), lcac_fed_validate_initial},
-    };
-    for (size_t i = 0; i < sizeof specs / sizeof specs[0]; i++) {
-        const input_spec *s = &specs[i];
-        if (lcac_fed_input_init(s->in, ov->fed, s->desc, s->topic, s->profile, s->size,
-                                s->tick_offset, s->craft_offset, ov->o->craft_id, s->validate,
-                                err, err_size) != 0)
-            return -1;
-        ov->inputs_made = (int)i + 1;
-    }
-    return 0;
+    lcac_fed_input *const in[] = {&ov->state, &ov->points, &ov->media,
+                                  &ov->fan,   &ov->weight, &ov->ic};
+    const dds_topic_descriptor_t *const topics[] = {
+        &lcac_fom_CraftState_desc, &lcac_fom_TerrainPoints_desc, &lcac_fom_TerrainMedia_desc,
+        &lcac_fom_FanFlow_desc,    &lcac_fom_WeightBalance_desc, &lcac_fom_InitialConditions_desc};
+    return lcac_fed_inputs_open(in, topics, 6, ov->fed, ov->o->craft_id, &ov->inputs_made, err,
+                                err_size);
 }
 
 /* Every role overland reads from (motion, propulsion also read its output). */
@@ -279,7 +229,6 @@ static int publish(overland_fed *ov, const lcac_fom_OverlandForces *f, int with_
                  dds_strretcode(rc));
         return -1;
     }
-    lcac_fed_batch_craft_done(&ov->batch);
     return 0;
 }
 
@@ -352,9 +301,9 @@ static int step(overland_fed *ov, int k, long long T, char *err, size_t err_size
     double alt_ft[LCAC_GRID_POINTS];
     grid_heights(&t->points, st, &state, &c->mass, alt_ft);
     lcac_cushion_input in;
-    lcac_overland_input(&state, alt_ft, &t->media, &ov->scenario.types, &fan_flow, &c->mass,
+    lcac_overland_input(&state, alt_ft, &t->media, &ov->world.scenario.types, &fan_flow, &c->mass,
                         (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S, &in);
-    const int rc = lcac_cushion_step_solver(&ov->craft, &ov->solver, &c->mem, &in, &ov->out);
+    const int rc = lcac_cushion_step_solver(&ov->world.craft, &ov->solver, &c->mem, &in, &ov->out);
     if (rc != LCAC_OK) {
         publish_refusal(ov, k, T, rc, water_segments);
         snprintf(err, err_size, "tick %lld: craft %d: overland refused its input (status %d)", T,
@@ -412,49 +361,39 @@ static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_t
 
 static const lcac_fed_run_hooks overland_hooks = {save_state, restore_state};
 
-/* The frames to the run's end (fed_run.h); a reset starts the cushion's
- * memory (previous pressures, terrain pumping) from the trim again. */
-static int run_frames(overland_fed *ov, char *err, size_t err_size)
+/* Overland(T) of craft k within the frame's budget (fed_frames.h). */
+static int craft_step(void *ctx, int k, long long T, double budget_end_s, char *err,
+                      size_t err_size)
 {
-    for (long long T = 0;; T += LCAC_FRAME_TICKS) {
-        const enum lcac_fed_gate g = lcac_fed_run_gate(&ov->run, T, NULL, NULL);
-        if (g == LCAC_FED_END)
-            return 0;
-        for (int k = 0; g == LCAC_FED_RESET && k < ov->ncraft; k++) {
-            overland_craft *c = &ov->crafts[k];
-            lcac_cushion_memory_init(&c->mem, c->ic_cushion_psf, c->ic_bag_psf);
-            lcac_visual_points_init(&c->points_held);
-        }
-        release(ov, T);
-        lcac_fed_batch_begin(&ov->batch);
-        for (int k = 0; k < ov->ncraft; k++) /* craft after craft, in the same frame */
-            if (step(ov, k, T, err, err_size) != 0)
-                return lcac_fed_should_stop(ov->fed) ? 0 : -1;
-        lcac_fed_batch_end(&ov->batch);
-        /* a standby in real time: the primary's forces(T) by 0.7 of the frame, or take over */
-        lcac_fed_standby_check(&ov->sb, T, ov->release_s + LCAC_FED_STANDBY_DEADLINE_OVERLAND *
-                                               LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S);
-        lcac_fed_set_state(ov->fed, lcac_fom_RUNNING, T);
-        report_counters(ov, 0);
-        if (lcac_fed_poll_peers(ov->fed, err, err_size) != 0) {
-            lcac_fed_set_state(ov->fed, lcac_fom_REFUSED, T);
-            return -1;
-        }
-        if (lcac_fed_should_stop(ov->fed))
-            return 0;
+    overland_fed *ov = ctx;
+    ov->budget_end_s = budget_end_s;
+    return step(ov, k, T, err, err_size);
+}
+
+/* RESET: the cushion's memory (previous pressures, terrain pumping) starts
+ * from the trim again, and the visual's points afresh. */
+static void reset(void *ctx, long long T)
+{
+    overland_fed *ov = ctx;
+    (void)T;
+    for (int k = 0; k < ov->ncraft; k++) {
+        overland_craft *c = &ov->crafts[k];
+        lcac_cushion_memory_init(&c->mem, c->ic_cushion_psf, c->ic_bag_psf);
+        lcac_visual_points_init(&c->points_held);
     }
 }
 
-static void wait_acks(overland_fed *ov)
+/* A standby in real time: the primary's forces(T) by 0.7 of the frame, or take over. */
+static void standby_check(void *ctx, long long T, double release_s)
 {
-    const dds_entity_t writers[] = {ov->forces_writer, ov->bag_writer};
-    const char *const names[] = {LCAC_TOPIC_OVERLAND_FORCES, LCAC_TOPIC_BAG_PRESSURE};
-    for (int i = 0; i < 2; i++) {
-        const dds_return_t rc = dds_wait_for_acks(writers[i], DDS_SECS(5));
-        if (rc != DDS_RETCODE_OK)
-            lcac_fed_log(ov->fed, "%s: not all readers acknowledged within 5 s (%s)", names[i],
-                         dds_strretcode(rc));
-    }
+    overland_fed *ov = ctx;
+    lcac_fed_standby_check(&ov->sb, T, release_s + LCAC_FED_STANDBY_DEADLINE_OVERLAND *
+                                           LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S);
+}
+
+static void report(void *ctx, int last)
+{
+    report_counters(ctx, last);
 }
 
 static int run(overland_fed *ov, char *err, size_t err_size)
@@ -509,30 +448,30 @@ static int run(overland_fed *ov, char *err, size_t err_size)
         lcac_cushion_memory_init(&c->mem, c->ic_cushion_psf, c->ic_bag_psf);
         lcac_visual_points_init(&c->points_held);
     }
-    if (lcac_fed_run_start(&ov->run, ov->fed, ov->frames * LCAC_FRAME_TICKS, ov->o->timeout_s, err,
+    if (lcac_fed_run_start(&ov->run, ov->fed, ov->world.frames * LCAC_FRAME_TICKS, ov->o->timeout_s, err,
                            err_size) != 0)
         return lcac_fed_should_stop(ov->fed) ? 0 : -1;
     ov->restored_tick = -1;
     lcac_fed_run_set_hooks(&ov->run, &overland_hooks, ov);
     lcac_fed_set_state(ov->fed, lcac_fom_RUNNING, 0);
-    const int rc = run_frames(ov, err, err_size);
-    lcac_fed_batch_end(&ov->batch); /* a frame left early: what it wrote goes out */
-    report_counters(ov, 1); /* before the ack waits: deadlines run on once the frames end */
-    wait_acks(ov);
-    return rc;
+    const lcac_fed_frames frames = {
+        .fed = ov->fed, .run = &ov->run, .first = 0, .period_ticks = LCAC_FRAME_TICKS,
+        .budget = LCAC_FED_BUDGET_OVERLAND, .ncraft = ov->ncraft, .batch = &ov->batch, .ctx = ov,
+        .reset = reset, .craft = craft_step, .after = standby_check, .report = report,
+        .ack = {ov->forces_writer, ov->bag_writer}, .nack = 2};
+    return lcac_fed_frames_run(&frames, err, err_size);
 }
 
 static void overland_fed_free(overland_fed *ov)
 {
     lcac_fed_input *ins[] = {&ov->state, &ov->points, &ov->media, &ov->fan, &ov->weight, &ov->ic};
     for (int i = 0; i < ov->inputs_made; i++)
-        lcac_fed_input_fini(ins[i]);
-    if (ov->scenario_loaded)
-        lcac_scenario_free(&ov->scenario);
+        lcac_fed_input_destroy(ins[i]);
+    lcac_world_free(&ov->world);
     if (ov->solver_made)
         lcac_solver_destroy(&ov->solver);
     free(ov->crafts);
-    lcac_fed_standby_fini(&ov->sb);
+    lcac_fed_standby_destroy(&ov->sb);
     free(ov);
 }
 

@@ -30,15 +30,14 @@
 #include <time.h>
 
 #include "fed_batch.h"
+#include "fed_frames.h"
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
 #include "fom.h"
 #include "fom_checks.h"
-#include "load.h"
-#include "sim.h"
+#include "world.h"
 
-#define PROP_ACK_TIMEOUT DDS_SECS(5)
 
 enum { IN_IC, IN_WEIGHT, IN_CONTROLS, IN_STATE, IN_BAG, IN_COUNT };
 
@@ -68,43 +67,21 @@ typedef struct prop_fed {
     prop_craft *crafts;                  /* o->craft_count, allocated once at the start */
     int ncraft;
     lcac_fed *f;
-    lcac_craft_params craft;
-    lcac_terrain_types types;
-    lcac_scenario sc;
-    int have_sc;
+    lcac_world world;                    /* the craft, the types, the scenario, its frames */
     lcac_fed_input in[IN_COUNT];
     int have_in[IN_COUNT];
     dds_entity_t fan_writer, thrust_writer;
     lcac_fed_batch batch;                /* many craft: a frame's outputs in few packets */
     lcac_fed_run run;
-    double release_s;                    /* when the frame was released (monotonic s) */
+    double budget_end_s;                 /* the inputs of this pass waited for until (monotonic s) */
     long long restored_tick;             /* a RESTORE's frame: the bag pressure from the save */
 } prop_fed;
 
-typedef struct input_spec {
-    const dds_topic_descriptor_t *desc;
-    const char *topic, *profile;
-    size_t size, tick_offset, craft_offset;
-    lcac_fed_validate_fn validate;
-} input_spec;
-
-static const input_spec inputs[IN_COUNT] = {
-    [IN_IC] = {&lcac_fom_InitialConditions_desc, LCAC_TOPIC_INITIAL_CONDITIONS, "lcac::static_data",
-               sizeof(lcac_fom_InitialConditions), LCAC_FED_NO_OFFSET,
-               offsetof(lcac_fom_InitialConditions, craft_id), lcac_fed_validate_initial},
-    [IN_WEIGHT] = {&lcac_fom_WeightBalance_desc, LCAC_TOPIC_WEIGHT_BALANCE, "lcac::static_data",
-                   sizeof(lcac_fom_WeightBalance), offsetof(lcac_fom_WeightBalance, tick),
-                   offsetof(lcac_fom_WeightBalance, craft_id), lcac_fed_validate_weight},
-    [IN_CONTROLS] = {&lcac_fom_PilotControls_desc, LCAC_TOPIC_PILOT_CONTROLS, "lcac::state_30hz",
-                     sizeof(lcac_fom_PilotControls), offsetof(lcac_fom_PilotControls, tick),
-                     offsetof(lcac_fom_PilotControls, craft_id), lcac_fed_validate_controls},
-    [IN_STATE] = {&lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE, "lcac::forces_owned_primary",
-                  sizeof(lcac_fom_CraftState), offsetof(lcac_fom_CraftState, tick),
-                  offsetof(lcac_fom_CraftState, craft_id), lcac_fed_validate_state},
-    [IN_BAG] = {&lcac_fom_BagPressure_desc, LCAC_TOPIC_BAG_PRESSURE, "lcac::forces_owned_primary",
-                sizeof(lcac_fom_BagPressure), offsetof(lcac_fom_BagPressure, tick),
-                offsetof(lcac_fom_BagPressure, craft_id), lcac_fed_validate_bag},
-};
+/* Its inputs' topics (fom_topics.h), by the index the frames use. */
+static const dds_topic_descriptor_t *const input_topics[IN_COUNT] = {
+    [IN_IC] = &lcac_fom_InitialConditions_desc, [IN_WEIGHT] = &lcac_fom_WeightBalance_desc,
+    [IN_CONTROLS] = &lcac_fom_PilotControls_desc, [IN_STATE] = &lcac_fom_CraftState_desc,
+    [IN_BAG] = &lcac_fom_BagPressure_desc};
 
 static dds_entity_t make_writer(prop_fed *p, const dds_topic_descriptor_t *desc, const char *name,
                                 char *err, size_t err_size)
@@ -115,9 +92,7 @@ static dds_entity_t make_writer(prop_fed *p, const dds_topic_descriptor_t *desc,
 static int make_entities(prop_fed *p, char *err, size_t err_size)
 {
     for (int i = 0; i < IN_COUNT; i++) {
-        const input_spec *s = &inputs[i];
-        if (lcac_fed_input_init(&p->in[i], p->f, s->desc, s->topic, s->profile, s->size,
-                                s->tick_offset, s->craft_offset, p->o->craft_id, s->validate, err,
+        if (lcac_fed_input_open(&p->in[i], p->f, input_topics[i], p->o->craft_id, err,
                                 err_size) != 0)
             return -1;
         p->have_in[i] = 1;
@@ -149,7 +124,7 @@ static const void *need(prop_fed *p, int i, int k, char *err, size_t err_size)
     return lcac_fed_input_static_k(&p->in[i], k, p->o->timeout_s, err, err_size);
 }
 
-/* A frame input of craft k and this tick, within the step's real-time
+/* A frame input of craft k and this tick, within the pass's real-time
  * budget (lcac_fed_input_frame_k), or NULL with err naming topic and tick.
  * The bag pressure is the fan flow's input, which overland waits for
  * (LCAC_FED_BUDGET_PROPULSION); the controls and the state are the
@@ -157,11 +132,8 @@ static const void *need(prop_fed *p, int i, int k, char *err, size_t err_size)
 static const void *frame_input(prop_fed *p, int i, int k, long long tick, char *err,
                                size_t err_size)
 {
-    const double budget = i == IN_BAG ? LCAC_FED_BUDGET_PROPULSION : LCAC_FED_BUDGET_THRUST;
-    const double budget_end_s =
-        p->release_s + budget * LCAC_FRAME_TICKS / (double)LCAC_TICKS_PER_S;
-    return lcac_fed_input_frame_k(&p->in[i], k, tick, p->o->mode, budget_end_s, p->o->timeout_s,
-                                  err, err_size);
+    return lcac_fed_input_frame_k(&p->in[i], k, tick, p->o->mode, p->budget_end_s,
+                                  p->o->timeout_s, err, err_size);
 }
 
 /* Before frame 0: every craft's mass, fan speed and bag pressure at 0. */
@@ -205,7 +177,6 @@ static int publish_fan(prop_fed *p, int k, long long T, double fan_speed_rpm,
     const dds_return_t rc = dds_write(p->fan_writer, &ff);
     if (rc != DDS_RETCODE_OK)
         return write_failed(T, LCAC_TOPIC_FAN_FLOW, rc, err, err_size);
-    lcac_fed_batch_craft_done(&p->batch);
     return 0;
 }
 
@@ -222,7 +193,6 @@ static int publish_thrust(prop_fed *p, int k, long long T, const lcac_wrench *th
     const dds_return_t rc = dds_write(p->thrust_writer, &pf);
     if (rc != DDS_RETCODE_OK)
         return write_failed(T, LCAC_TOPIC_PROPULSION_FORCES, rc, err, err_size);
-    lcac_fed_batch_craft_done(&p->batch);
     return 0;
 }
 
@@ -232,9 +202,13 @@ static int publish_thrust(prop_fed *p, int k, long long T, const lcac_wrench *th
  * at the frame's start, before PilotControls(T) and CraftState(T) are in,
  * and overland's frame T waits for no hop of this federate's; the
  * controls and the state are needed for the thrust and the fan lag.  0,
- * or -1 with err. */
-static int fan_frame(prop_fed *p, int k, long long T, char *err, size_t err_size)
+ * or -1 with err.  The runtime runs the halves one pass each over the
+ * craft (fed_frames.h), each pass's writes sent before the next waits. */
+static int fan_frame(void *ctx, int k, long long T, double budget_end_s, char *err,
+                     size_t err_size)
 {
+    prop_fed *p = ctx;
+    p->budget_end_s = budget_end_s;
     prop_craft *pc = &p->crafts[k];
     const double dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
     /* at frame 0 and a reset: the initial conditions' bag pressure; at a
@@ -247,7 +221,7 @@ static int fan_frame(prop_fed *p, int k, long long T, char *err, size_t err_size
         pc->p_bag_prev_psf = bm->p_bag_psf;
     }
     lcac_fan_flow fan;
-    if (lcac_propulsion_fan_step(&p->craft, &pc->mem, pc->p_bag_prev_psf, dt_s, &fan) != 0) {
+    if (lcac_propulsion_fan_step(&p->world.craft, &pc->mem, pc->p_bag_prev_psf, dt_s, &fan) != 0) {
         snprintf(err, err_size, "tick %lld: craft %d: propulsion refused the bag pressure %g psf",
                  T, p->o->craft_id + k, pc->p_bag_prev_psf);
         return -1;
@@ -256,8 +230,11 @@ static int fan_frame(prop_fed *p, int k, long long T, char *err, size_t err_size
     return publish_fan(p, k, T, pc->mem.fan_speed_rpm, &fan, err, err_size);
 }
 
-static int thrust_frame(prop_fed *p, int k, long long T, char *err, size_t err_size)
+static int thrust_frame(void *ctx, int k, long long T, double budget_end_s, char *err,
+                        size_t err_size)
 {
+    prop_fed *p = ctx;
+    p->budget_end_s = budget_end_s;
     prop_craft *pc = &p->crafts[k];
     const double dt_s = (double)LCAC_FRAME_TICKS / LCAC_TICKS_PER_S;
     const lcac_fom_PilotControls *cm = frame_input(p, IN_CONTROLS, k, T, err, err_size);
@@ -271,28 +248,15 @@ static int thrust_frame(prop_fed *p, int k, long long T, char *err, size_t err_s
     lcac_craft_state s;
     lcac_fed_state_from_fom(sm, &s);
     lcac_wrench thrust;
-    if (lcac_propulsion_finish_step(&p->craft, &pc->mem, &c, &s, &pc->mass, dt_s, &thrust) != 0) {
+    if (lcac_propulsion_finish_step(&p->world.craft, &pc->mem, &c, &s, &pc->mass, dt_s, &thrust) != 0) {
         snprintf(err, err_size, "tick %lld: craft %d: propulsion refused its controls", T,
                  p->o->craft_id + k);
         return -1;
     }
     /* the rudders' part on its own, as lcac-sim's frame record has it */
     lcac_wrench rudder;
-    lcac_rudder_wrench(&p->craft, &c, &s, &pc->mass, &rudder);
+    lcac_rudder_wrench(&p->world.craft, &c, &s, &pc->mass, &rudder);
     return publish_thrust(p, k, T, &thrust, rudder.force_body_lbf[1], err, err_size);
-}
-
-/* One half of frame T (fan_frame or thrust_frame) for craft after craft,
- * its writes in one batch, sent before the other half waits for input. */
-static int every_craft(prop_fed *p, int (*half)(prop_fed *, int, long long, char *, size_t),
-                       long long T, char *err, size_t err_size)
-{
-    lcac_fed_batch_begin(&p->batch);
-    int rc = 0;
-    for (int k = 0; k < p->ncraft && rc == 0; k++)
-        rc = half(p, k, T, err, err_size);
-    lcac_fed_batch_end(&p->batch);
-    return rc;
 }
 
 /* SAVE before frame tick: every craft's fan speed and the bag pressure
@@ -336,54 +300,45 @@ static int restore_state(void *ctx, FILE *f, long long from_tick, long long at_t
 
 static const lcac_fed_run_hooks prop_hooks = {save_state, restore_state};
 
-/* The frames to the run's end (fed_run.h); a reset starts the fan speed
- * and the bag pressure from the initial conditions again. */
-static int run_frames(prop_fed *p, int *refused, char *err, size_t err_size)
+/* RESET: the fan speed and the bag pressure start from the initial
+ * conditions again. */
+static void reset(void *ctx, long long T)
 {
-    p->restored_tick = -1;
-    lcac_fed_run_set_hooks(&p->run, &prop_hooks, p);
-    for (long long T = 0;; T += LCAC_FRAME_TICKS) {
-        const enum lcac_fed_gate g = lcac_fed_run_gate(&p->run, T, NULL, NULL);
-        if (g == LCAC_FED_END)
-            return 0;
-        for (int k = 0; g == LCAC_FED_RESET && k < p->ncraft; k++) {
-            p->crafts[k].mem.fan_speed_rpm = p->crafts[k].ic_fan_speed_rpm;
-            p->crafts[k].p_bag_prev_psf = p->crafts[k].ic_bag_psf;
-        }
-        lcac_fed_release_tick(p->f, T);
-        p->release_s = lcac_fed_monotonic_s();
-        /* every craft's fan flow, then every craft's thrust */
-        if (every_craft(p, fan_frame, T, err, err_size) != 0 ||
-            every_craft(p, thrust_frame, T, err, err_size) != 0)
-            return -1;
-        report_counters(p);
-        lcac_fed_set_state(p->f, lcac_fom_RUNNING, T);
-        if (lcac_fed_poll_peers(p->f, err, err_size) != 0) {
-            *refused = 1;
-            return -1;
-        }
+    prop_fed *p = ctx;
+    (void)T;
+    for (int k = 0; k < p->ncraft; k++) {
+        p->crafts[k].mem.fan_speed_rpm = p->crafts[k].ic_fan_speed_rpm;
+        p->crafts[k].p_bag_prev_psf = p->crafts[k].ic_bag_psf;
     }
 }
 
-static void finish(prop_fed *p)
+static void report(void *ctx, int last)
 {
-    const dds_entity_t writers[] = {p->fan_writer, p->thrust_writer};
-    const char *names[] = {LCAC_TOPIC_FAN_FLOW, LCAC_TOPIC_PROPULSION_FORCES};
-    for (size_t i = 0; i < 2; i++) {
-        const dds_return_t rc = dds_wait_for_acks(writers[i], PROP_ACK_TIMEOUT);
-        if (rc != DDS_RETCODE_OK)
-            lcac_fed_log(p->f, "%s: not every reader acknowledged: %s", names[i],
-                         dds_strretcode(rc));
-    }
+    if (!last)
+        report_counters(ctx);
+}
+
+/* The frames to the run's end (fed_run.h): every craft's fan flow, then
+ * every craft's thrust. */
+static int run_frames(prop_fed *p, char *err, size_t err_size)
+{
+    p->restored_tick = -1;
+    lcac_fed_run_set_hooks(&p->run, &prop_hooks, p);
+    const lcac_fed_frames frames = {
+        .fed = p->f, .run = &p->run, .first = 0, .period_ticks = LCAC_FRAME_TICKS,
+        .budget = LCAC_FED_BUDGET_PROPULSION, .ncraft = p->ncraft, .batch = &p->batch, .ctx = p,
+        .reset = reset, .craft = fan_frame, .craft_then = thrust_frame,
+        .budget_then = LCAC_FED_BUDGET_THRUST, .report = report,
+        .ack = {p->fan_writer, p->thrust_writer}, .nack = 2};
+    return lcac_fed_frames_run(&frames, err, err_size);
 }
 
 static void cleanup(prop_fed *p)
 {
     for (int i = 0; i < IN_COUNT; i++)
         if (p->have_in[i])
-            lcac_fed_input_fini(&p->in[i]);
-    if (p->have_sc)
-        lcac_scenario_free(&p->sc);
+            lcac_fed_input_destroy(&p->in[i]);
+    lcac_world_free(&p->world);
     free(p->crafts);
     lcac_fed_resign(p->f);
 }
@@ -404,13 +359,10 @@ int lcac_propulsion_federate(const lcac_fed_options *o, char *err, size_t err_si
         free(p.crafts);
         return -1;
     }
-    if (lcac_load_craft(NULL, &p.craft, err, err_size) != 0 ||
-        lcac_load_types(NULL, &p.types, err, err_size) != 0 ||
-        lcac_load_scenario(o->scenario, &p.types, &p.sc, err, err_size) != 0) {
+    if (lcac_world_load(&p.world, o->scenario, err, err_size) != 0) {
         cleanup(&p);
         return -1;
     }
-    p.have_sc = 1;
     if (make_entities(&p, err, err_size) != 0) {
         cleanup(&p);
         return -1;
@@ -423,22 +375,13 @@ int lcac_propulsion_federate(const lcac_fed_options *o, char *err, size_t err_si
                               1 + LCAC_FED_RECORDER_READERS,
                               o->timeout_s, err, err_size) != 0 ||
         start_values(&p, err, err_size) != 0 ||
-        lcac_fed_run_start(&p.run, p.f, lcac_sim_frame_count(&p.sc) * LCAC_FRAME_TICKS,
+        lcac_fed_run_start(&p.run, p.f, p.world.frames * LCAC_FRAME_TICKS,
                            o->timeout_s, err, err_size) != 0) {
         cleanup(&p);
         return -1;
     }
     lcac_fed_set_state(p.f, lcac_fom_RUNNING, 0);
-    int refused = 0;
-    const int rc = run_frames(&p, &refused, err, err_size);
-    lcac_fed_batch_end(&p.batch); /* a frame left early: what it wrote goes out */
-    if (rc != 0) {
-        if (refused)
-            lcac_fed_set_state(p.f, lcac_fom_REFUSED, 0);
-        cleanup(&p);
-        return -1;
-    }
-    finish(&p);
+    const int rc = run_frames(&p, err, err_size);
     cleanup(&p);
-    return 0;
+    return rc;
 }

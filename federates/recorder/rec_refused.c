@@ -4,7 +4,9 @@
 #include "rec_refused.h"
 
 #include <stdio.h>
-#include <time.h>
+
+#include "fed_clock.h"
+#include "rec_schema.h"
 
 int rec_refused_create(sqlite3 *db, sqlite3_stmt **ins, char *err, size_t err_size)
 {
@@ -12,40 +14,26 @@ int rec_refused_create(sqlite3 *db, sqlite3_stmt **ins, char *err, size_t err_si
         "CREATE TABLE IF NOT EXISTS refused (topic TEXT, tick INTEGER, craft_id INTEGER, "
         "reason TEXT, received_ns INTEGER)";
     static const char insert[] = "INSERT INTO refused VALUES (?,?,?,?,?)";
-    char *msg = NULL;
-    if (sqlite3_exec(db, create, NULL, NULL, &msg) != SQLITE_OK) {
-        snprintf(err, err_size, "sqlite: %s: %s", create, msg ? msg : sqlite3_errmsg(db));
-        sqlite3_free(msg);
-        return -1;
-    }
-    if (sqlite3_prepare_v2(db, insert, -1, ins, NULL) != SQLITE_OK) {
-        snprintf(err, err_size, "sqlite: %s: %s", insert, sqlite3_errmsg(db));
-        return -1;
-    }
-    return 0;
+    return rec_table_make(db, create, insert, ins, err, err_size);
 }
 
-static long long realtime_ns(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return (long long)ts.tv_sec * 1000000000LL + ts.tv_nsec;
-}
-
-int rec_refused_insert(sqlite3_stmt *ins, const char *topic, long long tick, int has_craft,
+int rec_refused_insert(sqlite3_stmt *ins, const char *topic, const long long *tick, int has_craft,
                        int craft_id, const char *reason, char *err, size_t err_size)
 {
     sqlite3_reset(ins);
-    sqlite3_bind_text(ins, 1, topic, -1, SQLITE_STATIC);
-    sqlite3_bind_int64(ins, 2, tick);
+    sqlite3_bind_text(ins, 1, topic, -1, SQLITE_TRANSIENT);
+    if (tick)
+        sqlite3_bind_int64(ins, 2, *tick);
+    else
+        sqlite3_bind_null(ins, 2);
     if (has_craft)
         sqlite3_bind_int(ins, 3, craft_id);
     else
         sqlite3_bind_null(ins, 3);
     sqlite3_bind_text(ins, 4, reason, -1, SQLITE_TRANSIENT);
-    sqlite3_bind_int64(ins, 5, realtime_ns());
+    sqlite3_bind_int64(ins, 5, lcac_fed_wall_ns());
     if (sqlite3_step(ins) != SQLITE_DONE) {
-        snprintf(err, err_size, "sqlite: insert into refused: %s",
+        lcac_fed_fail(err, err_size, "sqlite: insert into refused: %s",
                  sqlite3_errmsg(sqlite3_db_handle(ins)));
         return -1;
     }

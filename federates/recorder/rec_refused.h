@@ -9,7 +9,9 @@
  *           received_ns INTEGER)
  *
  * tick and craft_id as the sample carried them (NULL where the type has
- * none); received_ns the recorder's CLOCK_REALTIME when it took the sample.
+ * none, or where DDS failed to deserialise the sample, fed_ddslog.h, so
+ * that nothing of it is known but its topic); received_ns the recorder's
+ * CLOCK_REALTIME (lcac_fed_wall_ns) when it took the sample.
  */
 #ifndef LCAC_REC_REFUSED_H
 #define LCAC_REC_REFUSED_H
@@ -21,8 +23,9 @@
 /* CREATE TABLE refused and its prepared INSERT; 0, or -1 with a message. */
 int rec_refused_create(sqlite3 *db, sqlite3_stmt **ins, char *err, size_t err_size);
 
-/* One refused sample; has_craft 0: craft_id NULL.  0, or -1 with a message. */
-int rec_refused_insert(sqlite3_stmt *ins, const char *topic, long long tick, int has_craft,
+/* One refused sample; tick NULL: tick NULL (DDS could not decode the
+ * sample); has_craft 0: craft_id NULL.  0, or -1 with a message. */
+int rec_refused_insert(sqlite3_stmt *ins, const char *topic, const long long *tick, int has_craft,
                        int craft_id, const char *reason, char *err, size_t err_size);
 
 /* "TOPIC N, TOPIC N" (N refused samples of each topic, by topic name) or

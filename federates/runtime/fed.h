@@ -26,6 +26,8 @@
 
 #include <dds/dds.h>
 
+#include "fed_admit.h"
+#include "fed_clock.h"
 #include "fed_rt.h"
 #include "lcac.h"
 #include "qos.h"
@@ -95,6 +97,12 @@ void lcac_fed_resign(lcac_fed *f);
  * are deleted by lcac_fed_resign. */
 dds_entity_t lcac_fed_topic(lcac_fed *f, const dds_topic_descriptor_t *desc, const char *name);
 dds_entity_t lcac_fed_writer(lcac_fed *f, dds_entity_t topic, const char *profile);
+
+/* Wait (at most timeout_s) until every reader matched with writer has
+ * acknowledged what it wrote, so that the last samples reach them before
+ * the federate resigns; a wait cut short is logged with the topic.  A
+ * writer <= 0 (one never made) is not waited on. */
+void lcac_fed_wait_acked(lcac_fed *f, dds_entity_t writer, double timeout_s);
 dds_entity_t lcac_fed_reader(lcac_fed *f, dds_entity_t topic, const char *profile);
 
 /* This federate's status (state and the last completed tick): published
@@ -217,9 +225,6 @@ int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, dou
 int lcac_fed_wait_role_tick(lcac_fed *f, const char *role, long long min_tick, double timeout_s,
                             long long *behind, char *err, size_t err_size);
 
-/* The federation's roles: the eight federates of a run (federates/README.md). */
-#define LCAC_FED_N_ROLES 8
-extern const char *const lcac_fed_roles[LCAC_FED_N_ROLES];
 
 /* The synchronisation point "all joined": every role of the federation
  * READY or RUNNING, so that no federate starts a run another would miss
@@ -278,9 +283,23 @@ void lcac_fed_install_signals(void);
 const lcac_fed_options *lcac_fed_options_of(const lcac_fed *f);
 void lcac_fed_log(const lcac_fed *f, const char *fmt, ...);
 
+/* ---- errors --------------------------------------------------------------- */
+
+/* The runtime's convention, and its federates' and launchers': a function
+ * that fails returns -1 (or NULL) with its message in err[err_size].  This
+ * prints the message there (nothing when err is NULL) and returns -1. */
+int lcac_fed_fail(char *err, size_t err_size, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
 /* ---- time ---------------------------------------------------------------- */
 
 #define LCAC_FED_TICKS_PER_S 150
+
+/* Commands apply at multiples of 45 ticks (0.3 s): a 30 Hz frame (5
+ * ticks) and a whole cycle of the visual's three rows (3 x 3 ticks), so
+ * that after a reset every federate's frames fall as they did from 0
+ * (fed_run.h says how a run's commands are scheduled). */
+#define LCAC_FED_COMMAND_GRID 45
 
 /*
  * Real time: sleep until the absolute CLOCK_MONOTONIC time of tick (the

@@ -10,15 +10,16 @@
 
 #include "fom.h"
 
-static const char *const known_roles[] = {
-    "scenario", "weight", "visual",   "media",  "propulsion",         "overland",
-    "motion",   "recorder", "pilot",  "launcher", "instructor-console",
-};
+/* The roles beside the federates' (lcac_fed_roles) that take part: the
+ * pilot's station, the launcher and the instructor's console. */
+static const char *const other_roles[] = {"pilot", "launcher", "instructor-console"};
 
 int lcac_fed_admit_role_known(const char *role)
 {
-    for (size_t i = 0; role && i < sizeof known_roles / sizeof known_roles[0]; i++)
-        if (strcmp(role, known_roles[i]) == 0)
+    if (lcac_fed_role_index(role) >= 0)
+        return 1;
+    for (size_t i = 0; role && i < sizeof other_roles / sizeof other_roles[0]; i++)
+        if (strcmp(role, other_roles[i]) == 0)
             return 1;
     return 0;
 }

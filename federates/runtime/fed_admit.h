@@ -41,6 +41,8 @@
 
 #include "lcac.h"
 
+#include "fed_roles.h"
+
 /* Writers remembered, per federate; a flood of writers only costs lookups. */
 #define LCAC_FED_WRITER_CACHE 128
 

@@ -31,7 +31,7 @@ static void flush_all(const lcac_fed_batch *b)
     for (int i = 0; i < nk && i < 64; i++) {
         const dds_return_t nw = dds_get_children(kids[i], writers, 64);
         for (int j = 0; j < nw && j < 64; j++)
-            dds_write_flush(writers[j]);
+            (void)dds_write_flush(writers[j]); /* a reader's or topic's refusal: nothing held */
     }
 }
 

@@ -12,7 +12,7 @@
 #include <time.h>
 
 #include "fom_ranges.h"
-#include "sim.h"
+#include "world.h"
 
 /* ---- conversions ---------------------------------------------------------- */
 
@@ -182,17 +182,10 @@ dds_entity_t lcac_fed_open_writer(lcac_fed *f, const dds_topic_descriptor_t *des
     return w;
 }
 
-static double monotonic_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 int lcac_fed_wait_matched(lcac_fed *f, dds_entity_t writer, const char *topic, uint32_t n,
                           double timeout_s, char *err, size_t err_size)
 {
-    const double end = monotonic_s() + timeout_s;
+    const double end = lcac_fed_monotonic_s() + timeout_s;
     const struct timespec pause = {0, 1000000}; /* 1 ms */
     dds_publication_matched_status_t st = {0};
     for (;;) {
@@ -206,7 +199,7 @@ int lcac_fed_wait_matched(lcac_fed *f, dds_entity_t writer, const char *topic, u
                      (unsigned)st.current_count, (unsigned)n);
             return -1;
         }
-        if (monotonic_s() > end) {
+        if (lcac_fed_monotonic_s() > end) {
             snprintf(err, err_size, "%s: %u of %u readers matched after %.1f s", topic,
                      (unsigned)st.current_count, (unsigned)n, timeout_s);
             return -1;

@@ -7,8 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fed_input.h"
-
 static unsigned char *held(const lcac_fed_hold *h, int i)
 {
     return h->samples + (size_t)i * h->sample_size;
@@ -23,7 +21,7 @@ int lcac_fed_hold_init(lcac_fed_hold *h, const dds_topic_descriptor_t *desc, siz
     return h->samples ? 0 : -1;
 }
 
-void lcac_fed_hold_fini(lcac_fed_hold *h)
+void lcac_fed_hold_destroy(lcac_fed_hold *h)
 {
     for (int i = 0; h->samples && i < h->n; i++)
         dds_sample_free(held(h, i), h->desc, DDS_FREE_CONTENTS);

@@ -31,7 +31,7 @@ typedef struct lcac_fed_hold {
 
 /* 0, or -1 out of memory.  Allocates the slots; nothing later does. */
 int lcac_fed_hold_init(lcac_fed_hold *h, const dds_topic_descriptor_t *desc, size_t sample_size);
-void lcac_fed_hold_fini(lcac_fed_hold *h);
+void lcac_fed_hold_destroy(lcac_fed_hold *h);
 
 /* Hold sample (moved in: its bytes copied, the caller's zeroed) from
  * participant who.  0, or -1 when every slot is taken (the caller refuses

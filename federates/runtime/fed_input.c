@@ -85,7 +85,7 @@ int lcac_fed_input_init(lcac_fed_input *in, lcac_fed *f, const dds_topic_descrip
     if (!made || in->reader < 0) {
         snprintf(err, err_size, "input '%s' (profile %s): %s", topic, profile,
                  made ? dds_strretcode(in->reader) : "out of memory");
-        lcac_fed_input_fini(in);
+        lcac_fed_input_destroy(in);
         return -1;
     }
     /* a waitset on "the reader holds a sample": waits wake on data, not
@@ -96,7 +96,7 @@ int lcac_fed_input_init(lcac_fed_input *in, lcac_fed *f, const dds_topic_descrip
     const dds_return_t rc = cond < 0 ? cond : dds_waitset_attach(in->waitset, cond, 0);
     if (rc < 0) {
         snprintf(err, err_size, "input '%s': waitset: %s", topic, dds_strretcode(rc));
-        lcac_fed_input_fini(in);
+        lcac_fed_input_destroy(in);
         return -1;
     }
     return 0;
@@ -118,7 +118,28 @@ static void wait_for_data(lcac_fed_input *in, double start_s, double until_s)
     (void)dds_waitset_wait(in->waitset, NULL, 0, (dds_duration_t)(left * 1e9));
 }
 
-void lcac_fed_input_fini(lcac_fed_input *in)
+int lcac_fed_input_open(lcac_fed_input *in, lcac_fed *f, const dds_topic_descriptor_t *desc,
+                        int craft_id, char *err, size_t err_size)
+{
+    const lcac_fom_topic *t = lcac_fom_topic_of(desc);
+    if (!t)
+        return lcac_fed_fail(err, err_size, "type %s is no topic of the object model",
+                             desc->m_typename);
+    return lcac_fed_input_init(in, f, desc, t->name, t->reader_profile, t->size, t->tick_offset,
+                               t->craft_offset, craft_id, lcac_fed_validator(desc), err,
+                               err_size);
+}
+
+int lcac_fed_inputs_open(lcac_fed_input *const *in, const dds_topic_descriptor_t *const *desc,
+                         int n, lcac_fed *f, int craft_id, int *made, char *err, size_t err_size)
+{
+    for (*made = 0; *made < n; (*made)++)
+        if (lcac_fed_input_open(in[*made], f, desc[*made], craft_id, err, err_size) != 0)
+            return -1;
+    return 0;
+}
+
+void lcac_fed_input_destroy(lcac_fed_input *in)
 {
     if (in->slots && in->slot_tick)
         for (int k = 0; k < in->craft_count; k++)
@@ -128,7 +149,7 @@ void lcac_fed_input_fini(lcac_fed_input *in)
     if (in->batch) /* refused samples keep their sequences in the batch */
         for (int j = 0; j < LCAC_FED_INPUT_SLOTS; j++)
             dds_sample_free(batch_sample(in, j), in->desc, DDS_FREE_CONTENTS);
-    lcac_fed_hold_fini(&in->hold);
+    lcac_fed_hold_destroy(&in->hold);
     free(in->slots);
     free(in->slot_tick);
     free(in->free_slots);
@@ -425,13 +446,6 @@ const void *lcac_fed_input_latest_k(const lcac_fed_input *in, int k, long long b
 const void *lcac_fed_input_latest(const lcac_fed_input *in, long long before_tick, long long *tick)
 {
     return lcac_fed_input_latest_k(in, 0, before_tick, tick);
-}
-
-double lcac_fed_monotonic_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 /* " of craft ID" when the federate runs more than one, else "". */

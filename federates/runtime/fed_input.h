@@ -33,6 +33,8 @@
 
 #include "fed.h"
 #include "fed_hold.h"
+#include "fom_checks.h"
+#include "fom_topics.h"
 
 #define LCAC_FED_INPUT_SLOTS 64
 #define LCAC_FED_WAIT_REPORT_S 2.0
@@ -41,7 +43,7 @@
  * and further samples wait in the reader (keep-all), so a federate far
  * behind its sources - a hot standby - loses none. */
 #define LCAC_FED_INPUT_KEEP_TICKS 15
-#define LCAC_FED_NO_OFFSET ((size_t)-1)
+#define LCAC_FED_NO_OFFSET LCAC_FOM_NO_OFFSET
 /* A full ring gives up the samples it holds more than this many ticks
  * ahead of the newest tick a step asked for (refused, counted, logged):
  * the owner's samples within the window always fit (1 s: 50 samples of
@@ -51,8 +53,6 @@
  * in the reader). */
 #define LCAC_FED_INPUT_AHEAD_TICKS 150
 
-/* 0 when the sample may be used; else -1 and a reason in why. */
-typedef int (*lcac_fed_validate_fn)(const void *sample, char *why, size_t why_size);
 
 typedef struct lcac_fed_input {
     lcac_fed *fed;
@@ -91,7 +91,19 @@ int lcac_fed_input_init(lcac_fed_input *in, lcac_fed *f, const dds_topic_descrip
                         const char *topic, const char *profile, size_t sample_size,
                         size_t tick_offset, size_t craft_offset, int craft_id,
                         lcac_fed_validate_fn validate, char *err, size_t err_size);
-void lcac_fed_input_fini(lcac_fed_input *in);
+void lcac_fed_input_destroy(lcac_fed_input *in);
+
+/* lcac_fed_input_init of the object model's topic of type desc, as
+ * fom_topics.h describes it (its name, its readers' profile, its tick and
+ * craft_id) with its type's check (lcac_fed_validator). */
+int lcac_fed_input_open(lcac_fed_input *in, lcac_fed *f, const dds_topic_descriptor_t *desc,
+                        int craft_id, char *err, size_t err_size);
+
+/* The inputs in[0..n) of the topics of types desc[0..n), opened in turn;
+ * *made counts those opened (to destroy them, also after a failure). */
+int lcac_fed_inputs_open(lcac_fed_input *const *in, const dds_topic_descriptor_t *const *desc,
+                         int n, lcac_fed *f, int craft_id, int *made, char *err,
+                         size_t err_size);
 
 /* Take what the reader holds and file it; returns the number filed. */
 int lcac_fed_input_poll(lcac_fed_input *in);
@@ -110,9 +122,6 @@ const void *lcac_fed_input_latest(const lcac_fed_input *in, long long before_tic
  * state and tick; and every poll logs a missed deadline on the reader as
  * soon as DDS counts it (a publisher silent for the deadline, 3 periods). */
 const void *lcac_fed_input_wait(lcac_fed_input *in, long long tick, double timeout_s);
-
-/* CLOCK_MONOTONIC now, in seconds. */
-double lcac_fed_monotonic_s(void);
 
 /*
  * A frame input of exactly this tick.  Lockstep: wait for it up to

@@ -9,69 +9,22 @@
 
 #include "fed_input.h"
 #include "fom.h"
-#include "sim.h"
+#include "world.h"
 
 #define REJOIN_POLL_NS 10000000L /* 10 ms between looks at the peers */
 
-int lcac_fed_rejoin_refused(const lcac_fed_options *o, char *why, size_t why_size)
-{
-    if (o->mode == LCAC_FED_REALTIME) {
-        snprintf(why, why_size, "lockstep only: in real time the others went on without this "
-                                "federate's frames, which no restart gives back");
-        return 1;
-    }
-    if (strcmp(o->role, "media") == 0 || strcmp(o->role, "visual") == 0)
-        return 0;
-    /* what each other role holds that its inputs do not give back: a
-     * transient-local sample lives in its writer, so the killed process's
-     * own outputs are gone with it (federates/README.md, "Rejoin") */
-    static const struct {
-        const char *role, *loss;
-    } refused[] = {
-        {"propulsion", "its fan speed (the lag toward the lift throttle since the run began) is "
-                       "carried only by its own FanFlow samples, whose history died with it"},
-        {"overland", "its pressures and terrain-pumping memory are in no sample anyone keeps; "
-                     "run a hot standby (--standby) instead"},
-        {"motion", "its state is carried only by its own CraftState samples, whose history died "
-                   "with it; run a hot standby (--standby) instead"},
-        {"scenario", "the instructor's timeline and the pilot's commands are not rebuilt"},
-        {"weight", "its one sample is static data, which its readers hold already"},
-        {"recorder", "the recording of the frames missed is not rebuilt"},
-    };
-    for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++)
-        if (strcmp(o->role, refused[i].role) == 0) {
-            snprintf(why, why_size, "the %s federate cannot rejoin without loss: %s", o->role,
-                     refused[i].loss);
-            return 1;
-        }
-    snprintf(why, why_size, "role '%s' cannot rejoin", o->role);
-    return 1;
-}
-
-/* Drop pending command i (r->pending is kept in serial order). */
-static void drop(lcac_fed_run *r, int i)
-{
-    r->npending--;
-    memmove(&r->pending[i], &r->pending[i + 1], (size_t)(r->npending - i) * sizeof r->pending[0]);
-}
-
-/* Take what the control reader holds into r->pending (START repeats dropped),
- * for LCAC_FED_REJOIN_SETTLE_S, polling the peers meanwhile (heartbeat). */
+/* Take what the control reader holds into the run's pending commands
+ * (START repeats dropped), for LCAC_FED_REJOIN_SETTLE_S, polling the peers
+ * meanwhile (heartbeat). */
 static int take_controls(lcac_fed_run *r, lcac_fed *f, char *err, size_t err_size)
 {
     const double until = lcac_fed_monotonic_s() + LCAC_FED_REJOIN_SETTLE_S;
     const long polls = (long)(LCAC_FED_REJOIN_SETTLE_S * 1e9 / REJOIN_POLL_NS) + 1;
     for (long k = 0; k < polls && lcac_fed_monotonic_s() < until; k++) {
-        lcac_fom_FederationControl c;
-        while (lcac_fed_next_control(f, &c)) {
-            if (c.command == lcac_fom_START)
-                continue;
-            if (r->npending == LCAC_FED_RUN_PENDING) {
-                snprintf(err, err_size, "more than %d commands in the control history",
-                         LCAC_FED_RUN_PENDING);
-                return -1;
-            }
-            r->pending[r->npending++] = c;
+        if (lcac_fed_run_take_commands(r) > 0) {
+            snprintf(err, err_size, "more than %d commands in the control history",
+                     LCAC_FED_RUN_PENDING);
+            return -1;
         }
         if (lcac_fed_should_stop(f)) {
             snprintf(err, err_size, "stopped while rejoining");
@@ -83,44 +36,6 @@ static int take_controls(lcac_fed_run *r, lcac_fed *f, char *err, size_t err_siz
         nanosleep(&pause, NULL);
     }
     return 0;
-}
-
-/* The commands of ticks before S did their work in the previous
- * incarnation; what they changed of the run's course (origin, end, the
- * counts in the status) is applied again, and they are dropped. */
-static void replay_past(lcac_fed_run *r, long long S, lcac_fed_rejoin_place *place)
-{
-    place->fresh = 0;
-    place->fresh_is_restore = 0;
-    for (int i = 0; i < r->npending;) {
-        const lcac_fom_FederationControl c = r->pending[i];
-        if (c.tick >= S) {
-            i++;
-            continue;
-        }
-        char name[LCAC_FED_NAME_LEN];
-        long long s_tick, s_origin;
-        if (c.command == lcac_fom_RESET) {
-            r->origin = c.tick;
-            r->end = c.tick + r->run_ticks;
-            r->resets++;
-            place->fresh = c.tick;
-            place->fresh_is_restore = 0;
-        } else if (c.command == lcac_fom_RESTORE &&
-                   lcac_fed_parse_restore(c.argument, name, sizeof name, &s_tick, &s_origin) == 0) {
-            r->origin = c.tick - (s_tick - s_origin);
-            r->end = r->origin + r->run_ticks;
-            place->fresh = c.tick;
-            place->fresh_is_restore = 1;
-        } else if (c.command == lcac_fom_FREEZE) {
-            r->freezes++;
-        }
-        lcac_fed_log(r->fed, "rejoin: %s of tick %lld (serial %d) is past: replayed for the run's "
-                     "course (origin %lld, end %lld)", lcac_fed_command_name(c.command),
-                     (long long)c.tick, (int)c.serial, r->origin, r->end);
-        drop(r, i);
-    }
-    lcac_fed_note_commands(r->fed, r->freezes, r->resets);
 }
 
 /* The smallest tick any live reader of readers[0..n) needs next, or -1
@@ -186,7 +101,7 @@ int lcac_fed_rejoin_start(lcac_fed_run *r, lcac_fed *f, long long run_ticks,
                  "where the run is", missing, timeout_s);
         return -1;
     }
-    replay_past(r, S, place);
+    lcac_fed_run_replay_past(r, S, &place->fresh, &place->fresh_is_restore);
     if (S < r->origin)
         S = r->origin;
     place->tick = S;

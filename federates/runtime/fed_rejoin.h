@@ -43,8 +43,8 @@
  * each was measured) is what its last three frames measured, each point
  * refreshed every third frame: rebuilt by running the frames S - 9, S - 6
  * and S - 3 again from their states (from the run's fresh start when that
- * is nearer).  The others are refused at the command line
- * (lcac_fed_rejoin_refused) with what they would lose.  Real time is
+ * is nearer).  The others are refused at the command line (fed_options.c)
+ * with what they would lose.  Real time is
  * refused too: the others do not wait there, so the frames missed while
  * the federate was dead were replaced by older samples and no rejoin could
  * make the run the undisturbed one.
@@ -83,10 +83,6 @@ typedef struct lcac_fed_rejoin_place {
  * writer's history arrives together; no DDS call of Cyclone 0.10 says when
  * a transient-local history is complete). */
 #define LCAC_FED_REJOIN_SETTLE_S 0.5
-
-/* 1 with the reason in why when the options ask for a rejoin this
- * federate cannot make lossless (its role, or real time); else 0. */
-int lcac_fed_rejoin_refused(const lcac_fed_options *o, char *why, size_t why_size);
 
 /*
  * In place of lcac_fed_run_start for a federate started with --rejoin:

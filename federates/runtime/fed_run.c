@@ -24,20 +24,6 @@ const char *lcac_fed_command_name(int command)
     return command >= 0 && command < (int)(sizeof names / sizeof names[0]) ? names[command] : "?";
 }
 
-long long lcac_fed_wall_ns(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return (long long)ts.tv_sec * 1000000000LL + ts.tv_nsec;
-}
-
-static long long mono_now_ns(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (long long)ts.tv_sec * 1000000000LL + ts.tv_nsec;
-}
-
 long long lcac_fed_command_tick(long long tick)
 {
     if (tick <= 0)
@@ -65,25 +51,41 @@ static void epoch_from_wall(lcac_fed_run *r, long long tick, long long wall_ns)
                      tick, (double)ahead_ns / 1e9, (double)RUN_MAX_LEAD_NS / 1e9);
         ahead_ns = 0;
     }
-    const long long mono_at = mono_now_ns() + ahead_ns;
+    const long long mono_at = (long long)lcac_fed_monotonic_ns() + ahead_ns;
     lcac_fed_set_epoch_ns(r->fed, mono_at - tick * (1000000000LL / LCAC_FED_TICKS_PER_S));
 }
 
-/* Move the commands the runtime holds into pending (they come in serial order). */
-static void take_new(lcac_fed_run *r)
+/* c after the pending commands; 0, or -1 when LCAC_FED_RUN_PENDING are held. */
+static int pend(lcac_fed_run *r, const lcac_fom_FederationControl *c)
+{
+    if (r->npending == LCAC_FED_RUN_PENDING)
+        return -1;
+    r->pending[r->npending++] = *c;
+    return 0;
+}
+
+/* Move the commands the runtime holds into pending (they come in serial
+ * order); the number dropped because pending was full. */
+static int take_new(lcac_fed_run *r)
 {
     lcac_fom_FederationControl c;
+    int dropped = 0;
     while (lcac_fed_next_control(r->fed, &c)) {
         if (c.command == lcac_fom_START)
             continue; /* a repeat of the start, e.g. from a restarted instructor */
-        if (r->npending == LCAC_FED_RUN_PENDING) {
+        if (pend(r, &c) != 0) {
             lcac_fed_log(r->fed, "%d commands pending: %s for tick %lld (serial %d) dropped",
                          LCAC_FED_RUN_PENDING, lcac_fed_command_name(c.command),
                          (long long)c.tick, (int)c.serial);
-            continue;
+            dropped++;
         }
-        r->pending[r->npending++] = c;
     }
+    return dropped;
+}
+
+int lcac_fed_run_take_commands(lcac_fed_run *r)
+{
+    return take_new(r);
 }
 
 static void drop_pending(lcac_fed_run *r, int i)
@@ -99,7 +101,7 @@ int lcac_fed_run_start(lcac_fed_run *r, lcac_fed *f, long long run_ticks, double
     r->fed = f;
     r->run_ticks = run_ticks;
     r->end = run_ticks;
-    const long long deadline = mono_now_ns() + (long long)(timeout_s * 1e9);
+    const long long deadline = (long long)lcac_fed_monotonic_ns() + (long long)(timeout_s * 1e9);
     const long long polls = (long long)(timeout_s * 1e9 / RUN_START_POLL_NS) + 1;
     for (long long k = 0; k < polls; k++) {
         lcac_fom_FederationControl c;
@@ -109,14 +111,13 @@ int lcac_fed_run_start(lcac_fed_run *r, lcac_fed *f, long long run_ticks, double
                 lcac_fed_log(f, "START (serial %d)", (int)c.serial);
                 return 0;
             }
-            if (r->npending < LCAC_FED_RUN_PENDING)
-                r->pending[r->npending++] = c;
+            (void)pend(r, &c); /* full: the oldest commands are the run's */
         }
         if (lcac_fed_should_stop(f)) {
             snprintf(err, err_size, "stopped before START");
             return -1;
         }
-        if (mono_now_ns() > deadline)
+        if ((long long)lcac_fed_monotonic_ns() > deadline)
             break;
         char ignored[256];
         (void)lcac_fed_poll_peers(f, ignored, sizeof ignored); /* heartbeat, joins */
@@ -240,6 +241,22 @@ static FILE *open_restore(lcac_fed_run *r, const char *name, long long save_tick
     return NULL;
 }
 
+/* The run's course after a RESET at tick: it repeats from its origin. */
+static void course_reset(lcac_fed_run *r, long long tick)
+{
+    r->origin = tick;
+    r->end = tick + r->run_ticks;
+    r->resets++;
+}
+
+/* The run's course after a RESTORE at tick of the save of tick s_tick, made
+ * when the origin was s_origin: the run from tick goes on as from s_tick. */
+static void course_restored(lcac_fed_run *r, long long tick, long long s_tick, long long s_origin)
+{
+    r->origin = tick - (s_tick - s_origin);
+    r->end = r->origin + r->run_ticks;
+}
+
 /* RESTORE at tick: the federate's part loaded, its frames from here on as
  * from the save's tick.  0, or -1 (logged: the run cannot go on). */
 static int restore(lcac_fed_run *r, const char *arg, long long tick)
@@ -262,8 +279,7 @@ static int restore(lcac_fed_run *r, const char *arg, long long tick)
             return -1;
         }
     }
-    r->origin = tick - (s_tick - s_origin);
-    r->end = r->origin + r->run_ticks;
+    course_restored(r, tick, s_tick, s_origin);
     lcac_fed_log(r->fed, "RESTORE '%s' at tick %lld: the run goes on as from tick %lld and ends at "
                  "tick %lld", name, tick, s_tick, r->end);
     return 0;
@@ -340,9 +356,7 @@ enum lcac_fed_gate lcac_fed_run_gate(lcac_fed_run *r, long long tick, lcac_fed_f
                 return LCAC_FED_END;
             break;
         case lcac_fom_RESET:
-            r->origin = tick;
-            r->end = tick + r->run_ticks;
-            r->resets++;
+            course_reset(r, tick);
             reset = 1;
             lcac_fed_note_commands(r->fed, r->freezes, r->resets);
             lcac_fed_log(r->fed, "RESET at tick %lld (serial %d): the run restarts from the initial "
@@ -377,4 +391,37 @@ int lcac_fed_run_reset_at(lcac_fed_run *r, long long tick)
         if (r->pending[i].command == lcac_fom_RESET && r->pending[i].tick == tick)
             return 1;
     return 0;
+}
+
+void lcac_fed_run_replay_past(lcac_fed_run *r, long long tick, long long *fresh,
+                              int *fresh_is_restore)
+{
+    *fresh = 0;
+    *fresh_is_restore = 0;
+    for (int i = 0; i < r->npending;) {
+        const lcac_fom_FederationControl c = r->pending[i];
+        if (c.tick >= tick) {
+            i++;
+            continue;
+        }
+        char name[LCAC_FED_NAME_LEN];
+        long long s_tick, s_origin;
+        if (c.command == lcac_fom_RESET) {
+            course_reset(r, c.tick);
+            *fresh = c.tick;
+            *fresh_is_restore = 0;
+        } else if (c.command == lcac_fom_RESTORE &&
+                   lcac_fed_parse_restore(c.argument, name, sizeof name, &s_tick, &s_origin) == 0) {
+            course_restored(r, c.tick, s_tick, s_origin);
+            *fresh = c.tick;
+            *fresh_is_restore = 1;
+        } else if (c.command == lcac_fom_FREEZE) {
+            r->freezes++;
+        }
+        lcac_fed_log(r->fed, "rejoin: %s of tick %lld (serial %d) is past: replayed for the run's "
+                     "course (origin %lld, end %lld)", lcac_fed_command_name(c.command),
+                     (long long)c.tick, (int)c.serial, r->origin, r->end);
+        drop_pending(r, i);
+    }
+    lcac_fed_note_commands(r->fed, r->freezes, r->resets);
 }

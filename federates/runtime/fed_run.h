@@ -41,10 +41,6 @@
 
 #include "fed.h"
 
-/* Commands apply at multiples of 45 ticks (0.3 s): a 30 Hz frame (5
- * ticks) and a whole cycle of the visual's three rows (3 x 3 ticks), so
- * that after a reset every federate's frames fall as they did from 0. */
-#define LCAC_FED_COMMAND_GRID 45
 #define LCAC_FED_COMMAND_LEAD 30 /* ticks: at least this far after the instructor's frame */
 #define LCAC_FED_RUN_PENDING 32  /* commands held for later ticks */
 
@@ -142,6 +138,18 @@ enum lcac_fed_gate lcac_fed_run_gate(lcac_fed_run *r, long long tick, lcac_fed_f
  * initial state as its output for that tick), else 0. */
 int lcac_fed_run_reset_at(lcac_fed_run *r, long long tick);
 
+/* The commands the runtime holds, into the pending ones (as a frame's gate
+ * takes them); the number dropped because LCAC_FED_RUN_PENDING were held. */
+int lcac_fed_run_take_commands(lcac_fed_run *r);
+
+/* A restarted federate (fed_rejoin.h): the pending commands of ticks before
+ * tick did their work in its previous incarnation; what they changed of
+ * the run's course (origin, end, the counts in the status) is applied
+ * again, and they are dropped.  *fresh is the tick of the last RESET or
+ * RESTORE among them (0 none), *fresh_is_restore 1 when it was a RESTORE. */
+void lcac_fed_run_replay_past(lcac_fed_run *r, long long tick, long long *fresh,
+                              int *fresh_is_restore);
+
 /* The federate's SAVE and RESTORE (may be left unset: then logged). */
 void lcac_fed_run_set_hooks(lcac_fed_run *r, const lcac_fed_run_hooks *h, void *ctx);
 
@@ -165,9 +173,5 @@ long long lcac_fed_run_scenario_tick(const lcac_fed_run *r, long long tick);
 
 /* The command's name ("FREEZE"), for messages. */
 const char *lcac_fed_command_name(int command);
-
-/* CLOCK_REALTIME now, ns since 1970 (UTC): the clock of START's and RUN's
- * wall_time_ns, shared by hosts that keep their clocks in step (NTP, PTP). */
-long long lcac_fed_wall_ns(void);
 
 #endif

@@ -8,7 +8,6 @@
 #include <string.h>
 
 #include "fed_args.h"
-#include "fed_input.h"
 
 void lcac_fed_standby_init(lcac_fed_standby *sb, lcac_fed *f, int is_standby,
                            const char *primary_name)
@@ -27,7 +26,7 @@ void lcac_fed_standby_init(lcac_fed_standby *sb, lcac_fed *f, int is_standby,
 
 /* The watch readers and the waitset belong to the participant (deleted
  * when the federate resigns). */
-void lcac_fed_standby_fini(lcac_fed_standby *sb)
+void lcac_fed_standby_destroy(lcac_fed_standby *sb)
 {
     for (int i = 0; i < sb->nw; i++) {
         free(sb->w[i].ring);

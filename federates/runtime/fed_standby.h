@@ -145,7 +145,7 @@ int lcac_fed_take_standby_options(int *argc, char **argv, const char *prog, cons
 /* is_standby 0: every call below does nothing. */
 void lcac_fed_standby_init(lcac_fed_standby *sb, lcac_fed *f, int is_standby,
                            const char *primary_name);
-void lcac_fed_standby_fini(lcac_fed_standby *sb);
+void lcac_fed_standby_destroy(lcac_fed_standby *sb);
 
 /* Keep the samples written by writer (their tick at tick_offset) and
  * watch its topic with a reader of profile (the writer's own owned

@@ -15,12 +15,9 @@ int lcac_fed_world_load(lcac_fed_world *w, const lcac_fed_options *o, lcac_fed_o
                         char *err, size_t err_size)
 {
     memset(w, 0, sizeof *w);
-    if (lcac_load_craft(NULL, &w->craft, err, err_size) != 0 ||
-        lcac_load_types(NULL, &w->types, err, err_size) != 0 ||
-        lcac_load_scenario(o->scenario, &w->types, &w->scenario, err, err_size) != 0)
+    if (lcac_world_load(&w->world, o->scenario, err, err_size) != 0)
         return -1;
-    w->have_scenario = 1;
-    if (lcac_ground_build(&w->scenario, &w->ground, err, err_size) != 0)
+    if (lcac_ground_build(&w->world.scenario, &w->ground, err, err_size) != 0)
         return -1;
     w->have_ground = 1;
     *opt = *o;
@@ -37,18 +34,12 @@ int lcac_fed_world_inputs(lcac_fed_world *w, lcac_fed *f, int craft_id, int ncra
         snprintf(err, err_size, "out of memory");
         return -1;
     }
-    if (lcac_fed_input_init(&w->state_in, f, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE,
-                            "lcac::forces_owned_primary", sizeof(lcac_fom_CraftState),
-                            offsetof(lcac_fom_CraftState, tick),
-                            offsetof(lcac_fom_CraftState, craft_id), craft_id,
-                            lcac_fed_validate_state, err, err_size) != 0)
+    if (lcac_fed_input_open(&w->state_in, f, &lcac_fom_CraftState_desc, craft_id, err,
+                            err_size) != 0)
         return -1;
-    if (lcac_fed_input_init(&w->weight_in, f, &lcac_fom_WeightBalance_desc,
-                            LCAC_TOPIC_WEIGHT_BALANCE, "lcac::static_data",
-                            sizeof(lcac_fom_WeightBalance), offsetof(lcac_fom_WeightBalance, tick),
-                            offsetof(lcac_fom_WeightBalance, craft_id), craft_id,
-                            lcac_fed_validate_weight, err, err_size) != 0) {
-        lcac_fed_input_fini(&w->state_in);
+    if (lcac_fed_input_open(&w->weight_in, f, &lcac_fom_WeightBalance_desc, craft_id, err,
+                            err_size) != 0) {
+        lcac_fed_input_destroy(&w->state_in);
         return -1;
     }
     w->have_inputs = 1;
@@ -84,7 +75,7 @@ int lcac_fed_world_start(lcac_fed_world *w, lcac_fed *f, const lcac_fed_options 
     if (lcac_fed_wait_all_joined(f, o->timeout_s, err, err_size) != 0 ||
         wait_weights(w, o->timeout_s, err, err_size) != 0)
         return -1;
-    if (lcac_fed_run_start(run, f, LCAC_FRAME_TICKS * lcac_sim_frame_count(&w->scenario),
+    if (lcac_fed_run_start(run, f, LCAC_FRAME_TICKS * w->world.frames,
                            o->timeout_s, err, err_size) != 0)
         return lcac_fed_should_stop(f) ? 1 : -1;
     lcac_fed_set_state(f, lcac_fom_RUNNING, 0);
@@ -101,8 +92,8 @@ void lcac_fed_world_close_inputs(lcac_fed_world *w)
 {
     if (!w->have_inputs)
         return;
-    lcac_fed_input_fini(&w->weight_in);
-    lcac_fed_input_fini(&w->state_in);
+    lcac_fed_input_destroy(&w->weight_in);
+    lcac_fed_input_destroy(&w->state_in);
     w->have_inputs = 0;
 }
 
@@ -111,9 +102,70 @@ void lcac_fed_world_free(lcac_fed_world *w)
     lcac_fed_world_close_inputs(w);
     if (w->have_ground)
         lcac_ground_free(&w->ground);
-    if (w->have_scenario)
-        lcac_scenario_free(&w->scenario);
-    w->have_ground = w->have_scenario = 0;
+    lcac_world_free(&w->world);
+    w->have_ground = 0;
     free(w->gc_offset_body_ft);
     w->gc_offset_body_ft = NULL;
+}
+
+/* The run started (fresh or rejoining), then the frames to its end. */
+static int world_frames(const lcac_fed_world_life *life, char *err, size_t err_size)
+{
+    lcac_fed_run *run = &life->w->run;
+    long long first = 0;
+    const int started = lcac_fed_world_start(life->w, *life->fed, life->opt, run, life->rejoin,
+                                             life->ctx, &first, err, err_size);
+    if (started != 0)
+        return started > 0 ? 0 : -1;
+    lcac_fed_run_set_hooks(run, life->hooks, life->ctx);
+    lcac_fed_frames fr;
+    memset(&fr, 0, sizeof fr);
+    life->frames(life->ctx, &fr);
+    fr.fed = *life->fed;
+    fr.run = run;
+    fr.first = first;
+    fr.ncraft = *life->ncraft;
+    fr.ctx = life->ctx;
+    return lcac_fed_frames_run(&fr, err, err_size);
+}
+
+int lcac_fed_world_federate(const lcac_fed_world_life *life, const lcac_fed_options *o, char *err,
+                            size_t err_size)
+{
+    *life->ncraft = o->craft_count > 0 ? o->craft_count : 1;
+    *life->crafts = calloc((size_t)*life->ncraft, life->craft_size);
+    if (!*life->crafts) {
+        snprintf(err, err_size, "out of memory");
+        return -1;
+    }
+    int rc = lcac_fed_world_load(life->w, o, life->opt, err, err_size);
+    if (rc == 0) {
+        *life->fed = lcac_fed_join(life->opt, err, err_size);
+        rc = *life->fed ? 0 : -1;
+    }
+    if (rc == 0)
+        rc = life->open(life->ctx, err, err_size);
+    if (rc == 0)
+        rc = world_frames(life, err, err_size);
+    lcac_fed_world_close_inputs(life->w);
+    if (*life->fed)
+        lcac_fed_resign(*life->fed);
+    *life->fed = NULL;
+    lcac_fed_world_free(life->w);
+    free(*life->crafts);
+    *life->crafts = NULL;
+    return rc;
+}
+
+const lcac_fom_CraftState *lcac_fed_world_state(lcac_fed_world *w, const lcac_fed_options *o,
+                                                int k, long long tick, long long at,
+                                                double budget_end_s, char *err, size_t err_size)
+{
+    char why[256];
+    const lcac_fom_CraftState *m = lcac_fed_input_frame_k(&w->state_in, k, tick, o->mode,
+                                                          budget_end_s, o->timeout_s, why,
+                                                          sizeof why);
+    if (!m)
+        snprintf(err, err_size, "%s tick %lld, craft %d: %s", o->role, at, o->craft_id + k, why);
+    return m;
 }

@@ -10,21 +10,20 @@
 #define LCAC_FED_WORLD_H
 
 #include "fed.h"
+#include "fed_frames.h"
 #include "fed_input.h"
 #include "fed_run.h"
 #include "ground.h"
-#include "load.h"
-#include "sim.h"
+#include "world.h"
 
 typedef struct lcac_fed_world {
-    lcac_craft_params craft;
-    lcac_terrain_types types;
-    lcac_scenario scenario;
+    lcac_world world;          /* the craft, the types, the scenario, its frames */
     lcac_ground ground;
     lcac_fed_input state_in, weight_in;
+    lcac_fed_run run;               /* the run's course (its origin), once started */
     double (*gc_offset_body_ft)[3]; /* per craft of the set, from its WeightBalance */
     int ncraft;
-    int have_scenario, have_ground, have_inputs;
+    int have_ground, have_inputs;
 } lcac_fed_world;
 
 /* Load the craft, the types, o's scenario and its ground into w (zeroed
@@ -53,8 +52,42 @@ int lcac_fed_world_start(lcac_fed_world *w, lcac_fed *f, const lcac_fed_options 
                          lcac_fed_run *run, lcac_fed_world_rejoin_fn rejoin, void *ctx,
                          long long *first, char *err, size_t err_size);
 
+/* CraftState(tick) of craft k, waited for until budget_end_s (real time)
+ * or o's timeout (lockstep), or NULL with "ROLE tick AT, craft ID: why"
+ * in err (at: the federate's own tick, for the message). */
+const lcac_fom_CraftState *lcac_fed_world_state(lcac_fed_world *w, const lcac_fed_options *o,
+                                                int k, long long tick, long long at,
+                                                double budget_end_s, char *err, size_t err_size);
+
 /* The late inputs and missed deadlines of both inputs, into the status. */
 void lcac_fed_world_report(lcac_fed_world *w, lcac_fed *f);
+
+/* What a terrain federate gives lcac_fed_world_federate: its world, its
+ * options and federate, its per-craft array, how it opens its entities and
+ * rejoins a run, its SAVE and RESTORE, and its part of the frame loop. */
+typedef struct lcac_fed_world_life {
+    lcac_fed_world *w;
+    lcac_fed_options *opt;     /* o with the ground's terrain hash (lcac_fed_world_load) */
+    lcac_fed **fed;
+    void **crafts;             /* o's craft_count elements of craft_size, zeroed */
+    size_t craft_size;
+    int *ncraft;
+    int (*open)(void *ctx, char *err, size_t err_size); /* its entities, its craft's start */
+    lcac_fed_world_rejoin_fn rejoin;
+    const lcac_fed_run_hooks *hooks;
+    /* its part of the frames (period, budget, batch, steps, report, the
+     * writers to wait for): the runtime sets fed, run, first and ncraft */
+    void (*frames)(void *ctx, lcac_fed_frames *fr);
+    void *ctx;
+} lcac_fed_world_life;
+
+/* A terrain federate's whole life: its craft array made, the world
+ * loaded, the federate joined as *opt, its entities opened, the run
+ * started (lcac_fed_world_start) and its frames run (fed_frames.h); then,
+ * whatever failed, the inputs closed, the federate resigned, the world and
+ * the craft array freed.  0, or -1 with err. */
+int lcac_fed_world_federate(const lcac_fed_world_life *life, const lcac_fed_options *o, char *err,
+                            size_t err_size);
 
 /* The inputs (before the federate resigns: they are its readers)... */
 void lcac_fed_world_close_inputs(lcac_fed_world *w);

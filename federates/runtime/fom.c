@@ -13,6 +13,8 @@
  */
 #include "fom.h"
 
+#include "fom_topics.h"
+
 #include <stddef.h>
 #include <string.h>
 
@@ -37,16 +39,6 @@ uint64_t lcac_fom_hash(void)
 
 const char *lcac_fom_topic_publisher(const char *topic)
 {
-    static const struct { const char *topic, *role; } publishers[] = {
-        {LCAC_TOPIC_CRAFT_STATE, "motion"},         {LCAC_TOPIC_TERRAIN_POINTS, "visual"},
-        {LCAC_TOPIC_TERRAIN_MEDIA, "media"},        {LCAC_TOPIC_FAN_FLOW, "propulsion"},
-        {LCAC_TOPIC_PROPULSION_FORCES, "propulsion"}, {LCAC_TOPIC_BAG_PRESSURE, "overland"},
-        {LCAC_TOPIC_OVERLAND_FORCES, "overland"},   {LCAC_TOPIC_WEIGHT_BALANCE, "weight"},
-        {LCAC_TOPIC_PILOT_CONTROLS, "scenario"},    {LCAC_TOPIC_INITIAL_CONDITIONS, "scenario"},
-        {LCAC_TOPIC_COLLISION_EVENT, "media"},      {LCAC_TOPIC_FEDERATION_CONTROL, "scenario"},
-    };
-    for (size_t i = 0; topic && i < sizeof publishers / sizeof publishers[0]; i++)
-        if (strcmp(topic, publishers[i].topic) == 0)
-            return publishers[i].role;
-    return NULL;
+    const lcac_fom_topic *t = lcac_fom_topic_named(topic);
+    return t ? t->publisher : NULL;
 }

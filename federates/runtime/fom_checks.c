@@ -8,7 +8,6 @@
 
 #include "fed.h"
 #include "fed_fom.h"
-#include "fed_run.h"
 #include "fom_ranges.h"
 #include "lcac/craft.h"
 #include "lcac/feature.h"

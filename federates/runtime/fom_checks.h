@@ -14,7 +14,8 @@
 
 #include <dds/dds.h>
 
-#include "fed_input.h"
+/* 0 when the sample may be used; else -1 and a reason in why. */
+typedef int (*lcac_fed_validate_fn)(const void *sample, char *why, size_t why_size);
 
 /* TerrainPoints: the ranges, and no point measured after the sample's tick. */
 int lcac_fed_validate_points(const void *sample, char *why, size_t why_size);

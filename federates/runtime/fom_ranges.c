@@ -14,7 +14,7 @@
 #include "fed_fom.h"
 #include "lcac/feature.h"
 #include "lcac/scenario.h"
-#include "sim.h"
+#include "world.h"
 
 /* ---- the table ------------------------------------------------------------ */
 

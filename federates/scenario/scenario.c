@@ -7,7 +7,7 @@
  *   and track holds (pilot.h: the pilot acts on the frame before, so the
  *   controls add no step to a frame's critical path) -> PilotControls(T).
  * Before the first frame: the ground and the mass properties -> the
- * initial conditions (lcac_initial_conditions, sim.h) -> InitialConditions.
+ * initial conditions (lcac_initial_conditions, initial.h) -> InitialConditions.
  */
 #include "scenario.h"
 
@@ -18,6 +18,7 @@
 #include <time.h>
 
 #include "fed_batch.h"
+#include "fed_frames.h"
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_run.h"
@@ -25,10 +26,9 @@
 #include "fom.h"
 #include "lcac/pilot.h"
 #include "lcac/weight.h"
-#include "load.h"
-#include "sim.h"
+#include "initial.h"
+#include "world.h"
 
-#define SCENARIO_ACK_TIMEOUT DDS_SECS(5)
 /* Lockstep: frame T waits for every recorder to have recorded tick
  * T - LCAC_FED_RECORDER_LAG_TICKS (fed_run.h): a recorder further behind
  * (300 craft, a recorder not real time beside SCHED_FIFO federates) would
@@ -41,10 +41,7 @@
 typedef struct scenario_fed {
     const lcac_fed_options *o;
     lcac_fed *f;
-    lcac_craft_params craft;
-    lcac_terrain_types types;
-    lcac_scenario sc;
-    int have_sc;
+    lcac_world world;                    /* the craft, the types, the scenario, its frames */
     lcac_initial ic;
     lcac_fed_input state_in;
     int have_state_in;
@@ -65,22 +62,16 @@ typedef struct scenario_fed {
 /* Load the scenario and compute its initial conditions (as lcac_sim_init). */
 static int load_and_trim(scenario_fed *s, char *err, size_t err_size)
 {
-    if (lcac_load_craft(NULL, &s->craft, err, err_size) != 0 ||
-        lcac_load_types(NULL, &s->types, err, err_size) != 0 ||
-        lcac_load_scenario(s->o->scenario, &s->types, &s->sc, err, err_size) != 0)
+    if (lcac_world_load(&s->world, s->o->scenario, err, err_size) != 0)
         return -1;
-    s->have_sc = 1;
     lcac_mass_props mass;
-    if (lcac_mass_props_from_weight(&s->craft, s->sc.gross_weight_lbf, s->sc.cg_shift_body_ft,
-                                    &mass) != 0) {
-        snprintf(err, err_size, "scenario '%s': bad weight %g lbf", s->sc.name,
-                 s->sc.gross_weight_lbf);
+    if (lcac_scenario_mass(&s->world.craft, &s->world.scenario, &mass, err, err_size) != 0)
         return -1;
-    }
     lcac_ground ground;
-    if (lcac_ground_build(&s->sc, &ground, err, err_size) != 0)
+    if (lcac_ground_build(&s->world.scenario, &ground, err, err_size) != 0)
         return -1;
-    const int rc = lcac_initial_conditions(&s->craft, &s->sc, &ground, &mass, &s->ic, err, err_size);
+    const int rc = lcac_initial_conditions(&s->world.craft, &s->world.scenario, &ground, &mass,
+                                           &s->ic, err, err_size);
     lcac_ground_free(&ground);
     return rc;
 }
@@ -101,11 +92,8 @@ static int make_entities(scenario_fed *s, char *err, size_t err_size)
     lcac_fed_batch_writers(&s->batch, 0);
     if (s->controls_writer < 0)
         return -1;
-    if (lcac_fed_input_init(&s->state_in, s->f, &lcac_fom_CraftState_desc, LCAC_TOPIC_CRAFT_STATE,
-                            "lcac::forces_owned_primary", sizeof(lcac_fom_CraftState),
-                            offsetof(lcac_fom_CraftState, tick),
-                            offsetof(lcac_fom_CraftState, craft_id), s->o->craft_id,
-                            lcac_fed_validate_state, err, err_size) != 0)
+    if (lcac_fed_input_open(&s->state_in, s->f, &lcac_fom_CraftState_desc, s->o->craft_id, err,
+                            err_size) != 0)
         return -1;
     s->have_state_in = 1;
     return 0;
@@ -137,14 +125,14 @@ static int publish_initial(scenario_fed *s, char *err, size_t err_size)
 static void controls_at(const scenario_fed *s, long long T, const lcac_craft_state *prev,
                         lcac_controls *c)
 {
-    const lcac_scenario *sc = &s->sc;
+    const lcac_scenario *sc = &s->world.scenario;
     lcac_scenario_controls_at(sc, (double)lcac_fed_run_scenario_tick(&s->run, T) / LCAC_TICKS_PER_S,
                               c);
     if (sc->heading_hold)
         lcac_pilot_hold_heading(prev, sc->heading_hold_rad, c);
     if (sc->heading_hold && sc->track_hold)
         lcac_pilot_hold_track(prev, sc->start_north_ft, sc->start_east_ft, sc->heading_hold_rad,
-                              s->craft.bow_thruster_max_lbf, c);
+                              s->world.craft.bow_thruster_max_lbf, c);
 }
 
 static int publish_controls(scenario_fed *s, int k, long long T, const lcac_controls *c,
@@ -175,10 +163,6 @@ static void report_counters(scenario_fed *s)
     lcac_fed_inputs_report(s->f, ins, 1, 0);
 }
 
-/* The frames to the run's end (fed_run.h).  At each: the instructor's
- * commands now due, then PilotControls(T) from state(T - 5) (the initial
- * state at frame 0 and at a reset).  0, or -1 with err (an input timed
- * out, a write failed, a peer refused: *refused set). */
 /* state(T - 5) of craft k for frame T (the initial state at the run's first frame). */
 static int state_before(scenario_fed *s, int k, long long T, double release_s, char *err,
                         size_t err_size)
@@ -253,61 +237,64 @@ static int wait_for_recorders(scenario_fed *s, long long T, char *err, size_t er
     }
 }
 
-static int run_frames(scenario_fed *s, int *refused, char *err, size_t err_size)
+static int wait_recorders(void *ctx, long long T, char *err, size_t err_size)
+{
+    return wait_for_recorders(ctx, T, err, err_size);
+}
+
+/* Frame T: state(T - 5) of every craft (the initial state at the run's
+ * first frame and at a reset), the instructor's commands now due, then
+ * each craft's PilotControls(T), the same scenario's pilot for each. */
+static int scenario_frame(void *ctx, long long T, double release_s, char *err, size_t err_size)
+{
+    scenario_fed *s = ctx;
+    for (int k = 0; k < s->ncraft && T != s->restored_tick; k++)
+        if (state_before(s, k, T, release_s, err, err_size) != 0)
+            return -1;
+    if (lcac_instructor_frame(&s->instructor, T, err, err_size) != 0)
+        return -1;
+    lcac_fed_batch_begin(&s->batch);
+    for (int k = 0; k < s->ncraft; k++) {
+        lcac_controls c;
+        controls_at(s, T, &s->prev[k], &c);
+        if (s->controls_writer > 0 && publish_controls(s, k, T, &c, err, err_size) != 0)
+            return -1;
+    }
+    lcac_fed_batch_end(&s->batch);
+    return 0;
+}
+
+static void scenario_frozen(void *ctx, long long tick)
+{
+    scenario_fed *s = ctx;
+    lcac_instructor_frozen(&s->instructor, tick);
+}
+
+static void report(void *ctx, int last)
+{
+    if (!last)
+        report_counters(ctx);
+}
+
+/* The frames to the run's end (fed_run.h).  0, or -1 with err (an input
+ * timed out, a write failed, a peer refused). */
+static int run_frames(scenario_fed *s, char *err, size_t err_size)
 {
     s->restored_tick = -1;
     lcac_fed_run_set_hooks(&s->run, &scenario_hooks, s);
-    for (long long T = 0;; T += LCAC_FRAME_TICKS) {
-        const enum lcac_fed_gate g =
-            lcac_fed_run_gate(&s->run, T, lcac_instructor_frozen, &s->instructor);
-        if (g == LCAC_FED_END)
-            return 0;
-        if (wait_for_recorders(s, T, err, err_size) != 0)
-            return lcac_fed_should_stop(s->f) ? 0 : -1;
-        lcac_fed_release_tick(s->f, T);
-        const double release_s = lcac_fed_monotonic_s();
-        for (int k = 0; k < s->ncraft && T != s->restored_tick; k++)
-            if (state_before(s, k, T, release_s, err, err_size) != 0)
-                return lcac_fed_should_stop(s->f) ? 0 : -1;
-        if (lcac_instructor_frame(&s->instructor, T, err, err_size) != 0)
-            return -1;
-        lcac_fed_batch_begin(&s->batch);
-        for (int k = 0; k < s->ncraft; k++) { /* each craft's pilot, the same scenario */
-            lcac_controls c;
-            controls_at(s, T, &s->prev[k], &c);
-            if (s->controls_writer > 0 && publish_controls(s, k, T, &c, err, err_size) != 0)
-                return -1;
-        }
-        lcac_fed_batch_end(&s->batch);
-        report_counters(s);
-        lcac_fed_set_state(s->f, lcac_fom_RUNNING, T);
-        if (lcac_fed_poll_peers(s->f, err, err_size) != 0) {
-            *refused = 1;
-            return -1;
-        }
-    }
-}
-
-static void finish(scenario_fed *s)
-{
-    const dds_entity_t writers[] = {s->controls_writer, s->ic_writer};
-    const char *names[] = {LCAC_TOPIC_PILOT_CONTROLS, LCAC_TOPIC_INITIAL_CONDITIONS};
-    for (size_t i = 0; i < 2; i++) {
-        if (writers[i] <= 0)
-            continue;
-        const dds_return_t rc = dds_wait_for_acks(writers[i], SCENARIO_ACK_TIMEOUT);
-        if (rc != DDS_RETCODE_OK)
-            lcac_fed_log(s->f, "%s: not every reader acknowledged: %s", names[i],
-                         dds_strretcode(rc));
-    }
+    const lcac_fed_frames frames = {
+        .fed = s->f, .run = &s->run, .first = 0, .period_ticks = LCAC_FRAME_TICKS,
+        .budget = LCAC_FED_BUDGET_SCENARIO, .ncraft = s->ncraft, .batch = &s->batch, .ctx = s,
+        .frozen = scenario_frozen, .before = wait_recorders, .frame = scenario_frame,
+        .report = report, .ack = {s->controls_writer, s->ic_writer}, .nack = 2};
+    return lcac_fed_frames_run(&frames, err, err_size);
 }
 
 static void cleanup(scenario_fed *s)
 {
     if (s->have_state_in)
-        lcac_fed_input_fini(&s->state_in);
-    if (s->have_sc)
-        lcac_scenario_free(&s->sc);
+        lcac_fed_input_destroy(&s->state_in);
+    lcac_world_free(&s->world);
     free(s->prev);
     lcac_fed_resign(s->f);
 }
@@ -340,14 +327,13 @@ int lcac_scenario_federate_with(const lcac_fed_options *o, const lcac_scenario_f
      * one else may claim the pilot while it runs */
     if (!s.so.external_pilot && lcac_fed_hold_role(s.f, "pilot") != 0)
         lcac_fed_log(s.f, "cannot hold the pilot role (name too long)");
-    int refused = 0;
     if (load_and_trim(&s, err, err_size) != 0 || make_entities(&s, err, err_size) != 0 ||
         publish_initial(&s, err, err_size) != 0) {
         cleanup(&s);
         return -1;
     }
     lcac_fed_set_state(s.f, lcac_fom_READY, 0);
-    lcac_instructor_init(&s.instructor, s.f, &s.sc, &s.run, o->timeout_s);
+    lcac_instructor_init(&s.instructor, s.f, &s.world.scenario, &s.run, o->timeout_s);
     /* START goes out once every role has joined and every federate's
      * control reader is matched, so that every one applies the same
      * commands (the control topic is kept for late joiners as well) */
@@ -359,21 +345,16 @@ int lcac_scenario_federate_with(const lcac_fed_options *o, const lcac_scenario_f
         lcac_instructor_start(&s.instructor, err, err_size) != 0 ||
         lcac_fed_wait_matched(s.f, lcac_fed_control_writer(s.f), LCAC_TOPIC_FEDERATION_CONTROL,
                               LCAC_FED_N_ROLES, o->timeout_s, err, err_size) != 0 ||
-        lcac_fed_run_start(&s.run, s.f, lcac_sim_frame_count(&s.sc) * LCAC_FRAME_TICKS,
+        lcac_fed_run_start(&s.run, s.f, s.world.frames * LCAC_FRAME_TICKS,
                            o->timeout_s, err, err_size) != 0) {
         cleanup(&s);
         return -1;
     }
     lcac_fed_set_state(s.f, lcac_fom_RUNNING, 0);
-    const int ran = run_frames(&s, &refused, err, err_size);
-    lcac_fed_batch_end(&s.batch); /* a frame left early: what it wrote goes out */
-    if (ran != 0) {
-        if (refused)
-            lcac_fed_set_state(s.f, lcac_fom_REFUSED, 0);
+    if (run_frames(&s, err, err_size) != 0) {
         cleanup(&s);
         return -1;
     }
-    finish(&s);
     lcac_fed_set_state(s.f, lcac_fom_RUNNING, s.run.end - LCAC_FRAME_TICKS);
     cleanup(&s);
     return 0;

@@ -26,6 +26,7 @@
 #include <time.h>
 
 #include "fed_batch.h"
+#include "fed_frames.h"
 #include "fed_fom.h"
 #include "fed_input.h"
 #include "fed_rejoin.h"
@@ -34,8 +35,7 @@
 #include "fom.h"
 #include "ground.h"
 #include "lcac/visual.h"
-#include "load.h"
-#include "sim.h"
+#include "world.h"
 
 /* One craft of the set: its 15 points, each with its tick (its GC offset
  * is the world's, fed_world.h), and after a RESTORE the state a frame
@@ -55,13 +55,17 @@ typedef struct visual_fed {
     visual_craft *crafts;      /* opt.craft_count, allocated once */
     lcac_fed_batch batch;      /* many craft: a frame's points in few packets (fed_batch.h) */
     int ncraft;
-    long long origin;          /* the run's start or last RESET (fed_run.h) */
 } visual_fed;
 
 /* ---- set-up ---------------------------------------------------------------- */
 
-static int open_io(visual_fed *v, char *err, size_t err_size)
+static int open_io(void *ctx, char *err, size_t err_size)
 {
+    visual_fed *v = ctx;
+    for (int k = 0; k < v->ncraft; k++) { /* no points, no RESTORE's state before yet */
+        lcac_visual_points_init(&v->crafts[k].points);
+        v->crafts[k].restored_before_tick = LLONG_MIN;
+    }
     if (lcac_fed_world_inputs(&v->w, v->fed, v->opt.craft_id, v->ncraft, err, err_size) != 0)
         return -1;
     lcac_fed_batch_init(&v->batch, v->w.state_in.reader, v->ncraft);
@@ -91,7 +95,6 @@ static int publish_points(visual_fed *v, int k, long long t, char *err, size_t e
                  dds_strretcode(rc));
         return -1;
     }
-    lcac_fed_batch_craft_done(&v->batch);
     return 0;
 }
 
@@ -108,7 +111,7 @@ static int state_before(const visual_fed *v, int k, long long tick, lcac_craft_s
         *out = c->restored_before;
         return c->restored_has_before;
     }
-    if (before < v->origin)
+    if (before < v->w.run.origin)
         return 0;
     const lcac_fom_CraftState *p = lcac_fed_input_get_k(&v->w.state_in, k, before);
     if (!p)
@@ -118,22 +121,18 @@ static int state_before(const visual_fed *v, int k, long long tick, lcac_craft_s
 }
 
 /* Visual frame t of craft k: state(floor(t/5)*5) and the one before, the
- * row due (every row at the run's first frame, first), TerrainPoints(t). */
-static int visual_craft_frame(visual_fed *v, int k, long long t, int first, double budget_end_s,
-                              char *err, size_t err_size)
+ * row due (every row at the run's first frame, the origin), TerrainPoints(t). */
+static int visual_craft_frame(void *ctx, int k, long long t, double budget_end_s, char *err,
+                              size_t err_size)
 {
+    visual_fed *v = ctx;
+    const int first = t == v->w.run.origin;
     const long long T = (t / LCAC_FRAME_TICKS) * LCAC_FRAME_TICKS;
     visual_craft *c = &v->crafts[k];
-    char why[256];
     const lcac_fom_CraftState *m =
-        lcac_fed_input_frame_k(&v->w.state_in, k, T, v->opt.mode, budget_end_s, v->opt.timeout_s,
-                               why, sizeof why);
-    if (!m) {
-        if (lcac_fed_should_stop(v->fed))
-            return 1;
-        snprintf(err, err_size, "visual tick %lld, craft %d: %s", t, v->opt.craft_id + k, why);
+        lcac_fed_world_state(&v->w, &v->opt, k, T, t, budget_end_s, err, err_size);
+    if (!m)
         return -1;
-    }
     lcac_craft_state s, before;
     lcac_fed_state_from_fom(m, &s);
     const int has_before = state_before(v, k, (long long)m->tick, &before);
@@ -148,19 +147,20 @@ static int visual_craft_frame(visual_fed *v, int k, long long t, int first, doub
     return publish_points(v, k, t, err, err_size);
 }
 
-/* One visual frame t: every craft after the other, one budget from the release. */
-static int visual_frame(visual_fed *v, long long t, int first, char *err, size_t err_size)
+/* RESET: the points start afresh, as at the run's first frame. */
+static void visual_reset(void *ctx, long long t)
 {
-    lcac_fed_release_tick(v->fed, t);
-    const double budget_end_s = lcac_fed_monotonic_s() + LCAC_FED_BUDGET_VISUAL *
-                                                             LCAC_VISUAL_TICKS /
-                                                             (double)LCAC_TICKS_PER_S;
-    lcac_fed_batch_begin(&v->batch);
-    int rc = 0;
-    for (int k = 0; k < v->ncraft && rc == 0; k++)
-        rc = visual_craft_frame(v, k, t, first, budget_end_s, err, err_size);
-    lcac_fed_batch_end(&v->batch);
-    return rc;
+    visual_fed *v = ctx;
+    (void)t;
+    for (int k = 0; k < v->ncraft; k++)
+        lcac_visual_points_init(&v->crafts[k].points);
+}
+
+static void visual_report(void *ctx, int last)
+{
+    visual_fed *v = ctx;
+    if (!last)
+        lcac_fed_world_report(&v->w, v->fed);
 }
 
 /* SAVE before visual tick tick: every craft's 15 points and when each was
@@ -273,7 +273,7 @@ static int rejoin(void *ctx, lcac_fed_run *run, long long *first, char *err, siz
 {
     visual_fed *v = ctx;
     lcac_fed_rejoin_place place;
-    if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * lcac_sim_frame_count(&v->w.scenario),
+    if (lcac_fed_rejoin_start(run, v->fed, LCAC_FRAME_TICKS * v->w.world.frames,
                               visual_readers, sizeof visual_readers / sizeof visual_readers[0],
                               v->opt.timeout_s, &place, err, err_size) != 0)
         return -1;
@@ -289,41 +289,19 @@ static int rejoin(void *ctx, lcac_fed_run *run, long long *first, char *err, siz
     return 0;
 }
 
-static int run(visual_fed *v, char *err, size_t err_size)
+/* Visual's part of the frame loop (fed_frames.h): visual ticks t = 0, 3,
+ * 6, ... below the run's end (fed_run.h); a reset's tick is one of them,
+ * and starts the points afresh. */
+static void visual_frames(void *ctx, lcac_fed_frames *fr)
 {
-    lcac_fed_run run;
-    long long first = 0;
-    const int started =
-        lcac_fed_world_start(&v->w, v->fed, &v->opt, &run, rejoin, v, &first, err, err_size);
-    if (started != 0)
-        return started > 0 ? 0 : -1;
-    for (int k = 0; !v->opt.rejoin && k < v->ncraft; k++)
-        lcac_visual_points_init(&v->crafts[k].points);
-    lcac_fed_run_set_hooks(&run, &visual_hooks, v);
-    /* visual ticks t = 0, 3, 6, ... below the run's end (fed_run.h): a
-     * reset's tick is one of them, and starts the points afresh */
-    for (long long t = first;; t += LCAC_VISUAL_TICKS) {
-        const enum lcac_fed_gate g = lcac_fed_run_gate(&run, t, NULL, NULL);
-        if (g == LCAC_FED_END)
-            break;
-        for (int k = 0; g == LCAC_FED_RESET && k < v->ncraft; k++)
-            lcac_visual_points_init(&v->crafts[k].points);
-        v->origin = run.origin;
-        const int rc = visual_frame(v, t, t == run.origin, err, err_size);
-        if (rc < 0)
-            return -1;
-        if (rc > 0)
-            break; /* asked to stop */
-        lcac_fed_world_report(&v->w, v->fed);
-        lcac_fed_set_state(v->fed, lcac_fom_RUNNING, t);
-        if (lcac_fed_poll_peers(v->fed, err, err_size) != 0) {
-            lcac_fed_set_state(v->fed, lcac_fom_REFUSED, t);
-            return -1;
-        }
-    }
-    /* the last points must reach their readers before the writer goes */
-    dds_wait_for_acks(v->points_wr, DDS_SECS(5));
-    return 0;
+    visual_fed *v = ctx;
+    fr->period_ticks = LCAC_VISUAL_TICKS;
+    fr->budget = LCAC_FED_BUDGET_VISUAL;
+    fr->batch = &v->batch;
+    fr->reset = visual_reset;
+    fr->craft = visual_craft_frame;
+    fr->report = visual_report;
+    fr->ack[fr->nack++] = v->points_wr;
 }
 
 int lcac_visual_federate(const lcac_fed_options *o, char *err, size_t err_size)
@@ -333,26 +311,11 @@ int lcac_visual_federate(const lcac_fed_options *o, char *err, size_t err_size)
         snprintf(err, err_size, "out of memory");
         return -1;
     }
-    v->ncraft = o->craft_count > 0 ? o->craft_count : 1;
-    v->crafts = calloc((size_t)v->ncraft, sizeof *v->crafts);
-    for (int k = 0; v->crafts && k < v->ncraft; k++)
-        v->crafts[k].restored_before_tick = LLONG_MIN;
-    int rc = v->crafts ? lcac_fed_world_load(&v->w, o, &v->opt, err, err_size) : -1;
-    if (!v->crafts)
-        snprintf(err, err_size, "out of memory");
-    if (rc == 0) {
-        v->fed = lcac_fed_join(&v->opt, err, err_size);
-        rc = v->fed ? 0 : -1;
-    }
-    if (rc == 0)
-        rc = open_io(v, err, err_size);
-    if (rc == 0)
-        rc = run(v, err, err_size);
-    lcac_fed_world_close_inputs(&v->w);
-    if (v->fed)
-        lcac_fed_resign(v->fed);
-    lcac_fed_world_free(&v->w);
-    free(v->crafts);
+    const lcac_fed_world_life life = {
+        .w = &v->w, .opt = &v->opt, .fed = &v->fed, .crafts = (void **)&v->crafts,
+        .craft_size = sizeof *v->crafts, .ncraft = &v->ncraft, .open = open_io,
+        .rejoin = rejoin, .hooks = &visual_hooks, .frames = visual_frames, .ctx = v};
+    const int rc = lcac_fed_world_federate(&life, o, err, err_size);
     free(v);
     return rc;
 }

@@ -18,27 +18,21 @@
 #include "fed_fom.h"
 #include "fom.h"
 #include "lcac/weight.h"
-#include "load.h"
 #include "fed_input.h"
+#include "world.h"
 
 #define WEIGHT_POLL_NS 10000000L  /* 10 ms between polls */
-#define WEIGHT_ACK_TIMEOUT DDS_SECS(5)
+#define WEIGHT_ACK_TIMEOUT_S 5.0
 
 /* The scenario's mass properties.  0, or -1 with err. */
 static int mass_of_scenario(const lcac_fed_options *o, lcac_mass_props *mass, char *err,
                             size_t err_size)
 {
-    lcac_craft_params craft;
-    lcac_terrain_types types;
-    lcac_scenario sc;
-    if (lcac_load_craft(NULL, &craft, err, err_size) != 0 ||
-        lcac_load_types(NULL, &types, err, err_size) != 0 ||
-        lcac_load_scenario(o->scenario, &types, &sc, err, err_size) != 0)
-        return -1;
-    int rc = lcac_mass_props_from_weight(&craft, sc.gross_weight_lbf, sc.cg_shift_body_ft, mass);
-    if (rc != 0)
-        snprintf(err, err_size, "scenario '%s': bad weight %g lbf", sc.name, sc.gross_weight_lbf);
-    lcac_scenario_free(&sc);
+    lcac_world w;
+    const int rc = lcac_world_load(&w, o->scenario, err, err_size) == 0
+                       ? lcac_scenario_mass(&w.craft, &w.scenario, mass, err, err_size)
+                       : -1;
+    lcac_world_free(&w);
     return rc;
 }
 
@@ -140,10 +134,7 @@ int lcac_weight_federate(const lcac_fed_options *o, char *err, size_t err_size)
     lcac_fed_set_state(f, lcac_fom_RUNNING, 0);
     if (stay(f, o, err, err_size) != 0)
         return fail(f, lcac_fom_REFUSED, err, err_size, NULL);
-    const dds_return_t ack = dds_wait_for_acks(writer, WEIGHT_ACK_TIMEOUT);
-    if (ack != DDS_RETCODE_OK)
-        lcac_fed_log(f, "%s: not every reader acknowledged: %s", LCAC_TOPIC_WEIGHT_BALANCE,
-                     dds_strretcode(ack));
+    lcac_fed_wait_acked(f, writer, WEIGHT_ACK_TIMEOUT_S);
     lcac_fed_resign(f);
     return 0;
 }

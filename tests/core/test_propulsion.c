@@ -90,7 +90,9 @@ static void assert_rel(double got, double want, double rel)
         fail_msg("got %.17g, want %.17g (rel %g)", got, want, rel);
 }
 
-/* Brief: four fans at design speed at 1.3 x 93.75 lb/ft^2 give 7,500 ft^3/s. */
+/* Worked by hand from the fan law P = 200 ((N/N_design)^2 - (Q/3000)^2):
+ * at design speed against a bag at 1.3 x 93.75 lb/ft^2 each fan gives
+ * Q = 3000 sqrt(1 - 121.875/200) = 1,875 ft^3/s, the four 7,500 ft^3/s. */
 static void test_worked_example(void **st)
 {
     (void)st;

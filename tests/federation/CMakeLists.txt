@@ -15,6 +15,10 @@ lcac_add_fed_test(test_qos test_qos.c)
 lcac_add_fed_test(test_fom test_fom.c)
 lcac_add_fed_test(test_fed_runtime test_fed_runtime.c)
 lcac_add_fed_test(test_fed_input test_fed_input.c)
+# Samples DDS failed to deserialise, counted from its log.
+lcac_add_fed_test(test_fed_ddslog test_fed_ddslog.c)
+# The runtime's frame loop, its order and its ends (domain 126).
+lcac_add_fed_test(test_fed_frames test_fed_frames.c)
 # The range of every field (federates/runtime/fom_ranges.h), and
 # idl/README.md's list of them.
 lcac_add_fed_test(test_fom_ranges test_fom_ranges.c)
@@ -50,8 +54,10 @@ set_tests_properties(federation_late_joiner PROPERTIES LABELS federation TIMEOUT
   RUN_SERIAL ON)
 # A participant outside the federation writing every bad case on every
 # topic of a running exercise (test_foreign_writer.sh).
+idlc_generate(TARGET forged_idl_gen FILES ${CMAKE_CURRENT_SOURCE_DIR}/forged.idl
+  WARNINGS no-implicit-extensibility)
 add_executable(foreign_writer foreign_writer.c)
-target_link_libraries(foreign_writer PRIVATE lcac_fedrt)
+target_link_libraries(foreign_writer PRIVATE lcac_fedrt forged_idl_gen)
 target_compile_definitions(foreign_writer PRIVATE _POSIX_C_SOURCE=200809L)
 add_test(NAME federation_foreign_writer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_foreign_writer.sh

@@ -25,6 +25,12 @@
  *              does not have; each left standing, RUNNING, until the end
  *   control    STOP now, FREEZE at a past tick, FREEZE off the command
  *              grid, RESET, and a console request to STOP
+ *   malformed  from a participant of its own, a FederationControl whose
+ *              command is 99, one whose argument is 100 characters, and a
+ *              FederateStatus whose state is 99 (forged.idl's types under
+ *              lcac.idl's type names, announced without type information,
+ *              as a vendor without XTypes does): every reader's DDS fails
+ *              to deserialise them
  *
  * The topics with exclusive ownership (states, overland forces, bag
  * pressure) are written with the standby's profile, the lower strength:
@@ -44,6 +50,7 @@
 #include <time.h>
 
 #include "fom.h"
+#include "forged.h"
 #include "fom_ranges.h"
 #include "lcac.h"
 #include "qos.h"
@@ -100,6 +107,7 @@ typedef struct fw {
      * participant is not heard again, whatever it says next */
     dds_entity_t status_pp[FW_FORGERS], status_writer[FW_FORGERS];
     dds_entity_t control_writer;
+    dds_entity_t forged_pp, forged_control, forged_status;
     long long newest; /* the newest CraftState tick of craft 1 seen */
 } fw;
 
@@ -269,6 +277,41 @@ static long long case_control(fw *w)
     return written;
 }
 
+/* A FederationControl whose command is no ControlCommand, one whose argument
+ * is over its bound, and a FederateStatus whose state is no FederateState. */
+static long long case_malformed(fw *w)
+{
+    char argument[101];
+    memset(argument, 'x', sizeof argument - 1);
+    argument[sizeof argument - 1] = '\0';
+    forged_FederationControl bad_command = {2000, 99, (w->newest / 45 + 4) * 45, 0, "save"};
+    forged_FederationControl long_argument = {2001, (uint32_t)lcac_fom_SAVE,
+                                              (w->newest / 45 + 4) * 45, 0, argument};
+    forged_FederateStatus bad_state;
+    memset(&bad_state, 0, sizeof bad_state);
+    snprintf(bad_state.federate, sizeof bad_state.federate, "malformed");
+    snprintf(bad_state.role, sizeof bad_state.role, "media");
+    bad_state.state = 99;
+    bad_state.fom_hash = lcac_fom_hash();
+    long long written = 0;
+    written += dds_write(w->forged_control, &bad_command) < 0 ? -1 : 1;
+    written += dds_write(w->forged_control, &long_argument) < 0 ? -1 : 1;
+    written += dds_write(w->forged_status, &bad_state) < 0 ? -1 : 1;
+    return written;
+}
+
+/* forged.idl's type d under the name of lcac.idl's type, without the XTypes
+ * type information idlc generates, so that readers match it by name. */
+static dds_topic_descriptor_t as_lcac_type(const dds_topic_descriptor_t *d,
+                                           const dds_topic_descriptor_t *lcac)
+{
+    const dds_topic_descriptor_t t = {
+        d->m_size,  d->m_align, d->m_flagset & ~(uint32_t)DDS_TOPIC_XTYPES_METADATA,
+        d->m_nkeys, lcac->m_typename, d->m_keys, d->m_nops, d->m_ops, d->m_meta,
+        {NULL, 0},  {NULL, 0},  d->restrict_data_representation};
+    return t;
+}
+
 /* An entity of kind on topic with the QoS profile's, in the exercise's
  * partition (pub_or_sub is the publisher or subscriber). */
 static dds_entity_t endpoint(fw *w, dds_entity_t pp, dds_entity_t pub_or_sub,
@@ -334,6 +377,19 @@ static int open_all(fw *w)
             return -1;
     w->control_writer = endpoint(w, w->pp, w->pub, &lcac_fom_FederationControl_desc,
                                  LCAC_TOPIC_FEDERATION_CONTROL, "lcac::control", LCAC_QOS_WRITER);
+    const dds_topic_descriptor_t forged_control =
+        as_lcac_type(&forged_FederationControl_desc, &lcac_fom_FederationControl_desc);
+    const dds_topic_descriptor_t forged_status =
+        as_lcac_type(&forged_FederateStatus_desc, &lcac_fom_FederateStatus_desc);
+    if ((w->forged_pp = dds_create_participant((dds_domainid_t)w->domain, NULL, NULL)) < 0)
+        return -1;
+    const dds_entity_t forged_pub = partitioned(w->forged_pp, w->exercise, 1);
+    w->forged_control = endpoint(w, w->forged_pp, forged_pub, &forged_control,
+                                 LCAC_TOPIC_FEDERATION_CONTROL, "lcac::control", LCAC_QOS_WRITER);
+    w->forged_status = endpoint(w, w->forged_pp, forged_pub, &forged_status,
+                                LCAC_TOPIC_FEDERATE_STATUS, "lcac::status", LCAC_QOS_WRITER);
+    if (w->forged_control < 0 || w->forged_status < 0)
+        return -1;
     w->state_reader = endpoint(w, w->pp, w->sub, &lcac_fom_CraftState_desc,
                                LCAC_TOPIC_CRAFT_STATE, "lcac::forces_owned_primary",
                                LCAC_QOS_READER);
@@ -385,17 +441,18 @@ static int run(fw *w)
                 w->newest);
         return -1;
     }
-    static const char *const names[] = {"values", "ticks", "duplicate",
-                                        "flood",  "statuses", "control"};
-    long long n[6];
+    static const char *const names[] = {"values",   "ticks",   "duplicate", "flood",
+                                        "statuses", "control", "malformed"};
+    long long n[7];
     n[0] = case_values(w); /* in this order: each after the one before */
     n[1] = case_ticks(w);
     n[2] = case_duplicate(w);
     n[3] = case_flood();
     n[4] = case_statuses(w);
     n[5] = case_control(w);
+    n[6] = case_malformed(w);
     int rc = 0;
-    for (size_t i = 0; i < 6; i++) {
+    for (size_t i = 0; i < 7; i++) {
         printf("case %s %lld\n", names[i], n[i]);
         if (n[i] <= 0)
             rc = -1;
@@ -443,6 +500,8 @@ int main(int argc, char **argv)
     const int rc = open_all(&w) == 0 ? run(&w) : -1;
     if (w.pp > 0)
         dds_delete(w.pp);
+    if (w.forged_pp > 0)
+        dds_delete(w.forged_pp);
     for (int i = 0; i < FW_FORGERS; i++)
         if (w.status_pp[i] > 0)
             dds_delete(w.status_pp[i]);

@@ -56,7 +56,7 @@
 #include "fed_fom.h"
 #include "fom.h"
 #include "lcac.h"
-#include "sim.h"
+#include "world.h"
 #include "fed_input.h"
 
 #define ROGUE_CRAFT_UNKNOWN 77

@@ -141,7 +141,7 @@ static void ticks_kept_and_bad_samples_refused(void **state)
     /* a tick that never comes: NULL after the timeout */
     assert_null(lcac_fed_input_wait(&in, 1000, 0.2));
 
-    lcac_fed_input_fini(&in);
+    lcac_fed_input_destroy(&in);
     lcac_fed_resign(g);
     lcac_fed_resign(f);
 }
@@ -195,7 +195,7 @@ static void sequences_are_owned(void **state)
     assert_true(s->features._buffer[39].radius_ft == 40.0);
     assert_true(s->features._buffer[0].base_ned_ft[0] == 69.0);
     assert_null(lcac_fed_input_get(&in, 0)); /* reused long ago */
-    lcac_fed_input_fini(&in);
+    lcac_fed_input_destroy(&in);
     lcac_fed_resign(g);
     lcac_fed_resign(f);
 }
@@ -257,7 +257,7 @@ static void a_set_of_craft(void **state)
     long long got = -1;
     assert_non_null(lcac_fed_input_latest_k(&in, 2, 1000, &got));
     assert_int_equal(got, 50);
-    lcac_fed_input_fini(&in);
+    lcac_fed_input_destroy(&in);
     lcac_fed_resign(g);
     lcac_fed_resign(f);
 }
@@ -350,7 +350,7 @@ static void samples_from_their_owner_only(void **state)
     assert_true(s->q_cfs == 5.0);
     assert_int_equal(lcac_fed_peers_refused(f), 1); /* the rogue's role */
     assert_int_equal(lcac_fed_peer_state(f, "rogue", NULL), -1);
-    lcac_fed_input_fini(&in);
+    lcac_fed_input_destroy(&in);
     lcac_fed_resign(rogue);
     lcac_fed_resign(visual);
     lcac_fed_resign(owner);
@@ -379,7 +379,7 @@ static void a_far_future_flood_never_stalls(void **state)
     assert_non_null(s);
     assert_true(s->pos_ned_ft[0] == 5.0);
     assert_true(in.rejected >= 64 - LCAC_FED_INPUT_SLOTS / 4);
-    lcac_fed_input_fini(&in);
+    lcac_fed_input_destroy(&in);
     lcac_fed_resign(g);
     lcac_fed_resign(f);
 }

@@ -6,13 +6,16 @@
 # valid-looking duplicates of the ticks to come, a flood of far-future
 # ticks, a newcomer of another object model, second claimants of held
 # roles, a flood of 100 status names, a role the federation does not
-# have, and control commands and requests from nobody's console - while a
-# stale status stays RUNNING to the end.  Checked: every federate keeps
+# have, control commands and requests from nobody's console, and samples
+# of another build's types that DDS cannot deserialise (an enum out of
+# range, a string over its bound) - while a stale status stays RUNNING to
+# the end.  Checked: every federate keeps
 # running and exits 0 in good time (nothing waits for the forged
 # statuses), the CSV equals lcac-sim's byte for byte, and the refusals
 # are counted: rejected > 0 for the readers of the data, the recorder's
 # refused samples in summary.txt, each federate's log naming the newcomer
-# refused with both hashes.  Domain 117, loopback only, its own partition
+# refused with both hashes and the undecodable samples by topic, the
+# recording's refused table holding those three.  Domain 117, loopback only, its own partition
 # (lib.sh's Cyclone configuration: fifteen participants, eight federates,
 # the launcher and the foreign writer's six, need more than Cyclone's
 # default nine participant indices).
@@ -61,7 +64,7 @@ echo "time: ${wall} s (federation exit ${fed_rc:-killed}, foreign writer exit ${
   || { fail "the federation: exit ${fed_rc:-killed}"; tail -5 "$work/fed.out"; }
 [ "${foreign_rc:-x}" = 0 ] && pass "the foreign writer wrote every case" \
   || { fail "the foreign writer: exit ${foreign_rc:-killed}"; tail -5 "$work/foreign.err"; }
-for c in values ticks duplicate flood statuses control; do
+for c in values ticks duplicate flood statuses control malformed; do
   n=$(awk -v c=$c '$1 == "case" && $2 == c {print $3}' "$work/foreign.out")
   [ "${n:-0}" -gt 0 ] && pass "case $c: $n samples written" || fail "case $c: nothing written"
 done
@@ -105,6 +108,21 @@ for r in scenario weight visual media propulsion overland motion recorder; do
   ! grep -qE "refused itself|federate '$r' refused" "$log" \
     && pass "$r: never refused itself" || fail "$r: refused itself"
 done
+# the samples DDS could not deserialise: counted by every federate (each
+# reads both topics) and recorded, topic only, in the refused table
+for r in scenario weight visual media propulsion overland motion recorder; do
+  grep -q "lcac_FederateStatus: 1 sample failed to deserialise" "$dir/logs/$r.log" \
+    && grep -q "lcac_FederationControl: [12] samples\? failed to deserialise" "$dir/logs/$r.log" \
+    && pass "$r: the undecodable status and control samples counted" \
+    || fail "$r: the undecodable samples not counted in its log"
+done
+undecodable=$(sqlite3 "$dir/recording.sqlite" \
+  "SELECT topic, count(*) FROM refused WHERE tick IS NULL AND reason LIKE 'failed to deserialise%'
+   GROUP BY topic ORDER BY topic" 2>&1 | tr '\n' ' ')
+[ "$undecodable" = "lcac_FederateStatus|1 lcac_FederationControl|2 " ] \
+  && pass "the recording's refused table: the three undecodable samples ($undecodable)" \
+  || fail "the recording's refused table: undecodable samples '$undecodable', expected status 1, control 2"
+
 # the control commands of nobody: refused by every federate that reads them
 for r in scenario propulsion overland motion; do
   grep -q "lcac_FederationControl: sample refused: from a participant not admitted" "$dir/logs/$r.log" \

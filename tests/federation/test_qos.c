@@ -31,7 +31,7 @@
 #include "fed_run.h"
 #include "lcac.h"
 #include "qos.h"
-#include "sim.h"
+#include "world.h"
 
 #ifndef LCAC_QOS_FILE_PATH
 #error "LCAC_QOS_FILE_PATH must name qos/lcac_qos.xml"
@@ -864,7 +864,7 @@ static void test_load_files(void **state)
     (void)state;
     assert_int_equal(lcac_qos_library_load("/nonexistent/lcac_qos.xml", &lib, err, sizeof err), -1);
     assert_null(lib);
-    assert_string_equal(err, "/nonexistent/lcac_qos.xml: cannot read: No such file or directory");
+    assert_string_equal(err, "/nonexistent/lcac_qos.xml: cannot open: No such file or directory");
     fd = mkstemp(path);
     assert_true(fd >= 0);
     assert_int_equal(write(fd, bad, strlen(bad)), (ssize_t)strlen(bad));

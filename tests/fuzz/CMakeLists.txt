@@ -32,4 +32,4 @@ lcac_add_fuzz(fuzz_features "${PROJECT_SOURCE_DIR}/deploy/terrain"
 lcac_add_fuzz(fuzz_scenario "${PROJECT_SOURCE_DIR}/deploy/scenarios"
   fuzz_scenario.c ${LCAC_CFG}/yaml_doc.c ${LCAC_CFG}/config_scenario.c ${LCAC_CFG}/config_craft.c
   ${LCAC_CFG}/config_types.c ${LCAC_CFG}/scenario.c ${LCAC_SRC}/terrain_analytic.c
-  ${LCAC_SRC}/craft.c)
+  ${LCAC_SRC}/craft.c ${LCAC_SRC}/text_file.c)

@@ -1,0 +1,52 @@
+/*
+ * fedl_args.h - lcac-federation's command line: its options, their
+ * checks, and its --help.
+ *
+ * Every option is checked here, with the message naming the option,
+ * before anything starts; lcac-federation passes the checked text of
+ * the federates' own options (--rt-priority, --spin-us, ...) on as it is.
+ */
+#ifndef LCAC_FEDL_ARGS_H
+#define LCAC_FEDL_ARGS_H
+
+#include <stdio.h>
+
+#include "fed.h"
+#include "fedl_federate.h"
+
+typedef struct lcac_fedl_options {
+    const char *scenario, *out;
+    const char *mode;
+    int domain;
+    char exercise[LCAC_FED_NAME_LEN];
+    int reverse;
+    double timeout_s;
+    double stagger_s;   /* pause between two starts */
+    int threads;        /* all federates as threads of one lcac-host process */
+    int external_pilot; /* --pilot external: the scenario federate publishes no PilotControls */
+    const char *solver; /* --solver: the overland federate's pressure solution; NULL default */
+    int standby[LCAC_FEDL_NROLES]; /* --standby overland,motion: a hot standby beside the primary */
+    const char *rt_priority; /* --rt-priority N: passed on (not to the recorder); NULL none */
+    const char *spin_us;     /* --spin-us US: passed on likewise; NULL none */
+    int craft_count;         /* --craft-count: craft 1..N, each federate runs them all */
+    int pin;                 /* --pin: the critical path on a CPU of its own (cpu_plan.h) */
+    char pin_path[LCAC_FED_CPUS_LEN], pin_rest[LCAC_FED_CPUS_LEN]; /* its --cpus lists */
+    const char *cpu_latency_us; /* --cpu-latency-us US: passed on to every federate; NULL none */
+    double input_timeout_s;     /* --input-timeout S, each federate's --timeout; 0: the default */
+} lcac_fedl_options;
+
+/* The --help text, to f. */
+void lcac_fedl_usage(FILE *f);
+
+/*
+ * argv into *o, the defaults where an option is not given (the domain
+ * 120 + pid % 111 and the exercise lcac-PID, so that concurrent runs do
+ * not meet).  0; 1 for --help; -1 with a message on stderr for a bad
+ * option or a combination the run cannot honour.
+ */
+int lcac_fedl_parse_args(int argc, char **argv, lcac_fedl_options *o);
+
+/* 1 when o asks for a hot standby of any role. */
+int lcac_fedl_any_standby(const lcac_fedl_options *o);
+
+#endif

@@ -1,0 +1,19 @@
+/*
+ * fed_roles.h - the federation's roles: the eight federates of a run
+ * (federates/README.md), named once for the runtime, the launchers and a
+ * deploy manifest's checks.  Plain C with no DDS, so that a program that
+ * only reads a manifest links it alone (lcac_fed_roles).
+ */
+#ifndef LCAC_FED_ROLES_H
+#define LCAC_FED_ROLES_H
+
+#define LCAC_FED_N_ROLES 8
+
+/* In the federation's start order: scenario, weight, visual, media,
+ * propulsion, overland, motion, recorder. */
+extern const char *const lcac_fed_roles[LCAC_FED_N_ROLES];
+
+/* The index of role in lcac_fed_roles, or -1 when it is none of them. */
+int lcac_fed_role_index(const char *role);
+
+#endif
