@@ -3,9 +3,12 @@
 # status and liveliness, logical time, signals).
 find_package(LibXml2 REQUIRED)
 
-# the role table alone, without DDS: lcac-deploy checks manifests with it
-add_library(lcac_fed_roles STATIC runtime/fed_roles.c)
-target_include_directories(lcac_fed_roles PUBLIC runtime)
+# lcac_fed_base: the role table and the clocks, without DDS, for the
+# runtime and for the launchers (lcac-deploy checks manifests with the
+# roles and times its children with the clock)
+add_library(lcac_fed_base STATIC runtime/fed_roles.c runtime/fed_clock.c)
+target_include_directories(lcac_fed_base PUBLIC runtime)
+target_compile_definitions(lcac_fed_base PRIVATE _POSIX_C_SOURCE=200809L)
 
 add_library(lcac_fedrt STATIC
   runtime/qos.c
@@ -17,7 +20,7 @@ add_library(lcac_fedrt STATIC
   runtime/fed_options.c
   runtime/fed_peers.c
   runtime/fed_control.c
-  runtime/fed_clock.c
+  runtime/fed_release.c
   runtime/fed_admit.c
   runtime/fed_ddslog.c
   runtime/fed_hold.c
@@ -40,7 +43,7 @@ target_compile_definitions(lcac_fedrt PRIVATE _POSIX_C_SOURCE=200809L
 # ground) and the schedule's constants, which every federate takes as
 # lcac-sim does; the federates never link lcac-sim's executive (lcac_simlib)
 # but the recorder, which writes lcac-sim's CSV.
-target_link_libraries(lcac_fedrt PUBLIC lcac_fed_roles lcac_idl lcac_world CycloneDDS::ddsc
+target_link_libraries(lcac_fedrt PUBLIC lcac_fed_base lcac_idl lcac_world CycloneDDS::ddsc
   LibXml2::LibXml2 Threads::Threads)
 
 # The object model's text, compiled in so every federate hashes the same IDL.

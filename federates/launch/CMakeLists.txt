@@ -6,6 +6,7 @@
 add_library(lcac_launch_child STATIC launch/child.c)
 target_include_directories(lcac_launch_child PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/launch)
 target_compile_definitions(lcac_launch_child PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(lcac_launch_child PUBLIC lcac_fed_base)
 
 # lcac-federation: the one-command run (lcac_federation.c; its command line
 # fedl_args.c, its federates fedl_federate.c, its summary and plots
@@ -41,5 +42,5 @@ target_include_directories(lcac-deploy PRIVATE ${PROJECT_SOURCE_DIR}/core/config
 target_compile_definitions(lcac-deploy PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
 # lcac_world: the scenario and everything it names are checked before any
 # federate starts (core/world/run_files.h).
-target_link_libraries(lcac-deploy PRIVATE lcac_config lcac_world lcac_fed_roles lcac_launch_child)
+target_link_libraries(lcac-deploy PRIVATE lcac_config lcac_world lcac_fed_base lcac_launch_child)
 install(TARGETS lcac-deploy)

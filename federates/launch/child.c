@@ -23,13 +23,6 @@ extern char **environ;
 #define RESEND_KILL_S 3600.0
 #define POLL_NS 20000000L
 
-double lcac_child_clock_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* The redirections of lcac_child_spawn: stdin from /dev/null; stdout, and
  * stderr with it, to log when there is one.  0, or an errno value. */
 static int redirect(posix_spawn_file_actions_t *fa, const char *log)
@@ -63,7 +56,7 @@ int lcac_child_spawn(lcac_child *c, const char *program, char *const argv[], cha
         return -1;
     }
     c->done = 0;
-    c->started_s = lcac_child_clock_s();
+    c->started_s = lcac_fed_monotonic_s();
     return 0;
 }
 
@@ -155,7 +148,7 @@ int lcac_child_set_reap(lcac_child_set *s)
         if (waitpid(c->pid, &st, WNOHANG) == c->pid) {
             c->done = 1;
             c->status = st;
-            c->ended_s = lcac_child_clock_s();
+            c->ended_s = lcac_fed_monotonic_s();
         } else {
             running++;
         }

@@ -15,17 +15,16 @@
 #include <stddef.h>
 #include <sys/types.h>
 
+#include "fed_clock.h"
+
 /* One child process: caller-owned, zeroed before lcac_child_spawn. */
 typedef struct lcac_child {
     pid_t pid;        /* > 0 once started; 0: never started */
     int done;         /* 1 once reaped */
     int status;       /* its wait status (sys/wait.h), once done */
-    double started_s; /* lcac_child_clock_s() at the start */
+    double started_s; /* lcac_fed_monotonic_s() at the start */
     double ended_s;   /* and when it was reaped */
 } lcac_child;
-
-/* CLOCK_MONOTONIC in seconds: the clock of started_s and ended_s. */
-double lcac_child_clock_s(void);
 
 /*
  * Start program (a path, not searched on PATH) with argv (argv[0]
@@ -80,7 +79,7 @@ typedef struct lcac_child_set {
     lcac_child *const *kids; /* n children, caller-owned */
     int n;
     double grace_s; /* from a stop to SIGKILL */
-    double kill_at; /* lcac_child_clock_s() when SIGKILL is due; < 0: no stop under way */
+    double kill_at; /* lcac_fed_monotonic_s() when SIGKILL is due; < 0: no stop under way */
 } lcac_child_set;
 
 /* The n children kids[0..n) with a stop's grace of grace_s seconds. */

@@ -390,7 +390,7 @@ static void catch_signals(void)
 static void check_stops(const options *o, const lcac_deploy_host *h, lcac_child_set *set,
                    int *stopping, int *failed, double t0)
 {
-    const double now = lcac_child_clock_s();
+    const double now = lcac_fed_monotonic_s();
     const int sig = deploy_signal;
     if (sig && *stopping != sig) {
         fprintf(stderr, "lcac-deploy: host %s: %s: passing it on to the federates\n", h->name,
@@ -430,7 +430,7 @@ static int run_host(const options *o, const char *dir, const lcac_deploy_manifes
     catch_signals();
 
     int failed = 0;
-    const double t0 = lcac_child_clock_s();
+    const double t0 = lcac_fed_monotonic_s();
     for (int k = 0; k < h->count; k++) {
         kids[k].f = &m->federates[h->first + k];
         procs[k] = &kids[k].proc;
@@ -455,7 +455,7 @@ static int run_host(const options *o, const char *dir, const lcac_deploy_manifes
     }
     fprintf(stderr, "lcac-deploy: host %s: %s after %.2f s\n", h->name,
             failed || deploy_signal ? "done, not all federates succeeded" : "all federates exited 0",
-            lcac_child_clock_s() - t0);
+            lcac_fed_monotonic_s() - t0);
     return failed || deploy_signal ? 1 : 0;
 }
 

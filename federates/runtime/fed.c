@@ -54,8 +54,9 @@
  * why the command line is parsed before the threads start).
  *
  * The runtime's other files: fed_options.c (the command line), fed_peers.c
- * (the peer table), fed_control.c (the control queue), fed_clock.c (the
- * clocks and the frame release), sharing fed_private.h.
+ * (the peer table), fed_control.c (the control queue), fed_release.c (the
+ * frame release and its statistics), sharing fed_private.h; the clocks
+ * are fed_clock.h's.
  */
 #include "fed_private.h"
 

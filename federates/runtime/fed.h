@@ -293,8 +293,6 @@ int lcac_fed_fail(char *err, size_t err_size, const char *fmt, ...)
 
 /* ---- time ---------------------------------------------------------------- */
 
-#define LCAC_FED_TICKS_PER_S 150
-
 /* Commands apply at multiples of 45 ticks (0.3 s): a 30 Hz frame (5
  * ticks) and a whole cycle of the visual's three rows (3 x 3 ticks), so
  * that after a reset every federate's frames fall as they did from 0

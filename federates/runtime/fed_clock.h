@@ -2,12 +2,16 @@
  * fed_clock.h - the runtime's clocks: CLOCK_MONOTONIC, which paces frames
  * and bounds every wait, and CLOCK_REALTIME, the UTC that real-time
  * START and RUN commands name (one host's monotonic clock means nothing
- * on another).  Every file of the runtime reads time through these.
+ * on another).  Every file of the runtime, and the launchers, read time
+ * through these; plain C with no DDS (library lcac_fed_base).
  */
 #ifndef LCAC_FED_CLOCK_H
 #define LCAC_FED_CLOCK_H
 
 #include <stdint.h>
+
+/* Logical time: a tick is 1/150 s (a 30 Hz frame is 5, a 50 Hz visual frame 3). */
+#define LCAC_FED_TICKS_PER_S 150
 
 /* CLOCK_MONOTONIC in ns. */
 int64_t lcac_fed_monotonic_ns(void);

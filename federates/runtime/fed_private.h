@@ -3,7 +3,7 @@
  * sees: the federate's struct (lcac_fed, opaque in fed.h), the peer table's
  * entries, and the helpers more than one of fed.c (join, entities,
  * status), fed_peers.c (peers, admission, liveliness), fed_control.c
- * (the control queue), fed_options.c (the command line) and fed_clock.c
+ * (the control queue), fed_options.c (the command line) and fed_release.c
  * (release and its statistics) call.
  */
 #ifndef LCAC_FED_PRIVATE_H
@@ -157,7 +157,7 @@ int fed_writer_publishes(const lcac_fed *f, const dds_guid_t *who, int self, con
 /* fed_control.c: a control sample refused: counted, the first few logged. */
 void fed_control_refuse(lcac_fed *f, const lcac_fom_FederationControl *c, const char *why);
 
-/* fed_clock.c: the status's period fields, from the statistics. */
+/* fed_release.c: the status's period fields, from the statistics. */
 void fed_fill_period_stats(lcac_fed *f);
 
 #endif
