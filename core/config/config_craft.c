@@ -140,7 +140,7 @@ int lcac_config_parse_craft(const char *name, const char *text, size_t len, lcac
         rc = read_field(&root, &fields[i], &p);
     if (rc == 0 && lcac_craft_params_check(&p, msg, (int)sizeof msg) != 0)
         rc = check_fail(&root, msg);
-    lcac_ydoc_free(&d);
+    lcac_ydoc_destroy(&d);
     if (rc == 0)
         *out = p;
     return rc;

@@ -728,7 +728,7 @@ static int read_scenario(lcac_ydoc *d, const lcac_terrain_types *types, lcac_sce
 /*
  * Contract (config.h): types is the terrain-type table the names refer to
  * (copied into out->types).  On success *out owns its features and
- * keyframes (lcac_scenario_free); on error *out is zeroed and owns nothing.
+ * keyframes (lcac_scenario_destroy); on error *out is zeroed and owns nothing.
  */
 int lcac_config_parse_scenario(const char *name, const char *text, size_t len,
                                const lcac_terrain_types *types, lcac_scenario *out, char *err,
@@ -743,9 +743,9 @@ int lcac_config_parse_scenario(const char *name, const char *text, size_t len,
     if (lcac_ydoc_parse(&d, name, text, len, err, err_size) != 0)
         return -1;
     rc = read_scenario(&d, types, &s);
-    lcac_ydoc_free(&d);
+    lcac_ydoc_destroy(&d);
     if (rc != 0) {
-        lcac_scenario_free(&s);
+        lcac_scenario_destroy(&s);
         return -1;
     }
     *out = s;

@@ -82,7 +82,7 @@ int lcac_config_parse_types(const char *name, const char *text, size_t len, lcac
         rc = read_type(&root, seq, i, &t);
         t.n_types = (int)i + 1;
     }
-    lcac_ydoc_free(&d);
+    lcac_ydoc_destroy(&d);
     if (rc == 0)
         *out = t;
     return rc;

@@ -84,7 +84,7 @@ void lcac_scenario_controls_at(const lcac_scenario *s, double t_s, lcac_controls
 
 /* Contract (scenario.h): frees the features and keyframes and zeroes *s;
  * safe on a zeroed scenario, twice, and on NULL. */
-void lcac_scenario_free(lcac_scenario *s)
+void lcac_scenario_destroy(lcac_scenario *s)
 {
     if (!s)
         return;

@@ -208,11 +208,11 @@ int lcac_ydoc_parse(lcac_ydoc *d, const char *file, const char *text, size_t len
     }
     yaml_parser_delete(&parser);
     if (rc != 0)
-        lcac_ydoc_free(d);
+        lcac_ydoc_destroy(d);
     return rc;
 }
 
-void lcac_ydoc_free(lcac_ydoc *d)
+void lcac_ydoc_destroy(lcac_ydoc *d)
 {
     if (d->loaded)
         yaml_document_delete(&d->doc);

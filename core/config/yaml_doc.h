@@ -62,7 +62,7 @@ typedef struct lcac_ymap {
 
 /*
  * Parse text[0..len) as one YAML document.  file names it in messages.
- * Returns 0 with d loaded (free it with lcac_ydoc_free), or -1 with the
+ * Returns 0 with d loaded (free it with lcac_ydoc_destroy), or -1 with the
  * error in err and nothing to free: a syntax error at libyaml's
  * problem_mark, an empty document, or a second document in the stream.
  */
@@ -70,7 +70,7 @@ int lcac_ydoc_parse(lcac_ydoc *d, const char *file, const char *text, size_t len
                     size_t err_size);
 
 /* Release what lcac_ydoc_parse loaded; safe to call twice or after a failed parse. */
-void lcac_ydoc_free(lcac_ydoc *d);
+void lcac_ydoc_destroy(lcac_ydoc *d);
 
 /*
  * Read a whole file into a malloc'd, NUL-terminated buffer (*text, caller

@@ -244,6 +244,6 @@ int main(int argc, char **argv)
         return 1;
     }
     const int rc = run(&o, &files.craft, &files.scenario);
-    lcac_run_files_free(&files);
+    lcac_run_files_destroy(&files);
     return rc;
 }

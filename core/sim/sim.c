@@ -143,7 +143,7 @@ void lcac_sim_destroy(lcac_sim *sim)
     lcac_solver_destroy(&sim->solver);
     lcac_motion_free(sim->motion);
     sim->motion = NULL;
-    lcac_ground_free(&sim->ground);
+    lcac_ground_destroy(&sim->ground);
 }
 
 long long lcac_sim_overland_input(const lcac_sim *sim, const lcac_fan_flow *fan,

@@ -184,7 +184,7 @@ int lcac_feature_db_index(lcac_feature_db *db, double bucket_ft)
 }
 
 /* Free everything the database owns and zero it (NULL is a no-op). */
-void lcac_feature_db_free(lcac_feature_db *db)
+void lcac_feature_db_destroy(lcac_feature_db *db)
 {
     if (!db)
         return;

@@ -539,7 +539,7 @@ int lcac_feature_db_parse(const char *name, const char *text, size_t len,
         rc = check_end(&ps);
     free(ps.feature_line);
     if (rc != 0)
-        lcac_feature_db_free(db);
+        lcac_feature_db_destroy(db);
     return rc;
 }
 

@@ -74,7 +74,7 @@ int lcac_terrain_alloc(lcac_terrain_db *db, int rows, int cols, double cell_ft,
     db->tri_type = calloc(n_tri, sizeof *db->tri_type);
     db->planes = calloc(n_tri, sizeof *db->planes);
     if (!db->alt_ft || !db->tri_type || !db->planes) {
-        lcac_terrain_free(db);
+        lcac_terrain_destroy(db);
         return -1;
     }
     db->rows = rows;
@@ -87,7 +87,7 @@ int lcac_terrain_alloc(lcac_terrain_db *db, int rows, int cols, double cell_ft,
 
 /* Contract (terrain.h): releases the arrays and zeroes *db; safe on a
  * zeroed database, so freeing twice is harmless.  NULL is ignored. */
-void lcac_terrain_free(lcac_terrain_db *db)
+void lcac_terrain_destroy(lcac_terrain_db *db)
 {
     if (!db)
         return;

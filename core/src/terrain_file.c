@@ -568,7 +568,7 @@ int lcac_terrain_parse(const char *name, const char *text, size_t len, lcac_terr
     if (rc == 0 && !tmp.alt_ft) /* cannot happen: the text was too short */
         rc = fail(&r, "unexpected end of file");
     if (rc != 0) {
-        lcac_terrain_free(&tmp);
+        lcac_terrain_destroy(&tmp);
         return -1;
     }
     lcac_terrain_build_planes(&tmp);

@@ -398,7 +398,7 @@ int lcac_dem_build(const char *path, const lcac_dem_options *o, const lcac_terra
     src_close(&src);
     CPLPopErrorHandler();
     if (rc != 0 && db->alt_ft) {
-        lcac_terrain_free(db);
+        lcac_terrain_destroy(db);
         memset(db, 0, sizeof *db);
     }
     return rc;

@@ -563,9 +563,9 @@ static int generate(options *o)
     if (rc != 0 && err[0])
         fprintf(stderr, "lcac-terrain: %s\n", err);
     if (have_fdb)
-        lcac_feature_db_free(&fdb);
+        lcac_feature_db_destroy(&fdb);
     if (db.alt_ft)
-        lcac_terrain_free(&db);
+        lcac_terrain_destroy(&db);
     return rc;
 }
 

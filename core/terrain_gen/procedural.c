@@ -255,7 +255,7 @@ int lcac_procedural_build(const char *name, const lcac_procedural_params *p,
     memset(db, 0, sizeof *db);
     if (build_named(name, p, types, db, err, err_size) != 0) {
         if (db->alt_ft)
-            lcac_terrain_free(db);
+            lcac_terrain_destroy(db);
         memset(db, 0, sizeof *db);
         return -1;
     }

@@ -155,14 +155,14 @@ int lcac_ground_build(const lcac_scenario *sc, lcac_ground *g, char *err, size_t
                                    : lay_analytic(sc, &g->terrain, err, err_size);
     if (rc != 0 || load_feature_file(sc, g, err, err_size) != 0 ||
         place_features(sc, g, err, err_size) != 0) {
-        lcac_ground_free(g);
+        lcac_ground_destroy(g);
         return -1;
     }
     return 0;
 }
 
-void lcac_ground_free(lcac_ground *g)
+void lcac_ground_destroy(lcac_ground *g)
 {
-    lcac_terrain_free(&g->terrain);
-    lcac_feature_db_free(&g->features);
+    lcac_terrain_destroy(&g->terrain);
+    lcac_feature_db_destroy(&g->features);
 }

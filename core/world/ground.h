@@ -25,7 +25,7 @@ typedef struct lcac_ground {
 
 /* Build the scenario's ground.  0, or -1 with a message in err. */
 int lcac_ground_build(const lcac_scenario *sc, lcac_ground *g, char *err, size_t err_size);
-void lcac_ground_free(lcac_ground *g);
+void lcac_ground_destroy(lcac_ground *g);
 
 /* Terrain altitude for lcac_terrain_alt_fn users; ctx is the lcac_ground. */
 double lcac_ground_alt_ft(const void *ctx, double north_ft, double east_ft);

@@ -78,6 +78,6 @@ void lcac_list_scenarios(FILE *out, const lcac_terrain_types *types)
         if (lcac_config_parse_scenario(f->name, f->text, f->len, types, &sc, err, sizeof err) != 0)
             continue;
         fprintf(out, "  %-10s %s\n", sc.name, sc.description);
-        lcac_scenario_free(&sc);
+        lcac_scenario_destroy(&sc);
     }
 }

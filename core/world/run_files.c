@@ -20,14 +20,14 @@ int lcac_run_files_load(const char *scenario, const char *craft_path, const char
      * ground is built: build it here so that their errors come now */
     lcac_ground g;
     if (lcac_ground_build(&out->scenario, &g, err, err_size) != 0) {
-        lcac_scenario_free(&out->scenario);
+        lcac_scenario_destroy(&out->scenario);
         return -1;
     }
-    lcac_ground_free(&g);
+    lcac_ground_destroy(&g);
     return 0;
 }
 
-void lcac_run_files_free(lcac_run_files *r)
+void lcac_run_files_destroy(lcac_run_files *r)
 {
-    lcac_scenario_free(&r->scenario);
+    lcac_scenario_destroy(&r->scenario);
 }

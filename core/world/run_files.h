@@ -25,10 +25,10 @@ typedef struct lcac_run_files {
 /* The scenario (a built-in name or a file, as lcac_load_scenario), the
  * craft and types files (NULL: the built-in ones), and the ground the
  * scenario names, built once to check it and freed.  0 with out filled
- * (free it with lcac_run_files_free), or -1 with err and nothing to free. */
+ * (free it with lcac_run_files_destroy), or -1 with err and nothing to free. */
 int lcac_run_files_load(const char *scenario, const char *craft_path, const char *types_path,
                         lcac_run_files *out, char *err, size_t err_size);
 
-void lcac_run_files_free(lcac_run_files *r);
+void lcac_run_files_destroy(lcac_run_files *r);
 
 #endif

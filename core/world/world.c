@@ -42,9 +42,9 @@ int lcac_scenario_mass(const lcac_craft_params *craft, const lcac_scenario *sc,
     return 0;
 }
 
-void lcac_world_free(lcac_world *w)
+void lcac_world_destroy(lcac_world *w)
 {
     if (w->loaded)
-        lcac_scenario_free(&w->scenario);
+        lcac_scenario_destroy(&w->scenario);
     w->loaded = 0;
 }

@@ -28,13 +28,13 @@ typedef struct lcac_world {
     lcac_terrain_types types;
     lcac_scenario scenario;
     long long frames;   /* lcac_sim_frame_count(&scenario), at least 1 */
-    int loaded;         /* the scenario is held: lcac_world_free frees it */
+    int loaded;         /* the scenario is held: lcac_world_destroy frees it */
 } lcac_world;
 
 /* The built-in craft and terrain types and the scenario (a built-in name
  * or a file, lcac_load_scenario) into w, zeroed first.  0, or -1 with the
  * file and line of bad input, or "scenario 'NAME' has no frame", in err;
- * lcac_world_free frees what was loaded either way. */
+ * lcac_world_destroy frees what was loaded either way. */
 int lcac_world_load(lcac_world *w, const char *scenario, char *err, size_t err_size);
 
 /* The craft's mass properties at the scenario's gross weight and CG shift
@@ -43,6 +43,6 @@ int lcac_world_load(lcac_world *w, const char *scenario, char *err, size_t err_s
 int lcac_scenario_mass(const lcac_craft_params *craft, const lcac_scenario *sc,
                        lcac_mass_props *mass, char *err, size_t err_size);
 
-void lcac_world_free(lcac_world *w);
+void lcac_world_destroy(lcac_world *w);
 
 #endif

@@ -365,7 +365,7 @@ int lcac_deploy_manifest_load(const char *path, lcac_deploy_manifest *m, char *e
     }
     manifest_dir(path, dir, sizeof dir);
     const int rc = read_manifest(&d, dir, m);
-    lcac_ydoc_free(&d);
+    lcac_ydoc_destroy(&d);
     free(text);
     return rc;
 }

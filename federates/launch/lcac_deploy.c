@@ -471,7 +471,7 @@ static int scenario_check(const char *manifest, const char *scenario)
         fprintf(stderr, "lcac-deploy: %s: scenario %s: %s\n", manifest, scenario, err);
         return -1;
     }
-    lcac_run_files_free(&files);
+    lcac_run_files_destroy(&files);
     return 0;
 }
 

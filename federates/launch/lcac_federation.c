@@ -132,7 +132,7 @@ static long long frames_of(const char *scenario)
             }
     }
     const long long frames = (origin + run_ticks) / LCAC_FRAME_TICKS;
-    lcac_run_files_free(&files);
+    lcac_run_files_destroy(&files);
     return frames;
 }
 

@@ -373,7 +373,7 @@ static void motion_fed_free(motion_fed *m)
     lcac_motion_free(m->motion);
     free(m->crafts);
     lcac_fed_standby_destroy(&m->sb);
-    lcac_world_free(&m->world);
+    lcac_world_destroy(&m->world);
     free(m);
 }
 

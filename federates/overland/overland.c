@@ -467,7 +467,7 @@ static void overland_fed_free(overland_fed *ov)
     lcac_fed_input *ins[] = {&ov->state, &ov->points, &ov->media, &ov->fan, &ov->weight, &ov->ic};
     for (int i = 0; i < ov->inputs_made; i++)
         lcac_fed_input_destroy(ins[i]);
-    lcac_world_free(&ov->world);
+    lcac_world_destroy(&ov->world);
     if (ov->solver_made)
         lcac_solver_destroy(&ov->solver);
     free(ov->crafts);

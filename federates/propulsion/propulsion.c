@@ -338,7 +338,7 @@ static void cleanup(prop_fed *p)
     for (int i = 0; i < IN_COUNT; i++)
         if (p->have_in[i])
             lcac_fed_input_destroy(&p->in[i]);
-    lcac_world_free(&p->world);
+    lcac_world_destroy(&p->world);
     free(p->crafts);
     lcac_fed_resign(p->f);
 }

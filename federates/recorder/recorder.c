@@ -395,7 +395,7 @@ static long long scenario_frames(const char *scenario, char *err, size_t err_siz
 {
     lcac_world w;
     const long long frames = lcac_world_load(&w, scenario, err, err_size) == 0 ? w.frames : -1;
-    lcac_world_free(&w);
+    lcac_world_destroy(&w);
     return frames;
 }
 

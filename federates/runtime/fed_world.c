@@ -97,12 +97,12 @@ void lcac_fed_world_close_inputs(lcac_fed_world *w)
     w->have_inputs = 0;
 }
 
-void lcac_fed_world_free(lcac_fed_world *w)
+void lcac_fed_world_destroy(lcac_fed_world *w)
 {
     lcac_fed_world_close_inputs(w);
     if (w->have_ground)
-        lcac_ground_free(&w->ground);
-    lcac_world_free(&w->world);
+        lcac_ground_destroy(&w->ground);
+    lcac_world_destroy(&w->world);
     w->have_ground = 0;
     free(w->gc_offset_body_ft);
     w->gc_offset_body_ft = NULL;
@@ -151,7 +151,7 @@ int lcac_fed_world_federate(const lcac_fed_world_life *life, const lcac_fed_opti
     if (*life->fed)
         lcac_fed_resign(*life->fed);
     *life->fed = NULL;
-    lcac_fed_world_free(life->w);
+    lcac_fed_world_destroy(life->w);
     free(*life->crafts);
     *life->crafts = NULL;
     return rc;

@@ -29,7 +29,7 @@ typedef struct lcac_fed_world {
 /* Load the craft, the types, o's scenario and its ground into w (zeroed
  * first); *opt becomes *o with the ground's terrain hash, which the
  * federate joins with.  0, or -1 with err (the file and line of bad
- * input); lcac_fed_world_free frees what was loaded either way. */
+ * input); lcac_fed_world_destroy frees what was loaded either way. */
 int lcac_fed_world_load(lcac_fed_world *w, const lcac_fed_options *o, lcac_fed_options *opt,
                         char *err, size_t err_size);
 
@@ -92,6 +92,6 @@ int lcac_fed_world_federate(const lcac_fed_world_life *life, const lcac_fed_opti
 /* The inputs (before the federate resigns: they are its readers)... */
 void lcac_fed_world_close_inputs(lcac_fed_world *w);
 /* ...and the rest (after). */
-void lcac_fed_world_free(lcac_fed_world *w);
+void lcac_fed_world_destroy(lcac_fed_world *w);
 
 #endif

@@ -72,7 +72,7 @@ static int load_and_trim(scenario_fed *s, char *err, size_t err_size)
         return -1;
     const int rc = lcac_initial_conditions(&s->world.craft, &s->world.scenario, &ground, &mass,
                                            &s->ic, err, err_size);
-    lcac_ground_free(&ground);
+    lcac_ground_destroy(&ground);
     return rc;
 }
 
@@ -294,7 +294,7 @@ static void cleanup(scenario_fed *s)
 {
     if (s->have_state_in)
         lcac_fed_input_destroy(&s->state_in);
-    lcac_world_free(&s->world);
+    lcac_world_destroy(&s->world);
     free(s->prev);
     lcac_fed_resign(s->f);
 }

@@ -32,7 +32,7 @@ static int mass_of_scenario(const lcac_fed_options *o, lcac_mass_props *mass, ch
     const int rc = lcac_world_load(&w, o->scenario, err, err_size) == 0
                        ? lcac_scenario_mass(&w.craft, &w.scenario, mass, err, err_size)
                        : -1;
-    lcac_world_free(&w);
+    lcac_world_destroy(&w);
     return rc;
 }
 

@@ -93,7 +93,7 @@ static int bench_sim(const lcac_craft_params *p, const lcac_terrain_types *types
     printf("lcac-sim frame on 'run' (with CSV row): median %.2f us; real-time factor median %.0f "
            "(%lld frames, %d runs)\n",
            bench_median(per_frame, RUNS) * 1e6, bench_median(rtf, RUNS), frames, RUNS);
-    lcac_scenario_free(&sc);
+    lcac_scenario_destroy(&sc);
     return 0;
 }
 

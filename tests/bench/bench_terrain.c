@@ -107,7 +107,7 @@ static void bench_features(void)
     }
     db.n_features = FEATURES;
     if (lcac_feature_db_index(&db, 64.0) != 0) {
-        lcac_feature_db_free(&db);
+        lcac_feature_db_destroy(&db);
         return;
     }
     double per_query[BATCHES];
@@ -128,7 +128,7 @@ static void bench_features(void)
            "%.1f candidates examined and %.1f found per query\n",
            LCAC_INFLUENCE_RADIUS_FT, bench_median(per_query, BATCHES) * 1e6,
            (double)examined_total / (BATCHES * QUERIES), (double)found_total / (BATCHES * QUERIES));
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 static void bench_load(const lcac_terrain_db *db)
@@ -157,7 +157,7 @@ static void bench_load(const lcac_terrain_db *db)
             fprintf(stderr, "bench_terrain: %s\n", err);
             break;
         }
-        lcac_terrain_free(&loaded);
+        lcac_terrain_destroy(&loaded);
     }
     printf("database load (10 km x 10 km, 801 x 801 vertices): median %.0f ms\n",
            bench_median(t, RUNS) * 1e3);
@@ -201,7 +201,7 @@ static void feedback_errors(const lcac_terrain_types *types)
             printf("      %7.4f / %7.4f", e.max_ft, e.rms_ft);
         }
         printf("\n");
-        lcac_terrain_free(&db);
+        lcac_terrain_destroy(&db);
     }
 }
 
@@ -226,7 +226,7 @@ int main(int argc, char **argv)
     bench_queries(&db);
     bench_features();
     bench_load(&db);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
     feedback_errors(&types);
     return 0;
 }

@@ -159,7 +159,7 @@ int fidelity_run_scenario(const char *name, enum lcac_solver_kind kind, int subs
         snprintf(err, err_size, "out of memory");
         free(sim);
         fidelity_run_free(out);
-        lcac_scenario_free(&sc);
+        lcac_scenario_destroy(&sc);
         return -1;
     }
     out->frames = frames;
@@ -179,7 +179,7 @@ int fidelity_run_scenario(const char *name, enum lcac_solver_kind kind, int subs
     out->wall_s = bench_now_s() - t0_s;
     lcac_solver_destroy(&reference);
     free(sim);
-    lcac_scenario_free(&sc);
+    lcac_scenario_destroy(&sc);
     return rc;
 }
 

@@ -92,5 +92,5 @@ void fixture_run_frame(fixture_run *r, lcac_frame_record *rec)
 void fixture_run_end(fixture_run *r)
 {
     lcac_sim_destroy(&r->sim);
-    lcac_scenario_free(&r->sc);
+    lcac_scenario_destroy(&r->sc);
 }

@@ -764,10 +764,10 @@ static void test_scenario_fields(void **state)
     assert_near(s.keyframes[1].controls.bow_thrust[1], 1.0, 0.0);
     assert_near(s.keyframes[1].controls.bow_azimuth_rad[1], 90.0 * DEG, 1e-15);
     assert_near(s.keyframes[2].controls.prop_pitch[0], -1.0, 0.0);
-    lcac_scenario_free(&s);
+    lcac_scenario_destroy(&s);
     assert_true(all_zero(&s, sizeof s));
-    lcac_scenario_free(&s); /* twice is harmless */
-    lcac_scenario_free(NULL);
+    lcac_scenario_destroy(&s); /* twice is harmless */
+    lcac_scenario_destroy(NULL);
 }
 
 /* The instructor's timeline (lines 29 to 31 after the edit of line 28). */
@@ -789,7 +789,7 @@ static void test_scenario_instructor(void **state)
     assert_near(s.instructor[0].hold_s, 2.0, 0.0);
     assert_int_equal(s.instructor[1].command, LCAC_INSTRUCT_RESET);
     assert_near(s.instructor[1].at_s, 3.0, 0.0);
-    lcac_scenario_free(&s);
+    lcac_scenario_destroy(&s);
 
     scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: pause}", 30,
                     "instructor[0].command", "unknown command 'pause' (freeze, reset, save or restore)");
@@ -848,7 +848,7 @@ static void test_scenario_minimal(void **state)
     assert_int_equal(s.n_keyframes, 1);
     assert_near(s.keyframes[0].t_s, 0.5, 0.0);
     assert_near(s.keyframes[0].controls.lift_throttle, 0.0, 0.0);
-    lcac_scenario_free(&s);
+    lcac_scenario_destroy(&s);
 }
 
 /* Walls of 10000 touching cylinders along East and along North load, and
@@ -878,7 +878,7 @@ static void test_scenario_long_walls(void **state)
     assert_near(s.features[9999].base_ned_ft[1], 19998.0, 0.0);
     assert_near(s.features[9999].base_ned_ft[2], -199.98, 1e-9);
     assert_near(s.features[19999].base_ned_ft[0], 19998.0, 0.0);
-    lcac_scenario_free(&s);
+    lcac_scenario_destroy(&s);
     snprintf(text, sizeof text, "%s%s", head,
              "  - {north_ft: 51, east_ft: 19997, radius_ft: 1, height_ft: 1}\n");
     assert_int_equal(lcac_config_parse_scenario(FAKE, text, strlen(text), &t, &s, err, sizeof err),
@@ -1086,7 +1086,7 @@ static void test_scenario_shipped_files(void **state)
             fail_msg("%s", err);
         }
         assert_true(s.n_keyframes >= 1);
-        lcac_scenario_free(&s);
+        lcac_scenario_destroy(&s);
     }
     closedir(dir);
 }
@@ -1135,7 +1135,7 @@ static void test_controls_from_file(void **state)
     assert_controls(&c, 0.5, -1, 1, 0, 0, 0, 0);
     lcac_scenario_controls_at(&s, NAN, &c); /* a NaN time: the first */
     assert_controls(&c, 1.0, 0, 0, 0, 0, 0, 0);
-    lcac_scenario_free(&s);
+    lcac_scenario_destroy(&s);
 }
 
 /* The rudder in the timeline: degrees as written, interpolated like the
@@ -1159,7 +1159,7 @@ static void test_controls_rudder(void **state)
     assert_near(c.rudder_deg, -10.0, 1e-12);
     lcac_scenario_controls_at(&s, 10.0, &c);
     assert_near(c.rudder_deg, 0.0, 0.0);
-    lcac_scenario_free(&s);
+    lcac_scenario_destroy(&s);
 }
 
 /* A hand-made timeline of five keyframes, uneven gaps, for the search. */

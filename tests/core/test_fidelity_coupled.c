@@ -145,7 +145,7 @@ static void an_hour_of_hover_stays_put(void **state)
     assert_true(roll_max < 1e-6);
     assert_true(drift < 1.0);
     lcac_sim_destroy(&sim);
-    lcac_scenario_free(&sc);
+    lcac_scenario_destroy(&sc);
 }
 
 int main(void)

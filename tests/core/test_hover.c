@@ -36,7 +36,7 @@ static void run_hover(lcac_frame_record *last, double seconds)
         if (lcac_sim_frame(&sim, last, err, sizeof err) != 0)
             fail_msg("%s", err);
     lcac_sim_destroy(&sim);
-    lcac_scenario_free(&sc);
+    lcac_scenario_destroy(&sc);
 }
 
 static void flat_hover_balances(void **state)

@@ -164,7 +164,7 @@ static void hover_with(int sweeps)
         fail_msg("%d sweeps: altitude %g ft, started at %g", sweeps, -rec.state.pos_ned_ft[2],
                  alt0_ft);
     lcac_sim_destroy(&sim);
-    lcac_scenario_free(&sc);
+    lcac_scenario_destroy(&sc);
 }
 
 static void hover_holds_with_one_and_two_sweeps(void **state)

@@ -2,7 +2,7 @@
 # federate runtime.  Label: federation.  Each test that talks DDS uses its
 # own domain id and partition, on loopback only.
 function(lcac_add_fed_test name)
-  add_executable(${name} ${ARGN})
+  add_executable(${name} ${ARGN} ${CMAKE_CURRENT_SOURCE_DIR}/fed_fixture.c)
   target_link_libraries(${name} PRIVATE lcac_fedrt lcac_test_fixtures)
   target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L
     LCAC_QOS_FILE_PATH="${PROJECT_SOURCE_DIR}/qos/lcac_qos.xml")

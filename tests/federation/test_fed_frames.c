@@ -27,6 +27,7 @@
 #include <unistd.h>
 
 #include "fed.h"
+#include "fed_fixture.h"
 #include "fed_frames.h"
 #include "fed_run.h"
 
@@ -107,22 +108,9 @@ static int frame(void *ctx, long long T, double release_s, char *err, size_t err
 
 static lcac_fed *join(void)
 {
-    lcac_fed_options o;
-    memset(&o, 0, sizeof o);
-    snprintf(o.role, sizeof o.role, "media");
-    snprintf(o.name, sizeof o.name, "frames");
-    o.domain_id = DOMAIN;
-    snprintf(o.exercise, sizeof o.exercise, "frames-%d", (int)getpid());
-    o.craft_id = 1;
-    o.craft_count = 2;
-    snprintf(o.qos_path, sizeof o.qos_path, "%s", LCAC_QOS_FILE_PATH);
-    o.timeout_s = 5.0;
-    o.quiet = getenv("TEST_VERBOSE") == NULL;
-    char err[512];
-    lcac_fed *f = lcac_fed_join(&o, err, sizeof err);
-    if (!f)
-        fail_msg("join: %s", err);
-    return f;
+    char exercise[32];
+    snprintf(exercise, sizeof exercise, "frames-%d", (int)getpid());
+    return fed_fixture_join("frames", "media", exercise, DOMAIN, 1, 2);
 }
 
 /* A run of RUN_TICKS as lcac_fed_run_start leaves it, without its START. */

@@ -56,7 +56,7 @@ static void round_trip(const lcac_feature_db *db)
     for (size_t i = 0; i < db->n_collisions; i++)
         if (strcmp(back.collisions[i].name, db->collisions[i].name) != 0)
             abort();
-    lcac_feature_db_free(&back);
+    lcac_feature_db_destroy(&back);
     free(buf);
 }
 
@@ -80,7 +80,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             (void)lcac_feature_db_query(&db, db.features[i].base_ned_ft[0],
                                         db.features[i].base_ned_ft[1], 60.0, out, 8, NULL);
         round_trip(&db);
-        lcac_feature_db_free(&db);
+        lcac_feature_db_destroy(&db);
     }
     free(text);
     return 0;

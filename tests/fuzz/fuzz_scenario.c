@@ -21,6 +21,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     char err[LCAC_ERR_LEN];
     if (lcac_config_parse_scenario("fuzz.yaml", (const char *)data, size, &types, &sc, err,
                                    sizeof err) == 0)
-        lcac_scenario_free(&sc);
+        lcac_scenario_destroy(&sc);
     return 0;
 }

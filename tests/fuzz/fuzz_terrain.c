@@ -33,6 +33,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (g.type < 0 || g.type >= db.types.n_types)
         abort();
     (void)lcac_terrain_hash(&db);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
     return 0;
 }

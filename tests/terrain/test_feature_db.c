@@ -135,7 +135,7 @@ static void random_queries_match_brute_force(void **state)
         /* a short output buffer: the count is still the total */
         for (int q = 0; q < 50; q++)
             check_query(&db, uniform(-2000, 2000), uniform(-2000, 2000), 120.0, 3);
-        lcac_feature_db_free(&db);
+        lcac_feature_db_destroy(&db);
     }
 }
 
@@ -164,7 +164,7 @@ static void straddling_features_found_once(void **state)
         const double e = 25.0 * floor(uniform(-2, 42));
         check_query(&db, n, e, 25.0 * floor(uniform(0, 5)), 20000);
     }
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 static void index_edge_cases(void **state)
@@ -183,17 +183,17 @@ static void index_edge_cases(void **state)
     assert_int_equal(lcac_feature_db_index(&db, -5.0), -1);
     assert_int_equal(lcac_feature_db_index(&db, NAN), -1);
     assert_int_equal(lcac_feature_db_index(&db, INFINITY), -1);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
     assert_null(db.features);
-    lcac_feature_db_free(&db); /* twice is harmless */
-    lcac_feature_db_free(NULL);
+    lcac_feature_db_destroy(&db); /* twice is harmless */
+    lcac_feature_db_destroy(NULL);
 
     /* a non-finite feature is refused */
     make_db(&db, 2);
     db.features[1].base_ned_ft[0] = NAN;
     assert_int_equal(lcac_feature_db_index(&db, 64.0), -1);
     assert_int_equal(lcac_feature_db_query(&db, 0, 0, 100, out, 4, NULL), 0);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 
     /* two features 2e7 ft apart: the grid grows its buckets, stays small
      * and still answers exactly; bad queries find nothing */
@@ -213,7 +213,7 @@ static void index_edge_cases(void **state)
     /* re-indexing replaces the index */
     assert_int_equal(lcac_feature_db_index(&db, 1e6), 0);
     check_query(&db, 1e7, 1e7, 1.0, 4);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 /* 100,000 features over 10 km x 10 km on a jittered grid (so that they do
@@ -275,7 +275,7 @@ static void query_cost_is_bounded(void **state)
            "(bound max %zu), near mean %.1f, %d queries\n",
            b, R, (double)sum_examined / n_queries, max_examined, max_bound,
            (double)sum_near / n_queries, n_queries);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 /* ---- collision volumes ------------------------------------------------ */
@@ -339,7 +339,7 @@ static void collisions_match_brute_force(void **state)
         assert_int_equal(lcac_feature_db_collisions(&db, (const double(*)[2])c, 4, few, 2), got);
     }
     assert_int_equal(lcac_feature_db_collisions(&db, NULL, 4, out, 10), 0);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 /* ---- the file --------------------------------------------------------- */
@@ -460,7 +460,7 @@ static void file_terrain_errors(void **state)
     assert_int_equal(lcac_feature_db_parse("t", outside, strlen(outside), NULL, &db, err, sizeof err), 0);
     assert_int_equal(db.n_features, 2);
     assert_true(db.features[1].base_ned_ft[2] == 0.0);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
     /* over land the base sits on the terrain: Down = -altitude */
     const char *land = HDR "feature 100 200 3 4 7\ncollision 900 900 50 30 tower # off the terrain is fine\n"
                            "end 1 1\n";
@@ -469,8 +469,8 @@ static void file_terrain_errors(void **state)
     assert_int_equal(db.features[0].type, 7);
     assert_int_equal(db.n_collisions, 1);
     assert_string_equal(db.collisions[0].name, "tower");
-    lcac_feature_db_free(&db);
-    lcac_terrain_free(&t);
+    lcac_feature_db_destroy(&db);
+    lcac_terrain_destroy(&t);
 }
 
 static void file_accepts_comments_and_blank_lines(void **state)
@@ -491,7 +491,7 @@ static void file_accepts_comments_and_blank_lines(void **state)
     assert_true(db.features[1].height_ft == -3.0 && db.features[1].radius_ft == 19.999);
     assert_string_equal(db.collisions[0].name, "water_tower");
     assert_true(db.collisions[0].radius_ft == 500.0);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 static void overlap_names_both_lines(void **state)
@@ -511,7 +511,7 @@ static void overlap_names_both_lines(void **state)
     lcac_feature_db db;
     char err[256];
     assert_int_equal(lcac_feature_db_parse("t", touch, sizeof touch - 1, NULL, &db, err, sizeof err), 0);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
     ERR(HDR "feature 0 0 2 1 0\nfeature 0 3.9999 2 1 0\n", "t.features:3: ",
         "overlaps the feature at line 2", NULL);
     /* a pile of 50,000 identical cylinders stops at the first pair, fast */
@@ -530,7 +530,7 @@ static void overlap_names_both_lines(void **state)
     const char coll[] = HDR "feature 0 0 2 1 0\ncollision 0 0 50 30 a\ncollision 1 0 50 30 b\n"
                             "end 1 2\n";
     assert_int_equal(lcac_feature_db_parse("t", coll, sizeof coll - 1, NULL, &db, err, sizeof err), 0);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 /* A file cut short, at every byte, is refused with its name and a line;
@@ -546,7 +546,7 @@ static void truncated_file_is_refused(void **state)
     char err[256];
     if (lcac_feature_db_parse("t", text, whole, NULL, &db, err, sizeof err) != 0)
         fail_msg("%s", err);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
     /* the last newline is the only byte that can go; every cut is refused
      * with the file and a line */
     for (size_t cut = 0; cut < whole - 1; cut++) {
@@ -587,7 +587,7 @@ static void crowded_square_is_refused(void **state)
     const size_t end = (size_t)snprintf(text + len, sizeof text - len, "end 64 0\n");
     if (lcac_feature_db_parse("t", text, len + end, NULL, &db, err, sizeof err) != 0)
         fail_msg("%s", err);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
     len += (size_t)snprintf(text + len, sizeof text - len,
                             "# one more\nfeature 60 60 1 1 0\nend 65 0\n");
     expect_error(text, len, NULL, "t.features:67: ", "too many features", "65 lie within 60 ft of (32, 32), more than the 64");
@@ -597,7 +597,7 @@ static void crowded_square_is_refused(void **state)
         db.features[k] = (lcac_feature){{k < 64 ? 2 + 8 * (k / 8) : 60, k < 64 ? 2 + 8 * (k % 8) : 60, 0}, 1.0, 1.0, k};
     assert_int_equal(lcac_feature_db_index(&db, 64.0), 0);
     assert_int_equal(lcac_feature_db_query(&db, 32.0, 32.0, 60.0, NULL, 0, NULL), 65);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 /* The big database as a file: it writes, loads fast, reads back exactly,
@@ -645,7 +645,7 @@ static void big_file_round_trip_and_overlap(void **state)
         assert_true(back.collisions[i].height_ft == db.collisions[i].height_ft);
         assert_string_equal(back.collisions[i].name, db.collisions[i].name);
     }
-    lcac_feature_db_free(&back);
+    lcac_feature_db_destroy(&back);
 
     /* an extra feature on top of feature 1234 (file line 1234 + 3), in
      * place of the end record, and the end record after it */
@@ -662,7 +662,7 @@ static void big_file_round_trip_and_overlap(void **state)
     snprintf(where, sizeof where, "t.features:%zu: ", db.n_features + 2 + 3 + 1);
     expect_error(text, (size_t)body + (size_t)extra, NULL, where, "feature overlaps", expect);
     free(text);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 static void load_from_path(void **state)
@@ -691,7 +691,7 @@ static void load_from_path(void **state)
     fclose(f);
     assert_int_equal(lcac_feature_db_load(path, NULL, &db, err, sizeof err), 0);
     assert_int_equal(db.n_features, 1);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
     remove(path);
 }
 

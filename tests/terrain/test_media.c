@@ -115,7 +115,7 @@ static void types_switch_exactly_at_the_boundary(void **state)
     for (int i = 0; i < LCAC_SKIRT_SEGMENTS; i++)
         assert_int_equal(switches[i], 1);
     assert_int_equal(landed_on_edge, LCAC_SKIRT_SEGMENTS);
-    lcac_terrain_free(&t);
+    lcac_terrain_destroy(&t);
 }
 
 /* Moving north the bow reaches the water first; segments over water or
@@ -158,7 +158,7 @@ static void water_and_off_database_segments(void **state)
     /* no terrain at all: everything is off the database */
     step(NULL, NULL, &s, no_offset, &m, 0);
     assert_int_equal(m.water_segments, LCAC_SKIRT_SEGMENTS);
-    lcac_terrain_free(&t);
+    lcac_terrain_destroy(&t);
 }
 
 /* At the boundary, heading north the port half is on concrete and the
@@ -188,7 +188,7 @@ static void heading_changes_which_segments_see_which_type(void **state)
         }
         check_friction(&t, &m);
     }
-    lcac_terrain_free(&t);
+    lcac_terrain_destroy(&t);
 }
 
 /* ---- features --------------------------------------------------------- */
@@ -279,7 +279,7 @@ static void features_are_those_in_the_region(void **state)
         total += expected;
     }
     assert_true(total > 500); /* the regions were not empty */
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 /* A list one frame old (3 ft at 50 knots, and a turn) still holds every
@@ -315,7 +315,7 @@ static void frame_old_list_covers_the_cushion(void **state)
         }
     }
     assert_true(checked > 1000);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 /* More than LCAC_MAX_FEATURES_PER_STEP in the region: -1, the first 64
@@ -336,7 +336,7 @@ static void too_many_features_is_refused(void **state)
     assert_int_equal(m.n_features_total, expected);
     for (size_t k = 0; k < m.n_features; k++)
         assert_true(in_region(&m.features[k], s.pos_ned_ft));
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 /* ---- collision volumes ------------------------------------------------ */
@@ -403,7 +403,7 @@ static void hull_corner_reaches_a_collision_volume(void **state)
     step(NULL, &db, &s, offset, &m, 0);
     assert_int_equal(m.n_collisions, 4);
     assert_int_equal(m.collisions[1], 1);
-    lcac_feature_db_free(&db);
+    lcac_feature_db_destroy(&db);
 }
 
 int main(void)

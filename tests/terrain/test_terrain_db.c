@@ -152,10 +152,10 @@ static void test_alloc_limits(void **state)
     assert_int_equal(db.cols, 2);
     assert_true(db.alt_ft[3] == 0.0 && db.tri_type[1] == 0);
     assert_true(lcac_terrain_alt_ft(&db, 20.0, 20.0) == 0.0);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
     assert_memory_equal(&db, &zero, sizeof db);
-    lcac_terrain_free(&db); /* twice is harmless */
-    lcac_terrain_free(NULL);
+    lcac_terrain_destroy(&db); /* twice is harmless */
+    lcac_terrain_destroy(NULL);
 }
 
 /* ---- geometry against oracles -------------------------------------------- */
@@ -172,7 +172,7 @@ static void test_vertices(void **state)
             assert_true(g.triangle >= 0);
             assert_near(g.alt_ft, vert_alt(&db, r, c), 1e-12 * 100.0);
         }
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 static void test_barycentric(void **state)
@@ -203,7 +203,7 @@ static void test_barycentric(void **state)
                     const double want = barycentric(&db, r, c, h, n, e);
                     assert_near(g.alt_ft, want, 1e-9 * fmax(1.0, fabs(want)));
                 }
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* Exactly on an edge, the planes on either side agree to rounding. */
@@ -229,7 +229,7 @@ static void test_hinged_edges_exact(void **state)
                     assert_near(plane_at(&db, r, c, 1, n0 + H, e0 + f * H),
                                 plane_at(&db, r + 1, c, 0, n0 + H, e0 + f * H), tol);
             }
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* alt(p + eps d) - alt(p - eps d) across an edge at p, against the
@@ -263,7 +263,7 @@ static void test_continuity(void **state)
                 if (r + 1 < db.rows - 1)
                     check_across(&db, n0 + H, e0 + f * H, 1.0, 0.0); /* north edge */
             }
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 static void test_slopes(void **state)
@@ -294,7 +294,7 @@ static void test_slopes(void **state)
                 assert_near(g.dalt_dnorth, h ? (z1 - z0) / H : (z2 - z1) / H, 1e-12);
                 assert_near(g.dalt_deast, h ? (z2 - z1) / H : (z1 - z0) / H, 1e-12);
             }
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 static void test_plane_terrain(void **state)
@@ -326,7 +326,7 @@ static void test_plane_terrain(void **state)
         assert_near(g.dalt_deast, c, 1e-12);
         assert_int_equal(g.type, 0);
     }
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 static int type_of(int r, int c, int h)
@@ -367,7 +367,7 @@ static void test_type_boundaries(void **state)
                      type_of(rl, cl, 1));
     assert_int_equal(lcac_terrain_type_at(&db, vert_n(&db, rl) + 0.5 * H, vert_e(&db, db.cols - 1)),
                      type_of(rl, cl, 0));
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 static void assert_outside(const lcac_terrain_db *db, double n, double e)
@@ -404,7 +404,7 @@ static void test_outside(void **state)
     assert_near(lcac_terrain_alt_ft(&db, n1, e1), vert_alt(&db, db.rows - 1, db.cols - 1), 1e-10);
     assert_near(lcac_terrain_alt_ft(&db, n1, e0), vert_alt(&db, db.rows - 1, 0), 1e-10);
     assert_near(lcac_terrain_alt_ft(&db, n0, e1), vert_alt(&db, 0, db.cols - 1), 1e-10);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* ---- the file: round trip and hash --------------------------------------- */
@@ -464,8 +464,8 @@ static void test_round_trip(void **state)
     assert_memory_equal(text2, text, len);
     free(text);
     free(text2);
-    lcac_terrain_free(&back);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&back);
+    lcac_terrain_destroy(&db);
 }
 
 static void test_hash_changes(void **state)
@@ -489,7 +489,7 @@ static void test_hash_changes(void **state)
     assert_true(lcac_terrain_hash(&db) != h0);
     same.tri_type[0] = (uint8_t)((same.tri_type[0] + 1) % 5);
     assert_true(lcac_terrain_hash(&same) != h0);
-    lcac_terrain_free(&same);
+    lcac_terrain_destroy(&same);
 
     make_db(&same, 6, 7, 10);
     same.types.types[2].name[0] = 'M';
@@ -497,7 +497,7 @@ static void test_hash_changes(void **state)
     same.types.types[2].name[0] = 'm';
     same.types.types[2].friction_coef = nextafter(same.types.types[2].friction_coef, 1.0);
     assert_true(lcac_terrain_hash(&same) != h0);
-    lcac_terrain_free(&same);
+    lcac_terrain_destroy(&same);
 
     make_db(&same, 6, 7, 10);
     same.types.types[0].is_water = 1;
@@ -509,8 +509,8 @@ static void test_hash_changes(void **state)
     assert_true(lcac_terrain_hash(&same) == h0);
     same.cell_ft = 40.0;
     assert_true(lcac_terrain_hash(&same) != h0);
-    lcac_terrain_free(&same);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&same);
+    lcac_terrain_destroy(&db);
 }
 
 static void test_write_refuses(void **state)
@@ -544,7 +544,7 @@ static void test_write_refuses(void **state)
     db.alt_ft[4] = 30000.0;
     assert_int_equal(lcac_terrain_write(&db, f), 0);
     fclose(f);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* The example in FORMAT.md reads, and reads as documented. */
@@ -579,7 +579,7 @@ static void test_format_example(void **state)
     assert_int_equal(lcac_terrain_type_at(&db, 1000.0 + 50.0, -500.0 + 1 * 41.0 + 30.0), 0);
     assert_int_equal(lcac_terrain_type_at(&db, 1000.0 + 70.0, -500.0 + 1 * 41.0 + 10.0), 1);
     assert_near(lcac_terrain_alt_ft(&db, 1000.0 + 82.0, -500.0 + 123.0), 3.5, 1e-12);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* A temporary file holding text; the caller removes it. */
@@ -607,7 +607,7 @@ static void test_load(void **state)
     temp_file(path, text, len);
     assert_int_equal(lcac_terrain_load(path, &back, err, sizeof err), 0);
     assert_true(lcac_terrain_hash(&back) == lcac_terrain_hash(&db));
-    lcac_terrain_free(&back);
+    lcac_terrain_destroy(&back);
     remove(path);
 
     /* an error in a file names its path and line */
@@ -623,7 +623,7 @@ static void test_load(void **state)
     assert_non_null(strstr(err, "/nonexistent/dir/t.ter: cannot open: "));
     assert_memory_equal(&back, &zero, sizeof back);
     free(text);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* ---- malformed files ------------------------------------------------------ */
@@ -700,7 +700,7 @@ static void expect_ok_text(const char *text, size_t len)
     char err[512];
     if (lcac_terrain_parse(FAKE, text, len, &db, err, sizeof err) != 0)
         fail_msg("refused: %s", err);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 static void expect_ok(int line, const char *repl)
@@ -720,7 +720,7 @@ static void test_base_is_valid(void **state)
     char *t = text_with(0, NULL, N_BASE, NULL, &len);
     assert_int_equal(lcac_terrain_parse(FAKE, t, len, &db, err, sizeof err), 0);
     assert_true(db.alt_ft[8] == 8.0 && db.tri_type[7] == 0 && db.tri_type[4] == 1);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
     free(t);
     /* the limits themselves are accepted */
     expect_ok(3, "cell 1000");
@@ -966,7 +966,7 @@ static void test_large_grid(void **state)
     assert_int_equal(lcac_terrain_type_at(&db, -41000.0 + 1.0, -41000.0 + 1.0), 0);
     assert_outside(&db, -41000.0 + span + 1.0, 0.0);
     assert_true(lcac_terrain_hash(&db) != 0);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 int main(void)

@@ -297,7 +297,7 @@ static void test_dem_plane_exact(void **st)
     assert_near(g.dalt_deast, 0.01, 1e-12);
     assert_near(g.dalt_dnorth, 0.02, 1e-12);
     assert_int_equal(g.type, 0);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* Ground rising to the north rises with north_ft: row 0 comes from the
@@ -325,8 +325,8 @@ static void test_dem_north_is_up(void **st)
     assert_int_equal(a.rows, b.rows);
     for (long i = 0; i < (long)a.rows * a.cols; i++)
         assert_near(b.alt_ft[i], a.alt_ft[i], 1e-9);
-    lcac_terrain_free(&a);
-    lcac_terrain_free(&b);
+    lcac_terrain_destroy(&a);
+    lcac_terrain_destroy(&b);
 }
 
 /* A bilinear surface is reproduced exactly, at the edges too. */
@@ -342,7 +342,7 @@ static void test_dem_bilinear_exact(void **st)
     char err[LCAC_ERR_LEN];
     assert_int_equal(build_dem(path, &o, &db, NULL, err), 0);
     assert_near(max_error(&db, &s, 0), 0.0, 1e-9);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* A smooth surface: within the bilinear bound h^2/8 (|fxx| + |fyy|)
@@ -365,7 +365,7 @@ static void test_dem_smooth_bounded(void **st)
     assert_true(inside <= h2 / 8.0 * curv * FT);
     assert_true(all <= 3.0 * h2 / 8.0 * curv * FT);
     assert_true(inside > 1e-6); /* the test would not see a wrong interpolation otherwise */
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* An ESRI ASCII grid in feet (--dem-units ft): a plane, exact. */
@@ -394,7 +394,7 @@ static void test_dem_ascii_grid_feet(void **st)
             vertex_map(&s, 1.0, r, c, &x, &y);
             assert_near(db.alt_ft[(long)r * db.cols + c], plane_ft(x, y), 1e-9);
         }
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* Metres to feet: 10 m is 32.808 ft; 400 m across is 33 vertices, 400 ft
@@ -412,17 +412,17 @@ static void test_dem_units(void **st)
     assert_int_equal(build_dem(path, &o, &db, NULL, err), 0);
     assert_near(db.alt_ft[0], 10.0 / 0.3048, 1e-9);
     assert_int_equal(db.cols, 33);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
     o.h_unit_ft = o.v_unit_ft = 1.0;
     assert_int_equal(build_dem(path, &o, &db, NULL, err), 0);
     assert_near(db.alt_ft[0], 10.0, 1e-12);
     assert_int_equal(db.cols, 10);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
     o.h_unit_ft = FT;
     assert_int_equal(build_dem(path, &o, &db, NULL, err), 0);
     assert_near(db.alt_ft[0], 10.0, 1e-12);
     assert_int_equal(db.cols, 33);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* The origin option moves the database; the band's scale and offset are
@@ -446,7 +446,7 @@ static void test_dem_origin_and_scale(void **st)
     assert_near(info.box.south_ft, -1000.0, 0.0);
     assert_near(info.box.west_ft, 250.0, 0.0);
     assert_near(lcac_terrain_alt_ft(&db, -1000.0, 250.0), plane_m(500000.0, 4000000.0) * FT, 1e-9);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 
     /* raw * 0.5 + 1 metres */
     GDALDatasetH ds = GDALOpen(path, GA_Update);
@@ -457,7 +457,7 @@ static void test_dem_origin_and_scale(void **st)
     lcac_dem_options_init(&o);
     assert_int_equal(build_dem(path, &o, &db, NULL, err), 0);
     assert_near(db.alt_ft[0], (plane_m(500000.0, 4000000.0) * 0.5 + 1.0) * FT, 1e-9);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* The triangles take the type named, else the table's first. */
@@ -476,7 +476,7 @@ static void test_dem_type(void **st)
     const long n_tri = (long)(db.rows - 1) * (db.cols - 1) * 2;
     for (long i = 0; i < n_tri; i++)
         assert_int_equal(db.tri_type[i], type_of("marsh"));
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
     o.type_name = "tarmac";
     assert_int_equal(build_dem(path, &o, &db, NULL, err), -1);
     assert_contains(err, "typed.tif: no terrain type 'tarmac'");
@@ -522,7 +522,7 @@ static void test_dem_nodata(void **st)
                 assert_near(v, plane_m(x, y) * FT, 1e-9);
         }
     assert_int_equal(filled, info.nodata_filled);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* NaN in a float DEM is nodata too, without a nodata value. */
@@ -660,7 +660,7 @@ static void test_dem_progress(void **st)
     assert_true(log.monotonic);
     assert_int_equal(log.last, 40 * 30);
     assert_int_equal(log.total, 40 * 30);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* The demo DEM: small, DEFLATE, UTM 18N, and it builds into a database
@@ -697,7 +697,7 @@ static void test_demo_dem(void **st)
                 lcac_terrain_alt_ft(&db, n, 300.0 * FT));
     assert_near(lcac_terrain_alt_ft(&db, 1000.0 * FT, 500.0 * FT),
                 lcac_dem_demo_alt_m(500.0, 1000.0) * FT, 0.5);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* ---- procedural ------------------------------------------------------------ */
@@ -725,7 +725,7 @@ static void test_procedural_flat_and_slope(void **st)
     assert_near(lcac_terrain_alt_ft(&db, 0.0, 0.0), 7.0, 0.0);
     assert_true(fmod(db.origin_north_ft, CELL) == 0.0 && db.origin_north_ft < 0.0);
     assert_int_equal(lcac_terrain_type_at(&db, 10.0, 10.0), type_of("grass"));
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 
     p.grade_north = 0.05;
     p.grade_east = -0.02;
@@ -738,7 +738,7 @@ static void test_procedural_flat_and_slope(void **st)
         assert_int_equal(db.tri_type[i], 0);
     }
     assert_near(lcac_terrain_alt_ft(&db, 100.0, 50.0), 7.0 + 5.0 - 1.0, 1e-9);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 static void test_procedural_undulation(void **st)
@@ -755,7 +755,7 @@ static void test_procedural_undulation(void **st)
     assert_near(lcac_terrain_alt_ft(&db, 82.0, 0.0), 2.0, 1e-9);
     assert_near(lcac_terrain_alt_ft(&db, 246.0, 30.0), -2.0, 1e-9);
     assert_near(lcac_terrain_alt_ft(&db, 0.0, 500.0), 0.0, 1e-9);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 static void test_procedural_errors(void **st)
@@ -825,7 +825,7 @@ static void test_beach_water(void **st)
                 if (t == water)
                     assert_true(alt[0] <= 0.0 && alt[1] <= 0.0 && alt[2] <= 0.0);
             }
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* Sand to 600, grass to 1100, marsh north of it, concrete on the ramp
@@ -875,7 +875,7 @@ static void test_beach_bands_and_ramp(void **st)
     assert_int_equal(n_flat, 3 * 2 * 8);   /* 3 columns, 8 cells from 1107 to 1435 */
     assert_int_equal(n_rising, 3 * 2 * 1); /* the cells 1025 .. 1066: wholly on the 1:20 */
     assert_near(top - lcac_beach_alt_ft(LCAC_BEACH_RAMP_START_FT, 0.0), 5.0, 1e-12);
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* The closed form: wet sand 1:40 from 0; dunes 3 to 6 ft high over their
@@ -927,7 +927,7 @@ static void test_beach_file_and_features(void **st)
     if (lcac_terrain_load(path, &back, err, sizeof err) != 0)
         fail_msg("%s", err);
     assert_true(lcac_terrain_hash(&back) == lcac_terrain_hash(&db));
-    lcac_terrain_free(&back);
+    lcac_terrain_destroy(&back);
 
     const char text[] = "lcac-features 2\n"
                         "feature 300 -200 6 4 3\n"
@@ -939,8 +939,8 @@ static void test_beach_file_and_features(void **st)
     assert_int_equal(fdb.n_features, 2);
     assert_near(fdb.features[0].base_ned_ft[2], -lcac_terrain_alt_ft(&db, 300.0, -200.0), 1e-9);
     assert_near(fdb.features[1].base_ned_ft[2], -lcac_beach_alt_ft(1200.0, 0.0), 1e-9);
-    lcac_feature_db_free(&fdb);
-    lcac_terrain_free(&db);
+    lcac_feature_db_destroy(&fdb);
+    lcac_terrain_destroy(&db);
 }
 
 /* ---- type maps -------------------------------------------------------- */
@@ -976,7 +976,7 @@ static void test_typemap_bands(void **st)
     assert_int_equal(lcac_terrain_type_at(&db, 300.0, 100.0), type_of("grass"));
     assert_int_equal(lcac_terrain_type_at(&db, 100.0, -380.0), type_of("marsh"));
     assert_int_equal(lcac_terrain_type_at(&db, -390.0, 0.0), type_of("water")); /* alt -3.9 */
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 static void expect_bands_error(const char *text, const char *part)
@@ -990,7 +990,7 @@ static void expect_bands_error(const char *text, const char *part)
     assert_contains(err, part);
     for (long i = 0; i < n_tri; i++)
         assert_int_equal(db.tri_type[i], 0); /* unchanged */
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 static void test_typemap_bands_errors(void **st)
@@ -1066,7 +1066,7 @@ static void test_typemap_image(void **st)
     assert_contains(err, "junk.map: neither a 'bands' rule list nor a raster");
     assert_int_equal(lcac_typemap_apply(tmp_path("nothere.map"), &box, &db, err, sizeof err), -1);
     assert_contains(err, "nothere.map: cannot read the type map: No such file");
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 /* ---- picture ------------------------------------------------------------ */
@@ -1136,7 +1136,7 @@ static void test_picture(void **st)
                                         err, sizeof err),
                      -1);
     assert_contains(err, "no/such/dir.png");
-    lcac_terrain_free(&db);
+    lcac_terrain_destroy(&db);
 }
 
 int main(void)

@@ -538,7 +538,7 @@ static void procedural_terrain_errors(void **state)
             assert_true(e.max_ft <= 1.1 * measured[i][k] + 1e-9);
             assert_true(e.rms_ft <= e.max_ft);
         }
-        lcac_terrain_free(&db);
+        lcac_terrain_destroy(&db);
     }
 }
 

@@ -59,7 +59,7 @@ static inline int lcac_feature_db_bucket(const lcac_feature_db *db, int axis, do
 
 /* Build the index over db->features (call after filling them).  0 or -1. */
 int lcac_feature_db_index(lcac_feature_db *db, double bucket_ft);
-void lcac_feature_db_free(lcac_feature_db *db);
+void lcac_feature_db_destroy(lcac_feature_db *db);
 
 /*
  * Features whose circle comes within radius_ft of (north, east), copied to

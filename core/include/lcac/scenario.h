@@ -76,7 +76,7 @@ typedef struct lcac_scenario {
     double extent_ft[4];
     lcac_analytic_terrain terrain;
     lcac_terrain_types types;
-    lcac_feature *features;          /* NED; owned, freed by lcac_scenario_free */
+    lcac_feature *features;          /* NED; owned, freed by lcac_scenario_destroy */
     size_t n_features;
     double gross_weight_lbf;
     double cg_shift_body_ft[3];
@@ -97,6 +97,6 @@ typedef struct lcac_scenario {
 /* Controls at time t_s: held before the first and after the last keyframe. */
 void lcac_scenario_controls_at(const lcac_scenario *s, double t_s, lcac_controls *out);
 
-void lcac_scenario_free(lcac_scenario *s);
+void lcac_scenario_destroy(lcac_scenario *s);
 
 #endif

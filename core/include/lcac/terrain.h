@@ -63,7 +63,7 @@ typedef struct lcac_ground_point {
  * size is out of range or memory runs out. */
 int lcac_terrain_alloc(lcac_terrain_db *db, int rows, int cols, double cell_ft,
                        double origin_north_ft, double origin_east_ft);
-void lcac_terrain_free(lcac_terrain_db *db);
+void lcac_terrain_destroy(lcac_terrain_db *db);
 
 /* Compute every triangle's plane from the vertex altitudes (call after
  * setting them). */
