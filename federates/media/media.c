@@ -62,8 +62,6 @@ typedef struct media_fed {
 static int open_io(void *ctx, char *err, size_t err_size)
 {
     media_fed *v = ctx;
-    if (lcac_fed_world_inputs(&v->w, v->fed, v->opt.craft_id, v->ncraft, err, err_size) != 0)
-        return -1;
     lcac_fed_batch_init(&v->batch, v->w.state_in.reader, v->ncraft);
     lcac_fed_batch_writers(&v->batch, 1);
     v->media_wr = lcac_fed_open_writer(v->fed, &lcac_fom_TerrainMedia_desc, LCAC_TOPIC_TERRAIN_MEDIA,

@@ -11,8 +11,12 @@
 #include "fed_fom.h"
 #include "fom.h"
 
-int lcac_fed_world_load(lcac_fed_world *w, const lcac_fed_options *o, lcac_fed_options *opt,
-                        char *err, size_t err_size)
+/* Load the craft, the types, o's scenario and its ground into w (zeroed
+ * first); *opt becomes *o with the ground's terrain hash, which the
+ * federate joins with.  0, or -1 with err (the file and line of bad
+ * input); world_destroy frees what was loaded either way. */
+static int world_load(lcac_fed_world *w, const lcac_fed_options *o, lcac_fed_options *opt,
+                      char *err, size_t err_size)
 {
     memset(w, 0, sizeof *w);
     if (lcac_world_load(&w->world, o->scenario, err, err_size) != 0)
@@ -25,8 +29,11 @@ int lcac_fed_world_load(lcac_fed_world *w, const lcac_fed_options *o, lcac_fed_o
     return 0;
 }
 
-int lcac_fed_world_inputs(lcac_fed_world *w, lcac_fed *f, int craft_id, int ncraft, char *err,
-                          size_t err_size)
+/* The CraftState and WeightBalance inputs of the ncraft craft from
+ * craft_id (lcac_fed_input_open: their topics' readers' profiles and
+ * checks).  0, or -1 with err. */
+static int world_inputs(lcac_fed_world *w, lcac_fed *f, int craft_id, int ncraft, char *err,
+                        size_t err_size)
 {
     w->ncraft = ncraft > 0 ? ncraft : 1;
     w->gc_offset_body_ft = calloc((size_t)w->ncraft, sizeof *w->gc_offset_body_ft);
@@ -60,9 +67,13 @@ static int wait_weights(lcac_fed_world *w, double timeout_s, char *err, size_t e
     return 0;
 }
 
-int lcac_fed_world_start(lcac_fed_world *w, lcac_fed *f, const lcac_fed_options *o,
-                         lcac_fed_run *run, lcac_fed_world_rejoin_fn rejoin, void *ctx,
-                         long long *first, char *err, size_t err_size)
+/* The start of the run: fresh (READY, every federate joined, the weights,
+ * START, RUNNING at tick 0: *first = 0) or, with o->rejoin, the weights
+ * and then rejoin(ctx, ...).  0 to run the frames from *first; 1 when asked
+ * to stop meanwhile; -1 with err. */
+static int world_start(lcac_fed_world *w, lcac_fed *f, const lcac_fed_options *o,
+                       lcac_fed_run *run, lcac_fed_world_rejoin_fn rejoin, void *ctx,
+                       long long *first, char *err, size_t err_size)
 {
     *first = 0;
     if (o->rejoin) {
@@ -88,7 +99,8 @@ void lcac_fed_world_report(lcac_fed_world *w, lcac_fed *f)
     lcac_fed_inputs_report(f, ins, 2, 0);
 }
 
-void lcac_fed_world_close_inputs(lcac_fed_world *w)
+/* The inputs (before the federate resigns: they are its readers)... */
+static void close_inputs(lcac_fed_world *w)
 {
     if (!w->have_inputs)
         return;
@@ -97,9 +109,10 @@ void lcac_fed_world_close_inputs(lcac_fed_world *w)
     w->have_inputs = 0;
 }
 
-void lcac_fed_world_destroy(lcac_fed_world *w)
+/* ...and the rest (after). */
+static void world_destroy(lcac_fed_world *w)
 {
-    lcac_fed_world_close_inputs(w);
+    close_inputs(w);
     if (w->have_ground)
         lcac_ground_destroy(&w->ground);
     lcac_world_destroy(&w->world);
@@ -113,8 +126,8 @@ static int world_frames(const lcac_fed_world_life *life, char *err, size_t err_s
 {
     lcac_fed_run *run = &life->w->run;
     long long first = 0;
-    const int started = lcac_fed_world_start(life->w, *life->fed, life->opt, run, life->rejoin,
-                                             life->ctx, &first, err, err_size);
+    const int started = world_start(life->w, *life->fed, life->opt, run, life->rejoin, life->ctx,
+                                    &first, err, err_size);
     if (started != 0)
         return started > 0 ? 0 : -1;
     lcac_fed_run_set_hooks(run, life->hooks, life->ctx);
@@ -138,20 +151,23 @@ int lcac_fed_world_federate(const lcac_fed_world_life *life, const lcac_fed_opti
         snprintf(err, err_size, "out of memory");
         return -1;
     }
-    int rc = lcac_fed_world_load(life->w, o, life->opt, err, err_size);
+    int rc = world_load(life->w, o, life->opt, err, err_size);
     if (rc == 0) {
         *life->fed = lcac_fed_join(life->opt, err, err_size);
         rc = *life->fed ? 0 : -1;
     }
     if (rc == 0)
+        rc = world_inputs(life->w, *life->fed, life->opt->craft_id, *life->ncraft, err,
+                                   err_size);
+    if (rc == 0)
         rc = life->open(life->ctx, err, err_size);
     if (rc == 0)
         rc = world_frames(life, err, err_size);
-    lcac_fed_world_close_inputs(life->w);
+    close_inputs(life->w);
     if (*life->fed)
         lcac_fed_resign(*life->fed);
     *life->fed = NULL;
-    lcac_fed_world_destroy(life->w);
+    world_destroy(life->w);
     free(*life->crafts);
     *life->crafts = NULL;
     return rc;

@@ -26,31 +26,10 @@ typedef struct lcac_fed_world {
     int have_ground, have_inputs;
 } lcac_fed_world;
 
-/* Load the craft, the types, o's scenario and its ground into w (zeroed
- * first); *opt becomes *o with the ground's terrain hash, which the
- * federate joins with.  0, or -1 with err (the file and line of bad
- * input); lcac_fed_world_destroy frees what was loaded either way. */
-int lcac_fed_world_load(lcac_fed_world *w, const lcac_fed_options *o, lcac_fed_options *opt,
-                        char *err, size_t err_size);
-
-/* The CraftState and WeightBalance inputs of the ncraft craft from
- * craft_id (lcac_fed_input_init, the forces_owned_primary and static_data
- * profiles, range-checked).  0, or -1 with err. */
-int lcac_fed_world_inputs(lcac_fed_world *w, lcac_fed *f, int craft_id, int ncraft, char *err,
-                          size_t err_size);
-
 /* How a federate rejoining a run (o->rejoin, fed_rejoin.h) finds its place
  * and rebuilds its memory: run started, *first its first tick. */
 typedef int (*lcac_fed_world_rejoin_fn)(void *ctx, lcac_fed_run *run, long long *first,
                                         char *err, size_t err_size);
-
-/* The start of the run: fresh (READY, every federate joined, the weights,
- * START, RUNNING at tick 0: *first = 0) or, with o->rejoin, the weights
- * and then rejoin(ctx, ...).  0 to run the frames from *first; 1 when asked
- * to stop meanwhile; -1 with err. */
-int lcac_fed_world_start(lcac_fed_world *w, lcac_fed *f, const lcac_fed_options *o,
-                         lcac_fed_run *run, lcac_fed_world_rejoin_fn rejoin, void *ctx,
-                         long long *first, char *err, size_t err_size);
 
 /* CraftState(tick) of craft k, waited for until budget_end_s (real time)
  * or o's timeout (lockstep), or NULL with "ROLE tick AT, craft ID: why"
@@ -67,12 +46,12 @@ void lcac_fed_world_report(lcac_fed_world *w, lcac_fed *f);
  * rejoins a run, its SAVE and RESTORE, and its part of the frame loop. */
 typedef struct lcac_fed_world_life {
     lcac_fed_world *w;
-    lcac_fed_options *opt;     /* o with the ground's terrain hash (lcac_fed_world_load) */
+    lcac_fed_options *opt;     /* o with the ground's terrain hash */
     lcac_fed **fed;
     void **crafts;             /* o's craft_count elements of craft_size, zeroed */
     size_t craft_size;
     int *ncraft;
-    int (*open)(void *ctx, char *err, size_t err_size); /* its entities, its craft's start */
+    int (*open)(void *ctx, char *err, size_t err_size); /* its writers, its craft's start */
     lcac_fed_world_rejoin_fn rejoin;
     const lcac_fed_run_hooks *hooks;
     /* its part of the frames (period, budget, batch, steps, report, the
@@ -82,16 +61,14 @@ typedef struct lcac_fed_world_life {
 } lcac_fed_world_life;
 
 /* A terrain federate's whole life: its craft array made, the world
- * loaded, the federate joined as *opt, its entities opened, the run
- * started (lcac_fed_world_start) and its frames run (fed_frames.h); then,
+ * loaded (the craft, the types, the scenario and its ground), the federate
+ * joined as *opt (o with the ground's terrain hash), the world's inputs
+ * (every craft's CraftState and WeightBalance) and then its own entities
+ * opened, the run started (fresh, or by rejoin with o->rejoin) and its
+ * frames run (fed_frames.h); then,
  * whatever failed, the inputs closed, the federate resigned, the world and
  * the craft array freed.  0, or -1 with err. */
 int lcac_fed_world_federate(const lcac_fed_world_life *life, const lcac_fed_options *o, char *err,
                             size_t err_size);
-
-/* The inputs (before the federate resigns: they are its readers)... */
-void lcac_fed_world_close_inputs(lcac_fed_world *w);
-/* ...and the rest (after). */
-void lcac_fed_world_destroy(lcac_fed_world *w);
 
 #endif

@@ -66,8 +66,6 @@ static int open_io(void *ctx, char *err, size_t err_size)
         lcac_visual_points_init(&v->crafts[k].points);
         v->crafts[k].restored_before_tick = LLONG_MIN;
     }
-    if (lcac_fed_world_inputs(&v->w, v->fed, v->opt.craft_id, v->ncraft, err, err_size) != 0)
-        return -1;
     lcac_fed_batch_init(&v->batch, v->w.state_in.reader, v->ncraft);
     lcac_fed_batch_writers(&v->batch, 1);
     v->points_wr = lcac_fed_open_writer(v->fed, &lcac_fom_TerrainPoints_desc,
