@@ -33,9 +33,14 @@ pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 set(LCAC_DEPLOY_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy)
+# lib/, not Debian's lib/<multiarch>/, under any prefix: the CMake package
+# and the pkg-config file find the prefix two folders up from themselves.
+set(CMAKE_INSTALL_LIBDIR lib)
+include(GNUInstallDirs)
 
 enable_testing()
 add_subdirectory(idl)
 add_subdirectory(core)
 add_subdirectory(federates)
 add_subdirectory(tests)
+include(cmake/install.cmake)

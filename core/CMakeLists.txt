@@ -5,7 +5,22 @@
 #                ground, the schedule's constants (lcac-sim and the federates)
 #   lcac_simlib  the offline executive that lcac-sim and the tests run
 #   lcac_version every program's --version (version/)
+#   lcac_data_dir where the installed data is (data_dir/)
+#   lcac_cli     the log line, the usage error, the exit codes (cli/)
 add_subdirectory(version)
+
+# lcac_data_dir: where the installed data is, found from the program's
+# own location (lcac/data_dir.h)
+add_library(lcac_data_dir STATIC data_dir/data_dir.c)
+target_include_directories(lcac_data_dir PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(lcac_data_dir PRIVATE _XOPEN_SOURCE=700) # realpath
+
+# lcac_cli: what every program shares on its command line and in its log:
+# the log line (lcac/log.h), the usage error and the exit codes
+# (lcac/exit_codes.h)
+add_library(lcac_cli STATIC cli/log.c cli/usage.c)
+target_include_directories(lcac_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(lcac_cli PRIVATE _POSIX_C_SOURCE=200809L) # gmtime_r, clock_gettime
 
 add_library(lcac_core STATIC
   src/state.c
@@ -40,7 +55,8 @@ add_library(lcac_core STATIC
   src/media.c
   src/visual.c
   src/pilot.c)
-target_include_directories(lcac_core PUBLIC include)
+target_include_directories(lcac_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lcac_core PUBLIC SUNDIALS::cvode SUNDIALS::kinsol SUNDIALS::nvecserial
   SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense m)
 
@@ -58,13 +74,19 @@ add_library(lcac_terrain_gen STATIC
   terrain_gen/procedural.c
   terrain_gen/typemap.c
   terrain_gen/picture.c
+  terrain_gen/picture_colour.c
+  terrain_gen/picture_map.c
+  terrain_gen/map_frame.c
+  terrain_gen/map_data.c
+  terrain_gen/map_gnuplot.c
+  terrain_gen/gnuplot_run.c
   terrain_gen/tg_error.c)
 target_include_directories(lcac_terrain_gen PUBLIC terrain_gen)
 target_compile_definitions(lcac_terrain_gen PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(lcac_terrain_gen PUBLIC lcac_config GDAL::GDAL)
 add_executable(lcac-terrain terrain_gen/lcac_terrain_main.c)
 target_compile_definitions(lcac-terrain PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(lcac-terrain PRIVATE lcac_terrain_gen lcac_version)
+target_link_libraries(lcac-terrain PRIVATE lcac_terrain_gen lcac_version lcac_cli)
 install(TARGETS lcac-terrain)
 
 
@@ -127,5 +149,5 @@ target_link_libraries(lcac_simlib PUBLIC lcac_world)
 
 add_executable(lcac-sim sim/lcac_sim_main.c)
 target_compile_definitions(lcac-sim PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(lcac-sim PRIVATE lcac_simlib lcac_version)
+target_link_libraries(lcac-sim PRIVATE lcac_simlib lcac_version lcac_cli)
 install(TARGETS lcac-sim)

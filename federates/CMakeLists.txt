@@ -9,6 +9,9 @@ find_package(LibXml2 REQUIRED)
 add_library(lcac_fed_base STATIC runtime/fed_roles.c runtime/fed_clock.c)
 target_include_directories(lcac_fed_base PUBLIC runtime)
 target_compile_definitions(lcac_fed_base PRIVATE _POSIX_C_SOURCE=200809L)
+# lcac_cli: the log line, the usage error and the exit codes, for every
+# program built on the runtime or the launchers
+target_link_libraries(lcac_fed_base PUBLIC lcac_cli)
 
 add_library(lcac_fedrt STATIC
   runtime/qos.c
@@ -37,8 +40,7 @@ add_library(lcac_fedrt STATIC
   runtime/fed_rejoin.c
   runtime/fed_world.c)
 target_include_directories(lcac_fedrt PUBLIC runtime)
-target_compile_definitions(lcac_fedrt PRIVATE _POSIX_C_SOURCE=200809L
-  LCAC_QOS_SOURCE_FILE="${PROJECT_SOURCE_DIR}/qos/lcac_qos.xml")
+target_compile_definitions(lcac_fedrt PRIVATE _POSIX_C_SOURCE=200809L)
 # lcac_world: what a run loads (the craft, the types, the scenario and its
 # ground) and the schedule's constants, which every federate takes as
 # lcac-sim does; the federates never link lcac-sim's executive (lcac_simlib)
@@ -48,6 +50,9 @@ target_link_libraries(lcac_fedrt PUBLIC lcac_fed_base lcac_idl lcac_world Cyclon
 # lcac_version: --version, one of the common options (fed_options.c), so
 # every program built on the runtime answers it.
 target_link_libraries(lcac_fedrt PRIVATE lcac_version)
+# lcac_data_dir: the QoS profiles' default place, share/lcac/qos/ beside
+# the program (qos.c)
+target_link_libraries(lcac_fedrt PRIVATE lcac_data_dir)
 
 # The object model's text, compiled in so every federate hashes the same IDL.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fom_text.c

@@ -77,8 +77,29 @@ add_test(NAME cli_version
           $<TARGET_FILE:lcac-instructor> $<TARGET_FILE:lcac-deploy>
           $<TARGET_FILE:lcac-csvdiff>)
 set_tests_properties(cli_version PROPERTIES LABELS core TIMEOUT 300)
+
+# The operations conventions every program shares (docs/operations.md): an
+# unknown option in one wording with exit 2, bad values refused, the exit
+# statuses in every --help, a file that does not load exiting 3.
+add_test(NAME cli_ops
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_ops.sh
+          $<TARGET_FILE:lcac-sim> $<TARGET_FILE:lcac-terrain>
+          $<TARGET_FILE:lcac-scenario> $<TARGET_FILE:lcac-weight> $<TARGET_FILE:lcac-visual>
+          $<TARGET_FILE:lcac-media> $<TARGET_FILE:lcac-propulsion> $<TARGET_FILE:lcac-overland>
+          $<TARGET_FILE:lcac-motion> $<TARGET_FILE:lcac-recorder> $<TARGET_FILE:lcac-dis>
+          $<TARGET_FILE:lcac-federation> $<TARGET_FILE:lcac-host>
+          $<TARGET_FILE:lcac-instructor> $<TARGET_FILE:lcac-deploy>)
+set_tests_properties(cli_ops PROPERTIES LABELS core TIMEOUT 300)
 add_subdirectory(terrain)
 add_subdirectory(federation)
 add_subdirectory(fuzz)
 add_subdirectory(deploy)
 add_subdirectory(dis)
+
+# What `cmake --install` and CPack's .deb lay out, and that the installed
+# tree, moved or unpacked, runs with the source and build trees hidden.
+add_test(NAME install_relocatable
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR} ${CMAKE_C_COMPILER}
+          "$<$<BOOL:${LCAC_SANITIZE}>:-fsanitize=address,undefined>")
+set_tests_properties(install_relocatable PROPERTIES LABELS install TIMEOUT 900)

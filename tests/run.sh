@@ -5,7 +5,7 @@
 #   bash tests/run.sh
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-bash "$top/deploy/install-deps.sh"
+bash "$top/deploy/install-deps.sh" --tests
 jobs=$(nproc)
 # tests/dis: open-dis, the independent decoder the DIS encoder is checked against
 npm ci --prefix "$top/tests/dis" --no-audit --no-fund --loglevel=error >/dev/null

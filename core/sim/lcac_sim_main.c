@@ -2,7 +2,9 @@
  * lcac-sim - the whole LCAC overland model in one process, no DDS.
  *
  * Runs a scenario through the federation's schedule (sim.h) and writes the
- * trajectory CSV, one row per 30 Hz frame.
+ * trajectory CSV, one row per 30 Hz frame.  The progress is a line
+ * rewritten with '\r' on a terminal only.  Exit statuses:
+ * lcac/exit_codes.h (3: a file it reads does not load).
  */
 #include <errno.h>
 #include <getopt.h>
@@ -10,14 +12,17 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "lcac/config.h"
+#include "lcac/exit_codes.h"
 #include "lcac/version.h"
 #include "load.h"
 #include "run_files.h"
 #include "sim.h"
 
 #define DEFAULT_SCENARIO "beach"
+#define PROG "lcac-sim"
 
 typedef struct options {
     const char *scenario, *out, *craft, *types;
@@ -27,6 +32,8 @@ typedef struct options {
     enum lcac_solver_kind solver;
     int substeps;         /* < 0: not given */
     int coupled;          /* --solver coupled: the whole craft as one ODE system */
+    int tty;              /* stderr is a terminal: the progress line is shown */
+    int progress_open;    /* a '\r' progress line is on the terminal, not ended yet */
 } options;
 
 static void usage(FILE *f, const lcac_terrain_types *types)
@@ -60,8 +67,9 @@ static void usage(FILE *f, const lcac_terrain_types *types)
             "  --quiet               no progress or summary on stderr\n"
             "  --help                this text\n"
             "  --version             the version and the git revision it was built from\n"
+            "%s"
             "\nBuilt-in scenarios:\n",
-            DEFAULT_SCENARIO, LCAC_SOLVER_MAX_SUBSTEPS);
+            DEFAULT_SCENARIO, LCAC_SOLVER_MAX_SUBSTEPS, LCAC_EXIT_CODES_HELP);
     if (types)
         lcac_list_scenarios(f, types);
 }
@@ -79,14 +87,15 @@ static const struct option longopts[] = {
 static int parse_args(int argc, char **argv, options *o)
 {
     *o = (options){DEFAULT_SCENARIO, "lcac-sim.csv", NULL, NULL, -1.0, LCAC_VISUAL_FEEDBACK, 0,
-                   LCAC_SOLVER_REALTIME, -1, 0};
+                   LCAC_SOLVER_REALTIME, -1, 0, isatty(STDERR_FILENO), 0};
     int ch;
-    while ((ch = getopt_long(argc, argv, "s:o:c:t:d:v:qh", longopts, NULL)) != -1) {
+    opterr = 0; /* the messages in lcac_usage_error's wording */
+    while ((ch = getopt_long(argc, argv, ":s:o:c:t:d:v:qh", longopts, NULL)) != -1) {
         char *end;
         switch (ch) {
         case 's':
             if (optarg[0] == '-' && optarg[1] != '\0') {
-                fprintf(stderr, "lcac-sim: --scenario needs a name or a file, got '%s'\n", optarg);
+                lcac_usage_error(PROG, "--scenario needs a name or a file, got '%s'", optarg);
                 return -1;
             }
             o->scenario = optarg;
@@ -101,25 +110,23 @@ static int parse_args(int argc, char **argv, options *o)
             } else if (strcmp(optarg, "all25") == 0) {
                 o->visual = LCAC_VISUAL_ALL25;
             } else {
-                fprintf(stderr, "lcac-sim: --visual: expected feedback or all25, got '%s'\n",
-                        optarg);
+                lcac_usage_error(PROG, "--visual: expected feedback or all25, got '%s'", optarg);
                 return -1;
             }
             break;
         case 'S':
             o->coupled = strcmp(optarg, "coupled") == 0;
             if (!o->coupled && lcac_solver_parse(optarg, &o->solver) != 0) {
-                fprintf(stderr,
-                        "lcac-sim: --solver: expected realtime, single, reference or coupled, got '%s'\n",
-                        optarg);
+                lcac_usage_error(PROG, "--solver: expected realtime, single, reference or coupled, "
+                                       "got '%s'", optarg);
                 return -1;
             }
             break;
         case 'n': {
             const long n = strtol(optarg, &end, 10);
             if (*end != '\0' || end == optarg || n < 1 || n > LCAC_SOLVER_MAX_SUBSTEPS) {
-                fprintf(stderr, "lcac-sim: --substeps: expected an integer 1 to %d, got '%s'\n",
-                        LCAC_SOLVER_MAX_SUBSTEPS, optarg);
+                lcac_usage_error(PROG, "--substeps: expected an integer 1 to %d, got '%s'",
+                                 LCAC_SOLVER_MAX_SUBSTEPS, optarg);
                 return -1;
             }
             o->substeps = (int)n;
@@ -131,53 +138,71 @@ static int parse_args(int argc, char **argv, options *o)
             o->duration_s = strtod(optarg, &end);
             if (*end != '\0' || !isfinite(o->duration_s) || o->duration_s <= 0.0 ||
                 o->duration_s > 86400.0) {
-                fprintf(stderr, "lcac-sim: --duration: expected seconds in (0, 86400], got '%s'\n",
-                        optarg);
+                lcac_usage_error(PROG, "--duration: expected seconds in (0, 86400], got '%s'",
+                                 optarg);
                 return -1;
             }
             break;
-        default: return -1;
+        default: /* ':' or '?' */
+            lcac_option_error(PROG, ch, argv[optind - 1], optopt);
+            return -1;
         }
     }
     if (optind < argc) {
-        fprintf(stderr, "lcac-sim: unexpected argument '%s'\n", argv[optind]);
+        lcac_usage_error(PROG, "unexpected argument '%s'", argv[optind]);
         return -1;
     }
     if (o->substeps > 0 && (o->solver != LCAC_SOLVER_REALTIME || o->coupled)) {
-        fprintf(stderr, "lcac-sim: --substeps is for the real-time scheme, not --solver %s\n",
-                o->coupled ? "coupled" : lcac_solver_kind_name(o->solver));
+        lcac_usage_error(PROG, "--substeps is for the real-time scheme, not --solver %s",
+                         o->coupled ? "coupled" : lcac_solver_kind_name(o->solver));
         return -1;
     }
     return 0;
 }
 
-static void progress(const options *o, long long frame, long long frames)
+/* The progress, every tenth of the run, on a terminal only: a line
+ * rewritten with '\r' has no place in a log file. */
+static void progress(options *o, long long frame, long long frames)
 {
-    if (o->quiet || frames < 10 || frame % (frames / 10) != 0)
+    if (o->quiet || !o->tty || frames < 10 || frame % (frames / 10) != 0)
         return;
     fprintf(stderr, "\rlcac-sim: %3lld%%", 100 * frame / frames);
     fflush(stderr);
+    o->progress_open = 1;
+}
+
+/* Before a line of its own: the progress line ended, if one is open. */
+static void end_progress(options *o)
+{
+    if (o->progress_open)
+        fputc('\n', stderr);
+    o->progress_open = 0;
 }
 
 /* A collision is an event: say when the footprint first reaches volumes. */
-static void report_collisions(const options *o, const lcac_sim *sim, const lcac_frame_record *rec,
+static void report_collisions(options *o, const lcac_sim *sim, const lcac_frame_record *rec,
                               size_t *touching)
 {
-    if (!o->quiet && rec->n_collisions > *touching)
+    if (!o->quiet && rec->n_collisions > *touching) {
+        end_progress(o);
         for (size_t i = 0; i < rec->n_collisions && i < LCAC_MAX_COLLISIONS; i++)
-            fprintf(stderr, "\nlcac-sim: tick %lld: collision: the craft reaches '%s'\n", rec->tick,
+            fprintf(stderr, "lcac-sim: tick %lld: collision: the craft reaches '%s'\n", rec->tick,
                     sim->ground.features.collisions[rec->collisions[i]].name);
+    }
     *touching = rec->n_collisions;
 }
 
-static void summary(const options *o, const lcac_scenario *sc, const lcac_frame_record *last,
+static void summary(options *o, const lcac_scenario *sc, const lcac_frame_record *last,
                     long long frames)
 {
     if (o->quiet)
         return;
     const lcac_craft_state *s = &last->state;
+    if (o->progress_open) /* the summary overwrites the progress line */
+        fputc('\r', stderr);
+    o->progress_open = 0;
     fprintf(stderr,
-            "\rlcac-sim: %s: %lld frames (%.2f s) -> %s\n"
+            "lcac-sim: %s: %lld frames (%.2f s) -> %s\n"
             "  final: N %.2f E %.2f ft, alt %.3f ft, u %.3f ft/s, cushion %.2f/%.2f/%.2f psf, "
             "bag %.2f psf\n",
             sc->name, frames, frames / 30.0, o->out, s->pos_ned_ft[0], s->pos_ned_ft[1],
@@ -185,7 +210,7 @@ static void summary(const options *o, const lcac_scenario *sc, const lcac_frame_
             last->overland.p_psf[1], last->overland.p_psf[2], last->overland.p_bag_psf);
 }
 
-static int run(const options *o, const lcac_craft_params *craft, lcac_scenario *sc)
+static int run(options *o, const lcac_craft_params *craft, lcac_scenario *sc)
 {
     char err[LCAC_ERR_LEN];
     if (o->duration_s > 0.0)
@@ -215,7 +240,8 @@ static int run(const options *o, const lcac_craft_params *craft, lcac_scenario *
     size_t touching = 0;
     for (long long i = 0; i < frames; i++) {
         if (lcac_sim_frame(&sim, &rec, err, sizeof err) != 0) {
-            fprintf(stderr, "\nlcac-sim: %s\n", err);
+            end_progress(o);
+            fprintf(stderr, "lcac-sim: %s\n", err);
             rc = 1;
             break;
         }
@@ -239,10 +265,8 @@ int main(int argc, char **argv)
     char err[LCAC_ERR_LEN];
     lcac_terrain_types types;
     const int args = parse_args(argc, argv, &o);
-    if (args < 0) {
-        fprintf(stderr, "lcac-sim: try 'lcac-sim --help'\n");
-        return 2;
-    }
+    if (args < 0)
+        return LCAC_EXIT_USAGE;
     if (args == 2) {
         lcac_print_version(stdout, "lcac-sim");
         return 0;
@@ -255,7 +279,7 @@ int main(int argc, char **argv)
     lcac_run_files files;
     if (lcac_run_files_load(o.scenario, o.craft, o.types, &files, err, sizeof err) != 0) {
         fprintf(stderr, "lcac-sim: %s\n", err);
-        return 1;
+        return LCAC_EXIT_INPUT;
     }
     const int rc = run(&o, &files.craft, &files.scenario);
     lcac_run_files_destroy(&files);

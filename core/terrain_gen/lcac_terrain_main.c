@@ -5,8 +5,10 @@
  * a DEM or a built-in procedural terrain, gives the triangles their types
  * (optionally from a type map), copies a feature file onto the new ground
  * (so every feature's base sits on it), writes the database, and draws a
- * picture of it.  Exit status: 0 done, 1 bad input (a file missing or
- * malformed, named in the message), 2 a usage error.
+ * picture of it.  Exit statuses (lcac/exit_codes.h): 0 done, 1 a write
+ * failed, 2 a usage error (an unknown procedural terrain too), 3 bad
+ * input (a file missing or malformed, named in the message).  The
+ * resampling's progress is a '\r' line on a terminal only.
  */
 #include <errno.h>
 #include <getopt.h>
@@ -15,10 +17,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <gdal.h>
 
 #include "lcac/config.h"
+#include "lcac/exit_codes.h"
 #include "lcac/feature_db.h"
 #include "lcac/terrain.h"
 #include "lcac/version.h"
@@ -128,22 +132,22 @@ static void usage(FILE *f)
         "  --help                this text\n"
         "  --version             the version and the git revision it was built from\n"
         "\n"
-        "Exit status: 0 done, 1 bad input (the message names the file), 2 usage error.\n",
-        f);
+        LCAC_EXIT_CODES_HELP, f);
 }
 
 /* ------------------------------------------------------------ arguments */
 
 static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
+/* lcac_usage_error's one wording; -1, parse_args's answer. */
 static int usage_error(const char *fmt, ...)
 {
+    char msg[512];
     va_list ap;
     va_start(ap, fmt);
-    fputs("lcac-terrain: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
+    lcac_usage_error("lcac-terrain", "%s", msg);
     return -1;
 }
 
@@ -336,7 +340,9 @@ static int parse_option(int ch, int argc, char **argv, options *o)
     case O_WAVE:
     case O_HEAD:
     case O_TYPE: return parse_proc_option(ch, argc, argv, o);
-    default: return -1;
+    default: /* ':' or '?' */
+        lcac_option_error("lcac-terrain", ch, argv[optind - 1], optopt);
+        return -1;
     }
 }
 
@@ -388,8 +394,8 @@ static int parse_args(int argc, char **argv, options *o)
     lcac_dem_options_init(&o->dem_opt);
     lcac_procedural_params_init(&o->proc);
     int ch;
-    opterr = 1;
-    while ((ch = getopt_long(argc, argv, "+", longopts, NULL)) != -1) {
+    opterr = 0; /* the messages in lcac_usage_error's wording */
+    while ((ch = getopt_long(argc, argv, "+:", longopts, NULL)) != -1) {
         if (ch == O_HELP)
             return 1;
         if (ch == O_VERSION)
@@ -408,12 +414,13 @@ typedef struct progress_state {
     const char *path;
     int last_pct;
     int quiet;
+    int tty; /* stderr is a terminal: a '\r' line has no place in a log file */
 } progress_state;
 
 static void show_progress(long long done, long long total, void *ctx)
 {
     progress_state *p = ctx;
-    if (p->quiet || total < PROGRESS_MIN_PIXELS)
+    if (p->quiet || !p->tty || total < PROGRESS_MIN_PIXELS)
         return;
     const int pct = (int)(100 * done / total);
     if (pct == p->last_pct)
@@ -444,7 +451,7 @@ static int build_heights(options *o, const lcac_terrain_types *types, lcac_terra
         *cover = lcac_gen_db_box(db);
         return 0;
     }
-    progress_state ps = {o->dem, -1, o->quiet};
+    progress_state ps = {o->dem, -1, o->quiet, isatty(STDERR_FILENO)};
     lcac_dem_info info;
     o->dem_opt.type_name = o->proc.type_name;
     o->dem_opt.progress = show_progress;
@@ -522,24 +529,26 @@ static void summary(const options *o, const lcac_terrain_db *db, const lcac_feat
                 fdb->n_collisions);
 }
 
-/* Types, features, the database, the picture: after the heights. */
+/* Types, features, the database, the picture: after the heights.  0,
+ * LCAC_EXIT_INPUT for a type map or feature file that does not load, or
+ * LCAC_EXIT_FAILED for a write that failed. */
 static int finish(options *o, lcac_terrain_db *db, const lcac_ne_box *cover, lcac_feature_db *fdb,
                   int *have_fdb, char *err, size_t err_size)
 {
     if (o->typemap && lcac_typemap_apply(o->typemap, cover, db, err, err_size) != 0)
-        return -1;
+        return LCAC_EXIT_INPUT;
     if (o->features) {
         if (lcac_feature_db_load(o->features, db, fdb, err, err_size) != 0)
-            return -1;
+            return LCAC_EXIT_INPUT;
         *have_fdb = 1;
     }
     err[0] = '\0';
     if (write_file(o->out, write_terrain, db) != 0 ||
         (o->features_out && write_file(o->features_out, write_features, fdb) != 0))
-        return -1;
+        return LCAC_EXIT_FAILED;
     o->pic.features = *have_fdb ? fdb : NULL;
     if (o->picture && lcac_picture_write(o->picture, db, &o->pic, NULL, NULL, err, err_size) != 0)
-        return -1;
+        return LCAC_EXIT_FAILED;
     summary(o, db, o->pic.features);
     return 0;
 }
@@ -554,11 +563,11 @@ static int generate(options *o)
     int have_fdb = 0;
     memset(&db, 0, sizeof db);
     memset(&fdb, 0, sizeof fdb);
+    /* what it reads failing is bad input; finish tells its own from a write */
     int rc = lcac_config_load_types(o->types, &types, err, sizeof err) == 0 &&
-                     build_heights(o, &types, &db, &cover, err, sizeof err) == 0 &&
-                     finish(o, &db, &cover, &fdb, &have_fdb, err, sizeof err) == 0
-                 ? 0
-                 : 1;
+                     build_heights(o, &types, &db, &cover, err, sizeof err) == 0
+                 ? finish(o, &db, &cover, &fdb, &have_fdb, err, sizeof err)
+                 : LCAC_EXIT_INPUT;
     if (rc != 0 && err[0])
         fprintf(stderr, "lcac-terrain: %s\n", err);
     if (have_fdb)
@@ -590,9 +599,7 @@ int main(int argc, char **argv)
             lcac_print_version(stdout, "lcac-terrain");
         else if (args > 0)
             usage(stdout);
-        else
-            fputs("Try 'lcac-terrain --help'.\n", stderr);
-        return args > 0 ? 0 : 2;
+        return args > 0 ? LCAC_EXIT_OK : LCAC_EXIT_USAGE;
     }
     const int rc = o.demo_dem ? make_demo(&o) : generate(&o);
     GDALDestroyDriverManager();

@@ -9,9 +9,14 @@
  * degrees, the slope exaggerated so 1:40 ground shows) and brightened
  * with altitude; special features are red circles, collision volumes
  * dark ones.  The image is drawn into a GDAL MEM dataset and copied out
- * with the PNG driver; row 0 is the north edge.
+ * with the PNG driver; row 0 is the north edge.  A reader's map of it,
+ * with axes, legend and scales, is drawn beside it by gnuplot
+ * (picture_map.h); the type colours are picture_colour.c's, which the
+ * map's legend shares.
  */
 #include "terrain_gen.h"
+#include "picture_colour.h"
+#include "picture_map.h"
 #include "tg_error.h"
 
 #include <ctype.h>
@@ -30,9 +35,7 @@
 #define PICTURE_RELIEF 4.0 /* slope exaggeration of the hillshade */
 #define PICTURE_DOT_PX 2.5 /* circles smaller than this are drawn as dots */
 
-typedef struct rgb {
-    double r, g, b;
-} rgb;
+typedef lcac_rgb rgb;
 
 /* An image in three planes (GDAL band order), and how it maps to NED. */
 typedef struct canvas {
@@ -40,28 +43,6 @@ typedef struct canvas {
     uint8_t *plane[3];
     double north_ft, west_ft, ft_per_px; /* the top-left corner */
 } canvas;
-
-/* The colour of a type, by name; others from a palette by index. */
-static rgb type_colour(const lcac_terrain_types *t, int type)
-{
-    static const struct {
-        const char *name;
-        rgb c;
-    } named[] = {{"water", {40, 90, 200}},
-                 {"sand", {225, 205, 120}},
-                 {"grass", {80, 155, 60}},
-                 {"marsh", {120, 125, 50}},
-                 {"concrete", {165, 165, 165}}};
-    static const rgb palette[] = {{200, 120, 80}, {150, 90, 160}, {90, 160, 160}, {200, 170, 60}};
-    if (type < 0 || type >= t->n_types)
-        return (rgb){0, 0, 0};
-    for (size_t k = 0; k < sizeof named / sizeof named[0]; k++)
-        if (strcmp(t->types[type].name, named[k].name) == 0)
-            return named[k].c;
-    if (t->types[type].is_water)
-        return named[0].c;
-    return palette[type % (int)(sizeof palette / sizeof palette[0])];
-}
 
 /* Hillshade of a slope, 1 on flat ground: the cosine between the normal
  * and a light from azimuth 315 degrees, elevation 45, over that of flat. */
@@ -112,7 +93,7 @@ static void paint_terrain(canvas *cv, const lcac_terrain_db *db)
         for (int x = 0; x < cv->w; x++) {
             lcac_terrain_query(db, cv->north_ft - (y + 0.5) * cv->ft_per_px,
                                cv->west_ft + (x + 0.5) * cv->ft_per_px, &g);
-            const rgb base = type_colour(&db->types, g.type);
+            const rgb base = lcac_picture_type_colour(&db->types, g.type);
             const double height = span > 0.0 ? (g.alt_ft - lo) / span : 0.5;
             const double k =
                 (0.35 + 0.65 * hillshade(g.dalt_dnorth, g.dalt_deast)) * (0.8 + 0.35 * height);
@@ -218,9 +199,10 @@ static int write_png(const char *path, const canvas *cv, char *err, size_t err_s
     return rc;
 }
 
-/* Contract in terrain_gen.h. */
-int lcac_picture_write(const char *path, const lcac_terrain_db *db, const lcac_picture_options *o,
-                       int *width_px, int *height_px, char *err, size_t err_size)
+/* Contract in picture_map.h. */
+int lcac_picture_raster_write(const char *path, const lcac_terrain_db *db,
+                              const lcac_picture_options *o, int *width_px, int *height_px,
+                              char *err, size_t err_size)
 {
     const int scale = choose_scale(db, o, err, err_size);
     if (scale < 0)
@@ -242,4 +224,13 @@ int lcac_picture_write(const char *path, const lcac_terrain_db *db, const lcac_p
         *height_px = cv.h;
     canvas_free(&cv);
     return rc;
+}
+
+/* Contract in terrain_gen.h; the annotated map beside it, picture_map.h. */
+int lcac_picture_write(const char *path, const lcac_terrain_db *db, const lcac_picture_options *o,
+                       int *width_px, int *height_px, char *err, size_t err_size)
+{
+    if (lcac_picture_raster_write(path, db, o, width_px, height_px, err, err_size) != 0)
+        return -1;
+    return lcac_picture_map_beside(path, db, o, err, err_size);
 }

@@ -261,8 +261,11 @@ typedef struct lcac_picture_options {
  * hillshaded (light from the north-west, relief exaggerated 4 times) and
  * brightened with altitude; special features as red circles (filled dots
  * when under 2.5 px), collision volumes as dark outlines.  No world file.
- * *width_px and *height_px (may be NULL) receive the size.  Errors: the
- * picture larger than max_px at 1 px per cell, the file not writable.
+ * *width_px and *height_px (may be NULL) receive the size.  When gnuplot
+ * is on PATH it also draws FILE-map.png beside it: the same ground with a
+ * legend of the types, a height scale, a scale bar, a north arrow and
+ * north/east coordinates (picture_map.h).  Errors: the picture larger than
+ * max_px at 1 px per cell, the file not writable, gnuplot failing.
  */
 int lcac_picture_write(const char *path, const lcac_terrain_db *db, const lcac_picture_options *o,
                        int *width_px, int *height_px, char *err, size_t err_size);

@@ -31,6 +31,19 @@ int lcac_world_load(lcac_world *w, const char *scenario, char *err, size_t err_s
     return 0;
 }
 
+int lcac_world_set_duration(lcac_world *w, double duration_s, char *err, size_t err_size)
+{
+    if (duration_s <= 0.0)
+        return 0;
+    w->scenario.duration_s = duration_s;
+    w->frames = lcac_sim_frame_count(&w->scenario);
+    if (w->frames < 1) {
+        snprintf(err, err_size, "scenario '%s' has no frame in %g s", w->scenario.name, duration_s);
+        return -1;
+    }
+    return 0;
+}
+
 int lcac_scenario_mass(const lcac_craft_params *craft, const lcac_scenario *sc,
                        lcac_mass_props *mass, char *err, size_t err_size)
 {

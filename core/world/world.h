@@ -37,6 +37,12 @@ typedef struct lcac_world {
  * lcac_world_destroy frees what was loaded either way. */
 int lcac_world_load(lcac_world *w, const char *scenario, char *err, size_t err_size);
 
+/* The run's length given on the command line (--duration) over the
+ * scenario's, as lcac-sim and every federate of a run take it, and the
+ * frames it holds; duration_s <= 0 leaves the scenario's.  0, or -1 with
+ * "scenario 'NAME' has no frame in S s" in err. */
+int lcac_world_set_duration(lcac_world *w, double duration_s, char *err, size_t err_size);
+
 /* The craft's mass properties at the scenario's gross weight and CG shift
  * (lcac_mass_props_from_weight).  0, or -1 with "scenario 'NAME': bad
  * weight W lbf" in err. */

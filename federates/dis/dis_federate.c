@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fed_world.h"
 #include "dis_entity.h"
 #include "dis_reckon.h"
 #include "dis_udp.h"
@@ -156,7 +157,7 @@ int lcac_dis_federate(const lcac_fed_options *o, const lcac_dis_options *d, char
                       size_t err_size)
 {
     dis_fed g = {.o = o, .d = d, .udp = {.sock = -1}};
-    int rc = lcac_world_load(&g.world, o->scenario, err, err_size) != 0 ||
+    int rc = lcac_fed_world_load(&g.world, o, err, err_size) != 0 ||
                      dis_open(&g, err, err_size) != 0
                  ? -1
                  : 0;

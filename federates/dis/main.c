@@ -1,10 +1,12 @@
 /*
- * lcac-dis: the DIS gateway federate (dis_federate.h).  Exit 0 on a clean
- * finish, 1 on an error, 2 on a usage error.
+ * lcac-dis: the DIS gateway federate (dis_federate.h).  Exit statuses:
+ * lcac/exit_codes.h.
  */
 #include <stdio.h>
 
 #include "dis_federate.h"
+#include "fed_world.h"
+#include "lcac/exit_codes.h"
 
 int main(int argc, char **argv)
 {
@@ -13,16 +15,18 @@ int main(int argc, char **argv)
     lcac_dis_options_default(&d);
     char err[512];
     if (lcac_dis_take_options(&argc, argv, &d, err, sizeof err) != 0) {
-        fprintf(stderr, "lcac-dis: %s (try --help)\n", err);
-        return 2;
+        return lcac_usage_error(argv[0], "%s", err);
     }
     lcac_fed_options o;
     const int rc = lcac_fed_parse_args(argc, argv, "dis", lcac_dis_usage, &o);
     if (rc != 0)
-        return rc > 0 ? 0 : 2;
+        return rc > 0 ? LCAC_EXIT_OK : LCAC_EXIT_USAGE;
+    const int world = lcac_fed_check_world(&o);
+    if (world != LCAC_EXIT_OK)
+        return world;
     if (lcac_dis_federate(&o, &d, err, sizeof err) != 0) {
-        fprintf(stderr, "lcac-dis: %s\n", err);
-        return 1;
+        lcac_fed_log_options(&o, LCAC_LOG_ERROR, "%s", err);
+        return LCAC_EXIT_FAILED;
     }
-    return 0;
+    return LCAC_EXIT_OK;
 }

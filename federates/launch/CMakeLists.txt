@@ -6,17 +6,19 @@
 add_library(lcac_launch_child STATIC launch/child.c)
 target_include_directories(lcac_launch_child PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/launch)
 target_compile_definitions(lcac_launch_child PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(lcac_launch_child PUBLIC lcac_fed_base)
+target_link_libraries(lcac_launch_child PUBLIC lcac_fed_base PRIVATE lcac_data_dir)
 
 # lcac-federation: the one-command run (lcac_federation.c; its command line
-# fedl_args.c, its federates fedl_federate.c, its summary and plots
-# fedl_summary.c).
+# fedl_args.c, its federates fedl_federate.c, its summary fedl_summary.c,
+# its plots fedl_plot*.c, drawn on lcac-terrain's map of the ground).
 add_executable(lcac-federation launch/lcac_federation.c launch/fedl_args.c
-  launch/fedl_federate.c launch/fedl_summary.c launch/cpu_plan.c)
+  launch/fedl_federate.c launch/fedl_summary.c launch/cpu_plan.c launch/fedl_plots.c
+  launch/fedl_plot_track.c launch/fedl_plot_data.c launch/fedl_plot_footprints.c
+  launch/fedl_plot_script.c launch/fedl_plot_csv.c)
 target_compile_definitions(lcac-federation PRIVATE _POSIX_C_SOURCE=200809L)
 # lcac_fed_recorder: the summary counts the recording's refused samples.
 target_link_libraries(lcac-federation PRIVATE lcac_fedrt lcac_world lcac_fed_recorder
-  lcac_launch_child lcac_version)
+  lcac_launch_child lcac_version lcac_terrain_gen)
 install(TARGETS lcac-federation)
 
 # lcac-host: several federates as threads of one process (lcac_host.c).

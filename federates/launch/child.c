@@ -4,6 +4,8 @@
  */
 #include "child.h"
 
+#include "lcac/data_dir.h"
+
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
@@ -110,16 +112,7 @@ char **lcac_child_environ_with(char *assignment)
 
 int lcac_child_exe_dir(char *dir, size_t size)
 {
-    char exe[PATH_MAX];
-    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n <= 0)
-        return -1;
-    exe[n] = '\0';
-    char *slash = strrchr(exe, '/');
-    if (!slash)
-        return -1;
-    *slash = '\0';
-    return snprintf(dir, size, "%s", exe) < (int)size ? 0 : -1;
+    return lcac_program_dir(dir, size);
 }
 
 int lcac_child_run(const char *file, char *const argv[])

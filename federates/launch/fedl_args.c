@@ -5,6 +5,7 @@
 #include "fedl_args.h"
 
 #include <errno.h>
+#include <stdarg.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdlib.h>
@@ -13,7 +14,20 @@
 
 #include "cpu_plan.h"
 #include "fed_rt.h"
+#include "lcac/exit_codes.h"
 #include "lcac/version.h"
+
+#define PROG "lcac-federation"
+
+void lcac_fedl_log(const lcac_fedl_options *o, enum lcac_log_level level, const char *fmt, ...)
+{
+    if ((int)level > o->log_level_value)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    lcac_log_vwrite(stderr, level, "launcher", PROG, fmt, ap);
+    va_end(ap);
+}
 
 void lcac_fedl_usage(FILE *f)
 {
@@ -25,13 +39,16 @@ void lcac_fedl_usage(FILE *f)
             "                       [--standby overland|motion|overland,motion]\n"
             "                       [--craft-count N] [--dis HOST:PORT [--dis-every-frame]]\n"
             "                       [--rt-priority N] [--spin-us US] [--pin]\n"
-            "                       [--cpu-latency-us US]\n"
+            "                       [--cpu-latency-us US] [--duration S]\n"
+            "                       [--log-level error|warning|info|debug]\n"
             "\n"
             "Runs the whole LCAC federation (scenario, weight, visual, media, propulsion,\n"
             "overland, motion, recorder) as processes on loopback and leaves in DIR the\n"
             "trajectory CSV, the SQLite recording, summary.txt and PNG plots.\n"
             "\n"
             "  --scenario NAME   built-in scenario or file (default beach)\n"
+            "  --duration S      the run's length, seconds (0 < S <= %d), over the scenario's:\n"
+            "                    every federate is given it\n"
             "  --mode MODE       lockstep (default) or realtime\n"
             "  --out DIR         output folder (default lcac-federation-out)\n"
             "  --domain N        DDS domain 0..232 (default 120 + pid %% 111)\n"
@@ -72,6 +89,8 @@ void lcac_fedl_usage(FILE *f)
             "  --cpu-latency-us US  every federate holds the CPUs' wake-up latency at US\n"
             "                    microseconds (0..%d; 0: idle CPUs poll instead of halting)\n"
             "                    while it runs (Linux PM QoS, %s; needs root)\n"
+            "  --log-level L     error, warning, info (default) or debug: this program's lines\n"
+            "                    and every federate's (logs/ROLE.log)\n"
             "  --help            this text\n"
             "  --version         the version and the git revision it was built from\n"
             "The scenario's instructor timeline (FREEZE with a hold, RESET) is applied by\n"
@@ -80,8 +99,10 @@ void lcac_fedl_usage(FILE *f)
             "The federates are found beside this program (or in ../federates, or in\n"
             "$LCAC_FEDERATES_DIR).  With LCAC_URI_DIR set (deploy/security/make-pki.sh's\n"
             "folder) each federate ROLE runs with CYCLONEDDS_URI=file://$LCAC_URI_DIR/ROLE.xml\n"
-            "and this program with launcher.xml (DDS Security, one identity each).\n",
-            LCAC_FED_MAX_CRAFT, LCAC_FED_CPU_LATENCY_US_MAX, LCAC_FED_CPU_LATENCY_PATH);
+            "and this program with launcher.xml (DDS Security, one identity each).\n"
+            "%s",
+            LCAC_FED_MAX_DURATION_S, LCAC_FED_MAX_CRAFT, LCAC_FED_CPU_LATENCY_US_MAX,
+            LCAC_FED_CPU_LATENCY_PATH, LCAC_EXIT_CODES_HELP);
 }
 
 int lcac_fedl_any_standby(const lcac_fedl_options *o)
@@ -100,8 +121,7 @@ static int integer_option(const char *name, const char *arg, long lo, long hi, l
     errno = 0;
     const long x = strtol(arg, &end, 10);
     if (end == arg || *end != '\0' || errno == ERANGE || x < lo || x > hi) {
-        fprintf(stderr, "lcac-federation: --%s: an integer %ld..%ld, got '%s'\n", name, lo, hi,
-                arg);
+        lcac_usage_error(PROG, "--%s: an integer %ld..%ld, got '%s'", name, lo, hi, arg);
         return -1;
     }
     if (v)
@@ -116,7 +136,7 @@ static int seconds_option(const char *name, const char *arg, double *v)
     char *end;
     const double x = strtod(arg, &end);
     if (end == arg || *end != '\0' || !(x > 0.0) || !isfinite(x)) {
-        fprintf(stderr, "lcac-federation: --%s: seconds > 0, got '%s'\n", name, arg);
+        lcac_usage_error(PROG, "--%s: seconds > 0, got '%s'", name, arg);
         return -1;
     }
     *v = x;
@@ -131,7 +151,7 @@ static int choice_option(const char *name, const char *arg, const char *a, const
         return 0;
     if (strcmp(arg, b) == 0)
         return 1;
-    fprintf(stderr, "lcac-federation: --%s: %s or %s, got '%s'\n", name, a, b, arg);
+    lcac_usage_error(PROG, "--%s: %s or %s, got '%s'", name, a, b, arg);
     return -1;
 }
 
@@ -142,8 +162,7 @@ static int standby_option(const char *arg, lcac_fedl_options *o)
     o->standby[LCAC_FEDL_OVERLAND] = both || strcmp(arg, "overland") == 0;
     o->standby[LCAC_FEDL_MOTION] = both || strcmp(arg, "motion") == 0;
     if (!lcac_fedl_any_standby(o)) {
-        fprintf(stderr, "lcac-federation: --standby: overland, motion or overland,motion, "
-                "got '%s'\n", arg);
+        lcac_usage_error(PROG, "--standby: overland, motion or overland,motion, got '%s'", arg);
         return -1;
     }
     return 0;
@@ -159,7 +178,7 @@ static int choice_options(int ch, char *arg, lcac_fedl_options *o)
     case 'g':
         o->stagger_s = strtod(arg, &end);
         if (end == arg || *end != '\0' || !(o->stagger_s >= 0.0 && o->stagger_s <= 60.0)) {
-            fprintf(stderr, "lcac-federation: --stagger: seconds in [0, 60], got '%s'\n", arg);
+            lcac_usage_error(PROG, "--stagger: seconds in [0, 60], got '%s'", arg);
             return -1;
         }
         break;
@@ -185,6 +204,33 @@ static int choice_options(int ch, char *arg, lcac_fedl_options *o)
     return c < 0 ? -1 : 0;
 }
 
+/* --duration S and --log-level LEVEL, checked as a federate checks them
+ * and passed on to every federate as they are: 0, or -1 with a message. */
+static int run_options(int ch, const char *arg, lcac_fedl_options *o)
+{
+    if (ch == 'G') {
+        enum lcac_log_level level;
+        if (lcac_log_level_parse(arg, &level) != 0) {
+            lcac_usage_error(PROG, "--log-level: %s, got '%s'", LCAC_LOG_LEVELS, arg);
+            return -1;
+        }
+        o->log_level = arg;
+        o->log_level_value = (int)level;
+        return 0;
+    }
+    char *end;
+    errno = 0;
+    const double d = strtod(arg, &end);
+    if (errno || end == arg || *end != '\0' || !(d > 0.0) || d > LCAC_FED_MAX_DURATION_S) {
+        lcac_usage_error(PROG, "--duration: seconds in (0, %d], got '%s'",
+                         LCAC_FED_MAX_DURATION_S, arg);
+        return -1;
+    }
+    o->duration = arg;
+    o->duration_s = d;
+    return 0;
+}
+
 /* The options that take a name, a count or a number of seconds, and
  * those passed on to the federates as they are once checked (NULL for
  * integer_option's value): 0, or -1 with a message on stderr. */
@@ -194,8 +240,7 @@ static int value_options(int ch, char *arg, lcac_fedl_options *o)
     switch (ch) {
     case 'e':
         if (!arg[0] || strlen(arg) >= sizeof o->exercise) {
-            fprintf(stderr, "lcac-federation: --exercise: 1 to %zu characters\n",
-                    sizeof o->exercise - 1);
+            lcac_usage_error(PROG, "--exercise: 1 to %zu characters", sizeof o->exercise - 1);
             return -1;
         }
         snprintf(o->exercise, sizeof o->exercise, "%s", arg);
@@ -229,12 +274,14 @@ static int value_options(int ch, char *arg, lcac_fedl_options *o)
         o->timeout_given = 1;
         return seconds_option("timeout", arg, &o->timeout_s);
     case 'J': return seconds_option("input-timeout", arg, &o->input_timeout_s);
+    case 'T': return run_options(ch, arg, o);
+    case 'G': return run_options(ch, arg, o);
     default: return -1;
     }
 }
 
 /* One option of getopt_long's: 0, 1 for --help, 2 for --version, or -1
- * (a message on stderr, getopt's own for an unknown option). */
+ * (a message on stderr). */
 static int take_option(int ch, char *arg, lcac_fedl_options *o)
 {
     switch (ch) {
@@ -256,34 +303,34 @@ static int take_option(int ch, char *arg, lcac_fedl_options *o)
 static int check_options(lcac_fedl_options *o)
 {
     if (lcac_fedl_any_standby(o) && o->threads) {
-        fprintf(stderr, "lcac-federation: --standby needs --hosting processes\n");
+        lcac_usage_error(PROG, "--standby needs --hosting processes");
         return -1;
     }
     if (lcac_fedl_any_standby(o) && o->craft_count > 1) {
-        fprintf(stderr, "lcac-federation: --standby runs one craft: not with --craft-count %d\n",
-                o->craft_count);
+        lcac_usage_error(PROG, "--standby runs one craft: not with --craft-count %d",
+                         o->craft_count);
         return -1;
     }
     if (o->solver && o->threads) {
-        fprintf(stderr, "lcac-federation: --solver needs --hosting processes\n");
+        lcac_usage_error(PROG, "--solver needs --hosting processes");
         return -1;
     }
     if (o->dis_every_frame && !o->dis) {
-        fprintf(stderr, "lcac-federation: --dis-every-frame needs --dis HOST:PORT\n");
+        lcac_usage_error(PROG, "--dis-every-frame needs --dis HOST:PORT");
         return -1;
     }
     if (o->dis && (!strrchr(o->dis, ':') || strrchr(o->dis, ':') == o->dis)) {
-        fprintf(stderr, "lcac-federation: --dis: HOST:PORT, got '%s'\n", o->dis);
+        lcac_usage_error(PROG, "--dis: HOST:PORT, got '%s'", o->dis);
         return -1;
     }
     if (o->dis && o->threads) {
-        fprintf(stderr, "lcac-federation: --dis needs --hosting processes\n");
+        lcac_usage_error(PROG, "--dis needs --hosting processes");
         return -1;
     }
     char pin_err[160];
     if (o->pin && lcac_cpu_plan(o->pin_path, sizeof o->pin_path, o->pin_rest, sizeof o->pin_rest,
                                 pin_err, sizeof pin_err) != 0) {
-        fprintf(stderr, "lcac-federation: %s\n", pin_err);
+        lcac_usage_error(PROG, "--pin: %s", pin_err);
         return -1;
     }
     return 0;
@@ -303,20 +350,27 @@ int lcac_fedl_parse_args(int argc, char **argv, lcac_fedl_options *o)
         {"pin", no_argument, NULL, 'I'},            {"cpu-latency-us", required_argument, NULL, 'L'},
         {"input-timeout", required_argument, NULL, 'J'}, {"dis", required_argument, NULL, 'D'},
         {"dis-every-frame", no_argument, NULL, 'E'}, {"version", no_argument, NULL, 'V'},
+        {"duration", required_argument, NULL, 'T'}, {"log-level", required_argument, NULL, 'G'},
         {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (lcac_fedl_options){.scenario = "beach", .out = "lcac-federation-out",
                              .mode = "lockstep", .domain = (int)(120 + pid % 111),
-                             .timeout_s = 600.0, .craft_count = 1};
+                             .timeout_s = 600.0, .craft_count = 1,
+                             .log_level_value = LCAC_LOG_LEVEL_DEFAULT};
     snprintf(o->exercise, sizeof o->exercise, "lcac-%ld", pid);
     int ch;
-    while ((ch = getopt_long(argc, argv, "s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
+    opterr = 0; /* the messages in lcac_usage_error's wording */
+    while ((ch = getopt_long(argc, argv, ":s:m:o:d:e:rt:h", longopts, NULL)) != -1) {
+        if (ch == '?' || ch == ':') {
+            lcac_option_error(PROG, ch, argv[optind - 1], optopt);
+            return -1;
+        }
         const int taken = take_option(ch, optarg, o);
         if (taken != 0)
             return taken;
     }
     if (optind < argc) {
-        fprintf(stderr, "lcac-federation: unexpected argument '%s'\n", argv[optind]);
+        lcac_usage_error(PROG, "unexpected argument '%s'", argv[optind]);
         return -1;
     }
     return check_options(o);

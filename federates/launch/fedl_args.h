@@ -36,7 +36,16 @@ typedef struct lcac_fedl_options {
     double input_timeout_s;     /* --input-timeout S, each federate's --timeout; 0: the default */
     const char *dis;            /* --dis HOST:PORT: the DIS gateway's destination; NULL: none */
     int dis_every_frame;        /* --dis-every-frame: its PDUs every frame */
+    const char *duration;       /* --duration S: passed on to every federate; NULL the scenario's */
+    double duration_s;          /* its value; 0 none */
+    const char *log_level;      /* --log-level LEVEL: passed on to every federate; NULL the default */
+    int log_level_value;        /* an lcac_log_level: this program's own lines */
 } lcac_fedl_options;
+
+/* One of lcac-federation's own lines (lcac/log.h), "[launcher
+ * lcac-federation]", at o's --log-level. */
+void lcac_fedl_log(const lcac_fedl_options *o, enum lcac_log_level level, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 
 /* The --help text, to f. */
 void lcac_fedl_usage(FILE *f);
@@ -45,7 +54,8 @@ void lcac_fedl_usage(FILE *f);
  * argv into *o, the defaults where an option is not given (the domain
  * 120 + pid % 111 and the exercise lcac-PID, so that concurrent runs do
  * not meet).  0; 1 for --help; 2 for --version; -1 with a message on
- * stderr for a bad option or a combination the run cannot honour.
+ * stderr (lcac_usage_error's) for a bad option or a combination the run
+ * cannot honour.
  */
 int lcac_fedl_parse_args(int argc, char **argv, lcac_fedl_options *o);
 

@@ -12,6 +12,7 @@
 
 #include "cpu_plan.h"
 #include "fedl_args.h"
+#include "lcac/log.h"
 
 /* lcac_fedl_role follows lcac_fed_roles' order (fed_roles.h). */
 _Static_assert(LCAC_FEDL_NROLES == LCAC_FED_N_ROLES, "one enum value per federation role");
@@ -58,7 +59,8 @@ int lcac_fedl_role_uri(const char *role, char *uri, size_t size)
         return -1;
     if (snprintf(uri, size, "file://%s/%s.xml", dir, role) >= (int)size ||
         access(uri + strlen("file://"), R_OK) != 0) {
-        fprintf(stderr, "lcac-federation: LCAC_URI_DIR: cannot read %s/%s.xml\n", dir, role);
+        lcac_log_write(stderr, LCAC_LOG_ERROR, "launcher", "lcac-federation",
+                       "LCAC_URI_DIR: cannot read %s/%s.xml", dir, role);
         return -2;
     }
     return 0;
@@ -104,6 +106,10 @@ static void run_args(federate_argv *a, const lcac_fedl_options *o, const lcac_fe
     push_option(a, "--exercise", o->exercise);
     push_option(a, "--mode", o->mode);
     push_option(a, "--scenario", o->scenario);
+    if (o->duration) /* every federate counts the same frames */
+        push_option(a, "--duration", o->duration);
+    if (o->log_level)
+        push_option(a, "--log-level", o->log_level);
     push_option(a, "--timeout", a->timeout);
     push_option(a, "--save-dir", a->saves);
     if (o->craft_count > 1) { /* one craft: the argv of before, unchanged */
@@ -177,7 +183,7 @@ int lcac_fedl_spawn(const lcac_fedl_options *o, lcac_fedl_federate *f, const cha
     char log[PATH_MAX], err[PATH_MAX + 64];
     if (snprintf(log, sizeof log, "%s/%s.log", logs_dir, lcac_fedl_federate_name(f)) >=
         (int)sizeof log) {
-        fprintf(stderr, "lcac-federation: the log folder's name is too long\n");
+        lcac_fedl_log(o, LCAC_LOG_ERROR, "the log folder's name is too long");
         return -1;
     }
     federate_argv a = {.n = 0};
@@ -194,7 +200,7 @@ int lcac_fedl_spawn(const lcac_fedl_options *o, lcac_fedl_federate *f, const cha
     const int rc = lcac_child_spawn(&f->proc, program, a.v, env, log, err, sizeof err);
     free(env);
     if (rc != 0)
-        fprintf(stderr, "lcac-federation: %s\n", err);
+        lcac_fedl_log(o, LCAC_LOG_ERROR, "%s", err);
     return rc;
 }
 

@@ -1,6 +1,6 @@
 /*
- * fedl_summary.c - lcac-federation's summary.txt and plots of a run
- * (fedl_summary.h).
+ * fedl_summary.c - lcac-federation's summary.txt of a run (fedl_summary.h;
+ * the plots are fedl_plots.c).
  */
 #include "fedl_summary.h"
 
@@ -10,7 +10,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "child.h"
 #include "rec_refused.h"
@@ -170,75 +169,4 @@ void lcac_fedl_write_summary(const lcac_fedl_options *o, long long frames,
     if (strcmp(o->mode, "realtime") == 0)
         summary_realtime(f, kids, n, first_late);
     fclose(f);
-}
-
-/* 1 when prog is an executable in a folder of $PATH. */
-static int on_path(const char *prog)
-{
-    const char *path = getenv("PATH");
-    if (!path)
-        return 0;
-    char dir[PATH_MAX];
-    while (*path) {
-        size_t len = strcspn(path, ":");
-        snprintf(dir, sizeof dir, "%.*s/%s", (int)len, path, prog);
-        if (len > 0 && access(dir, X_OK) == 0)
-            return 1;
-        path += len + (path[len] == ':');
-    }
-    return 0;
-}
-
-/* plots.gp, over csv: the trajectory, the pressures and the attitude. */
-static int write_plot_script(const char *gp, const char *csv, const char *scenario)
-{
-    FILE *f = fopen(gp, "w");
-    if (!f) {
-        fprintf(stderr, "lcac-federation: cannot write %s: %s\n", gp, strerror(errno));
-        return -1;
-    }
-    fprintf(f,
-            "# lcac-federation's plots of %s (run: cd DIR && gnuplot plots.gp)\n"
-            "set datafile separator ','\n"
-            "set key autotitle columnhead\n"
-            "set grid\n"
-            "set terminal pngcairo size 1000,700 noenhanced\n"
-            "set output 'trajectory.png'\n"
-            "set title 'Trajectory over the terrain (%s)'\n"
-            "set xlabel 'east, ft'; set ylabel 'north, ft'; set size ratio -1\n"
-            "plot '%s' using 4:3 with lines lw 2 title 'CG'\n"
-            "set size noratio\n"
-            "set output 'pressures.png'\n"
-            "set title 'Pressures'; set xlabel 't, s'; set ylabel 'gauge pressure, lb/ft^2'\n"
-            "plot for [c=15:18] '%s' using 2:c with lines\n"
-            "set output 'attitude.png'\n"
-            "set title 'Attitude'; set ylabel 'angle, deg'\n"
-            "plot '%s' using 2:($6*180/pi) with lines title 'roll', "
-            "'' using 2:($7*180/pi) with lines title 'pitch', "
-            "'' using 2:($8*180/pi) with lines title 'yaw'\n",
-            csv, scenario, csv, csv, csv);
-    fclose(f);
-    return 0;
-}
-
-void lcac_fedl_plots(const lcac_fedl_options *o)
-{
-    if (!on_path("gnuplot")) {
-        fprintf(stderr, "lcac-federation: gnuplot is not on PATH: no plots\n");
-        return;
-    }
-    char gp[PATH_MAX];
-    snprintf(gp, sizeof gp, "%s/plots.gp", o->out);
-    /* many craft: the plots of craft 1 (every craft flies the same) */
-    const char *csv = o->craft_count > 1 ? "trajectory-craft-1.csv" : "trajectory.csv";
-    if (write_plot_script(gp, csv, o->scenario) != 0)
-        return;
-    /* gnuplot reads its script from DIR: run it there through sh -c "cd". */
-    char cmd[PATH_MAX + 64];
-    snprintf(cmd, sizeof cmd, "cd '%s' && gnuplot plots.gp", o->out);
-    char *argv[] = {"sh", "-c", cmd, NULL};
-    if (lcac_child_run("sh", argv) != 0)
-        fprintf(stderr, "lcac-federation: gnuplot failed on %s\n", gp);
-    else
-        fprintf(stderr, "lcac-federation: plots: %s/{trajectory,pressures,attitude}.png\n", o->out);
 }

@@ -1,6 +1,6 @@
 /*
  * fedl_summary.h - what lcac-federation leaves of a run beside the
- * recorder's files: summary.txt and the plots.
+ * recorder's files: summary.txt (here) and the plots (fedl_plots.h).
  *
  * summary.txt is read by the tests and the benchmarks line by line (the
  * "federates:" block as one), so its layout is kept as it is.
@@ -10,6 +10,7 @@
 
 #include "fedl_args.h"
 #include "fedl_federate.h"
+#include "fedl_plots.h" /* the plots, which lcac-federation makes after the summary */
 
 /*
  * OUT/summary.txt: the run's options, the frames expected and recorded,
@@ -21,10 +22,5 @@
 void lcac_fedl_write_summary(const lcac_fedl_options *o, long long frames,
                              const lcac_fedl_federate *kids, int n, double wall_s,
                              double frozen_s);
-
-/* OUT/plots.gp over the trajectory CSV and, when gnuplot is on PATH, the
- * PNGs it draws (trajectory, pressures, attitude); a message on stderr
- * either way. */
-void lcac_fedl_plots(const lcac_fedl_options *o);
 
 #endif

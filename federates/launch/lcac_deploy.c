@@ -44,10 +44,25 @@
 #include "child.h"
 #include "deploy_manifest.h"
 #include "lcac/config.h"
+#include "lcac/exit_codes.h"
+#include "lcac/log.h"
 #include "lcac/version.h"
 #include "run_files.h"
 
+#define PROG "lcac-deploy"
+
 /* snprintf that says whether it fitted: 0, or -1 when cut. */
+/* One of this program's lines, "[launcher lcac-deploy]" (lcac/log.h). */
+static void deploy_log(enum lcac_log_level level, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+static void deploy_log(enum lcac_log_level level, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    lcac_log_vwrite(stderr, level, "launcher", PROG, fmt, ap);
+    va_end(ap);
+}
+
 static int fit(char *buf, size_t size, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 static int fit(char *buf, size_t size, const char *fmt, ...)
 {
@@ -112,8 +127,9 @@ static void usage(FILE *f)
             "                     and start nothing\n"
             "  --help             this text\n"
             "  --version          the version and the git revision it was built from\n"
-            "Exit status: 0 every federate exited 0; 1 one did not; 2 usage or manifest error.\n",
-            KILL_GRACE_S);
+            "%s"
+            "Here 1: a federate did not exit 0; 3: the manifest or its scenario does not load.\n",
+            KILL_GRACE_S, LCAC_EXIT_CODES_HELP);
 }
 
 /* 0 to run, 1 for --help, 2 for --version, -1 for a usage error (message written). */
@@ -135,7 +151,7 @@ static int parse_args(int argc, char **argv, options *o)
         case 'f': o->manifest = optarg; break;
         case 'H':
             if (!optarg[0] || strlen(optarg) >= sizeof o->host) {
-                fprintf(stderr, "lcac-deploy: --host: 1 to %zu characters\n", sizeof o->host - 1);
+                lcac_usage_error(PROG, "--host: 1 to %zu characters", sizeof o->host - 1);
                 return -1;
             }
             snprintf(o->host, sizeof o->host, "%s", optarg);
@@ -147,7 +163,7 @@ static int parse_args(int argc, char **argv, options *o)
             o->timeout_s = strtod(optarg, &end);
             if (errno || end == optarg || *end != '\0' || !(o->timeout_s > 0.0) ||
                 !isfinite(o->timeout_s)) {
-                fprintf(stderr, "lcac-deploy: --timeout: seconds > 0, got '%s'\n", optarg);
+                lcac_usage_error(PROG, "--timeout: seconds > 0, got '%s'", optarg);
                 return -1;
             }
             break;
@@ -156,20 +172,17 @@ static int parse_args(int argc, char **argv, options *o)
         case 's': o->systemd_env = optarg; break;
         case 'h': return 1;
         case 'V': return 2;
-        case ':':
-            fprintf(stderr, "lcac-deploy: option '%s' needs a value\n", argv[optind - 1]);
-            return -1;
-        default:
-            fprintf(stderr, "lcac-deploy: unknown option '%s'\n", argv[optind - 1]);
+        default: /* ':' or '?' */
+            lcac_option_error(PROG, ch, argv[optind - 1], optopt);
             return -1;
         }
     }
     if (optind < argc) {
-        fprintf(stderr, "lcac-deploy: unexpected argument '%s'\n", argv[optind]);
+        lcac_usage_error(PROG, "unexpected argument '%s'", argv[optind]);
         return -1;
     }
     if (!o->manifest) {
-        fprintf(stderr, "lcac-deploy: --manifest FILE is required\n");
+        lcac_usage_error(PROG, "--manifest FILE is required");
         return -1;
     }
     if (!o->host_given) {
@@ -205,16 +218,16 @@ static int apply_environment(const lcac_deploy_manifest *m, const lcac_deploy_ho
         char *eq = strchr(name, '=');
         *eq = '\0';
         if (setenv(name, eq + 1, 1) != 0) {
-            fprintf(stderr, "lcac-deploy: cannot set %s: %s\n", name, strerror(errno));
+            deploy_log(LCAC_LOG_ERROR, "cannot set %s: %s", name, strerror(errno));
             return -1;
         }
     }
     if (lcac_deploy_host_uri(m, h, getenv("CYCLONEDDS_URI"), uri, uri_size) != 0) {
-        fprintf(stderr, "lcac-deploy: host %s: the CYCLONEDDS_URI is too long\n", h->name);
+        deploy_log(LCAC_LOG_ERROR, "host %s: the CYCLONEDDS_URI is too long", h->name);
         return -1;
     }
     if (uri[0] && setenv("CYCLONEDDS_URI", uri, 1) != 0) {
-        fprintf(stderr, "lcac-deploy: cannot set CYCLONEDDS_URI: %s\n", strerror(errno));
+        deploy_log(LCAC_LOG_ERROR, "cannot set CYCLONEDDS_URI: %s", strerror(errno));
         return -1;
     }
     return 0;
@@ -259,7 +272,7 @@ static void print_plan(const options *o, const lcac_deploy_manifest *m, const ch
 static int env_line(FILE *f, const char *name, const char *value)
 {
     if (strchr(value, '\'') || strchr(value, '\n')) {
-        fprintf(stderr, "lcac-deploy: %s holds a quote or a newline: not written\n", name);
+        deploy_log(LCAC_LOG_ERROR, "%s holds a quote or a newline: not written", name);
         return -1;
     }
     fprintf(f, "%s='%s'\n", name, value);
@@ -272,26 +285,25 @@ static int write_systemd_env(const options *o, const lcac_deploy_manifest *m,
 {
     char uri[LCAC_DEPLOY_URI_LEN];
     if (lcac_deploy_host_uri(m, h, NULL, uri, sizeof uri) != 0) {
-        fprintf(stderr, "lcac-deploy: host %s: the CYCLONEDDS_URI is too long\n", h->name);
+        deploy_log(LCAC_LOG_ERROR, "host %s: the CYCLONEDDS_URI is too long", h->name);
         return -1;
     }
     if (mkdir(o->systemd_env, 0755) != 0 && errno != EEXIST) {
-        fprintf(stderr, "lcac-deploy: cannot make %s: %s\n", o->systemd_env, strerror(errno));
+        deploy_log(LCAC_LOG_ERROR, "cannot make %s: %s", o->systemd_env, strerror(errno));
         return -1;
     }
     for (int k = 0; k < h->count; k++) {
         const lcac_deploy_federate *f = &m->federates[h->first + k];
         for (int j = 0; j < k; j++)
             if (strcmp(m->federates[h->first + j].role, f->role) == 0) {
-                fprintf(stderr,
-                        "lcac-deploy: host %s runs two %s federates: the unit template's instance "
-                        "is the role, so only one per host\n",
-                        h->name, f->role);
+                deploy_log(LCAC_LOG_ERROR,
+                           "host %s runs two %s federates: the unit template's instance is the "
+                           "role, so only one per host", h->name, f->role);
                 return -1;
             }
         char path[PATH_MAX], args[LCAC_DEPLOY_URI_LEN] = "";
         if (fit(path, sizeof path, "%s/%s.env", o->systemd_env, f->role) != 0) {
-            fprintf(stderr, "lcac-deploy: --systemd-env: the folder's name is too long\n");
+            deploy_log(LCAC_LOG_ERROR, "--systemd-env: the folder's name is too long");
             return -1;
         }
         /* everything after the four named options, as one word-split variable */
@@ -300,8 +312,8 @@ static int write_systemd_env(const options *o, const lcac_deploy_manifest *m,
         const int n = lcac_deploy_federate_argv(m, f, &s, argv);
         for (int i = 8; i < n; i++) {
             if (strpbrk(argv[i], " \t")) {
-                fprintf(stderr, "lcac-deploy: %s: the argument '%s' holds a space\n", f->name,
-                        argv[i]);
+                deploy_log(LCAC_LOG_ERROR, "%s: the argument '%s' holds a space", f->name,
+                           argv[i]);
                 return -1;
             }
             size_t used = strlen(args);
@@ -309,7 +321,7 @@ static int write_systemd_env(const options *o, const lcac_deploy_manifest *m,
         }
         FILE *out = fopen(path, "w");
         if (!out) {
-            fprintf(stderr, "lcac-deploy: cannot write %s: %s\n", path, strerror(errno));
+            deploy_log(LCAC_LOG_ERROR, "cannot write %s: %s", path, strerror(errno));
             return -1;
         }
         fprintf(out, "# lcac-federate@%s.service on host %s, from %s (lcac-deploy --systemd-env)\n",
@@ -327,7 +339,7 @@ static int write_systemd_env(const options *o, const lcac_deploy_manifest *m,
             rc |= env_line(out, name, eq + 1);
         }
         if (fclose(out) != 0 || rc != 0) {
-            fprintf(stderr, "lcac-deploy: %s not written whole\n", path);
+            deploy_log(LCAC_LOG_ERROR, "%s not written whole", path);
             return -1;
         }
         printf("%s\n", path);
@@ -343,7 +355,7 @@ static int spawn_child(const options *o, const char *dir, const lcac_deploy_mani
     char *argv[LCAC_DEPLOY_MAX_ARGV + 2];
     if (fit(program, sizeof program, "%s/lcac-%s", dir, c->f->role) != 0 ||
         (o->logs && fit(log, sizeof log, "%s/%s.log", o->logs, c->f->name) != 0)) {
-        fprintf(stderr, "lcac-deploy: the program's or the log's file name is too long\n");
+        deploy_log(LCAC_LOG_ERROR, "the program's or the log's file name is too long");
         return -1;
     }
     const int n = lcac_deploy_federate_argv(m, c->f, &s, args);
@@ -353,7 +365,7 @@ static int spawn_child(const options *o, const char *dir, const lcac_deploy_mani
     /* the host's environment is already this process's (apply_environment) */
     if (lcac_child_spawn(&c->proc, program, argv, NULL, o->logs ? log : NULL, err,
                          sizeof err) != 0) {
-        fprintf(stderr, "lcac-deploy: %s\n", err);
+        deploy_log(LCAC_LOG_ERROR, "%s", err);
         return -1;
     }
     return 0;
@@ -368,9 +380,9 @@ static void report_ended(const char *host, child *kids, int n, int *failed)
         if (!c->proc.done || c->reported)
             continue;
         char how[64];
-        fprintf(stderr, "lcac-deploy: host %s: %s (pid %ld) %s after %.2f s\n", host, c->f->name,
-                (long)c->proc.pid, lcac_child_exit_text(&c->proc, how, sizeof how),
-                c->proc.ended_s - c->proc.started_s);
+        deploy_log(LCAC_LOG_ERROR, "host %s: %s (pid %ld) %s after %.2f s", host, c->f->name,
+                   (long)c->proc.pid, lcac_child_exit_text(&c->proc, how, sizeof how),
+                   c->proc.ended_s - c->proc.started_s);
         c->reported = 1;
         if (!lcac_child_succeeded(&c->proc))
             *failed = 1;
@@ -397,8 +409,8 @@ static void check_stops(const options *o, const lcac_deploy_host *h, lcac_child_
     const double now = lcac_fed_monotonic_s();
     const int sig = deploy_signal;
     if (sig && *stopping != sig) {
-        fprintf(stderr, "lcac-deploy: host %s: %s: passing it on to the federates\n", h->name,
-                sig == SIGINT ? "SIGINT" : "SIGTERM");
+        deploy_log(LCAC_LOG_WARNING, "host %s: %s: passing it on to the federates", h->name,
+                   sig == SIGINT ? "SIGINT" : "SIGTERM");
         /* a stop already under way keeps its SIGKILL's time */
         if (lcac_child_set_stopping(set))
             lcac_child_set_signal(set, sig);
@@ -407,21 +419,21 @@ static void check_stops(const options *o, const lcac_deploy_host *h, lcac_child_
         *stopping = sig;
     }
     if (*failed && !*stopping) {
-        fprintf(stderr, "lcac-deploy: host %s: a federate failed: stopping the others\n",
-                h->name);
+        deploy_log(LCAC_LOG_ERROR, "host %s: a federate failed: stopping the others",
+                   h->name);
         lcac_child_set_stop(set, SIGTERM, now);
         *stopping = -1;
     }
     if (!*stopping && now - t0 > o->timeout_s) {
-        fprintf(stderr, "lcac-deploy: host %s: timeout after %.0f s: stopping the federates\n",
-                h->name, o->timeout_s);
+        deploy_log(LCAC_LOG_ERROR, "host %s: timeout after %.0f s: stopping the federates",
+                   h->name, o->timeout_s);
         lcac_child_set_stop(set, SIGTERM, now);
         *stopping = -2;
         *failed = 1;
     }
     if (lcac_child_set_kill_due(set, now))
-        fprintf(stderr, "lcac-deploy: host %s: still running %.0f s later: SIGKILL\n", h->name,
-                KILL_GRACE_S);
+        deploy_log(LCAC_LOG_WARNING, "host %s: still running %.0f s later: SIGKILL", h->name,
+                   KILL_GRACE_S);
 }
 
 /* Start the host's federates and wait for them; the exit status. */
@@ -444,8 +456,8 @@ static int run_host(const options *o, const char *dir, const lcac_deploy_manifes
             failed = 1;
             break;
         }
-    fprintf(stderr, "lcac-deploy: host %s: %d federates of exercise %s (domain %d, %s) started\n",
-            h->name, h->count, m->exercise, m->domain, m->mode);
+    deploy_log(LCAC_LOG_INFO, "host %s: %d federates of exercise %s (domain %d, %s) started",
+               h->name, h->count, m->exercise, m->domain, m->mode);
     lcac_child_set set;
     lcac_child_set_init(&set, procs, h->count, KILL_GRACE_S);
     int stopping = 0;
@@ -457,10 +469,12 @@ static int run_host(const options *o, const char *dir, const lcac_deploy_manifes
         check_stops(o, h, &set, &stopping, &failed, t0);
         lcac_child_poll_pause();
     }
-    fprintf(stderr, "lcac-deploy: host %s: %s after %.2f s\n", h->name,
-            failed || deploy_signal ? "done, not all federates succeeded" : "all federates exited 0",
-            lcac_fed_monotonic_s() - t0);
-    return failed || deploy_signal ? 1 : 0;
+    deploy_log(LCAC_LOG_ERROR, "host %s: %s after %.2f s", h->name,
+               failed || deploy_signal ? "done, not all federates succeeded" : "all federates exited 0",
+               lcac_fed_monotonic_s() - t0);
+    if (deploy_signal)
+        return LCAC_EXIT_INTERRUPTED;
+    return failed ? LCAC_EXIT_FAILED : LCAC_EXIT_OK;
 }
 
 /* Everything the federates will read (the built-in craft and types, the
@@ -472,7 +486,7 @@ static int scenario_check(const char *manifest, const char *scenario)
     char err[LCAC_ERR_LEN];
     lcac_run_files files;
     if (lcac_run_files_load(scenario, NULL, NULL, &files, err, sizeof err) != 0) {
-        fprintf(stderr, "lcac-deploy: %s: scenario %s: %s\n", manifest, scenario, err);
+        deploy_log(LCAC_LOG_ERROR, "%s: scenario %s: %s", manifest, scenario, err);
         return -1;
     }
     lcac_run_files_destroy(&files);
@@ -488,38 +502,37 @@ int main(int argc, char **argv)
             lcac_print_version(stdout, "lcac-deploy");
         else if (a > 0)
             usage(stdout);
-        else
-            fprintf(stderr, "lcac-deploy: try 'lcac-deploy --help'\n");
-        return a > 0 ? 0 : 2;
+        return a > 0 ? LCAC_EXIT_OK : LCAC_EXIT_USAGE;
     }
     lcac_deploy_manifest *m = calloc(1, sizeof *m);
     char err[1024];
     if (!m) {
-        fprintf(stderr, "lcac-deploy: out of memory\n");
+        deploy_log(LCAC_LOG_ERROR, "out of memory");
         return 2;
     }
     if (lcac_deploy_manifest_load(o.manifest, m, err, sizeof err) != 0) {
-        fprintf(stderr, "lcac-deploy: %s\n", err);
+        deploy_log(LCAC_LOG_ERROR, "%s", err);
         free(m);
-        return 2;
+        return LCAC_EXIT_INPUT;
     }
     if (scenario_check(o.manifest, m->scenario) != 0) {
         free(m);
-        return 2;
+        return LCAC_EXIT_INPUT;
     }
     const lcac_deploy_host *h = lcac_deploy_manifest_host(m, o.host);
     if (!h && (o.host_given || !o.check)) {
-        fprintf(stderr, "lcac-deploy: %s has no host '%s'; its hosts:", o.manifest, o.host);
+        char hosts[512] = "";
         for (int i = 0; i < m->nhosts; i++)
-            fprintf(stderr, " %s", m->hosts[i].name);
-        fprintf(stderr, "%s\n", o.host_given ? "" : " (give --host NAME)");
+            fit(hosts + strlen(hosts), sizeof hosts - strlen(hosts), " %s", m->hosts[i].name);
+        deploy_log(LCAC_LOG_ERROR, "%s has no host '%s'; its hosts:%s%s", o.manifest, o.host,
+                   hosts, o.host_given ? "" : " (give --host NAME)");
         free(m);
-        return 2;
+        return LCAC_EXIT_USAGE;
     }
     char dir[PATH_MAX];
     int rc = 0;
     if (programs_dir(&o, dir, sizeof dir) != 0) {
-        fprintf(stderr, "lcac-deploy: cannot tell where this program is: give --bin DIR\n");
+        deploy_log(LCAC_LOG_ERROR, "cannot tell where this program is: give --bin DIR");
         rc = 2;
     } else if (o.check) {
         print_plan(&o, m, dir);
@@ -531,12 +544,12 @@ int main(int argc, char **argv)
             char program[PATH_MAX];
             if (fit(program, sizeof program, "%s/lcac-%s", dir, m->federates[h->first + k].role) != 0 ||
                 access(program, X_OK) != 0) {
-                fprintf(stderr, "lcac-deploy: %s: %s (give --bin DIR)\n", program, strerror(errno));
+                deploy_log(LCAC_LOG_ERROR, "%s: %s (give --bin DIR)", program, strerror(errno));
                 rc = 2;
             }
         }
         if (rc == 0 && o.logs && mkdir(o.logs, 0755) != 0 && errno != EEXIST) {
-            fprintf(stderr, "lcac-deploy: cannot make %s: %s\n", o.logs, strerror(errno));
+            deploy_log(LCAC_LOG_ERROR, "cannot make %s: %s", o.logs, strerror(errno));
             rc = 2;
         }
         if (rc == 0)

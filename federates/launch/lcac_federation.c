@@ -20,8 +20,10 @@
  *                      exit status and counters
  *   logs/ROLE.log      each federate's stderr and stdout
  *   saves/NAME/        the instructor's SAVEs, one file per federate
- *   plots.gp, trajectory.png, pressures.png, attitude.png (gnuplot, when
- *   it is on PATH; else a message and no plots)
+ *   trajectory.png (the track over the terrain's map), heave_gap.png,
+ *   speed_heading.png, forces.png, pressures.png, attitude.png, with
+ *   plots.gp and plot-data/ that draw them again (gnuplot, when it is on
+ *   PATH; else a message and no plots; fedl_plots.c)
  *
  * Where the federates are: beside this program (build/federates/lcac-ROLE,
  * where the build puts both), else DIR_OF_EXE/../federates/lcac-ROLE; the
@@ -35,20 +37,28 @@
  * This file is the run: main, what is checked before the first federate
  * starts, the starts, and the watch over them (progress, failures, the
  * bound, signals).  The command line is fedl_args.c; each federate's
- * program, command line and status fedl_federate.c; the summary and the
- * plots fedl_summary.c; the processes themselves child.c, which
+ * program, command line and status fedl_federate.c; the summary
+ * fedl_summary.c, the plots fedl_plots.c; the processes themselves child.c, which
  * lcac-deploy shares.
+ *
+ * Its lines are the federates' format (lcac/log.h, "[launcher
+ * lcac-federation]"); the progress is a line rewritten with '\r' on a
+ * terminal only, else an info line each whole percent.  Exit statuses:
+ * lcac/exit_codes.h (3 a file of the run does not load, 4 the run's bound
+ * passed, 5 interrupted, 1 a federate failed).
  */
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
 #include <signal.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "child.h"
 #include "fed.h"
@@ -58,6 +68,7 @@
 #include "fedl_summary.h"
 #include "fom.h"
 #include "lcac/config.h"
+#include "lcac/exit_codes.h"
 #include "fedl_uri.h"
 #include "lcac/version.h"
 #include "run_files.h"
@@ -85,6 +96,8 @@ typedef struct federation_run {
     lcac_child_set set;
     int failed, timed_out, interrupted; /* why the federates were stopped */
     int last_pct; /* the progress shown: a percentage, -1 none yet, -2 "frozen" */
+    int tty;      /* stderr is a terminal: the progress is one line rewritten with '\r' */
+    int progress_open; /* a '\r' progress line is on the terminal, not ended yet */
     double t0;    /* lcac_fed_monotonic_s() at the first start */
     double frozen_s, last_poll_s; /* the time a federate was FROZEN, and the last poll */
 } federation_run;
@@ -93,15 +106,17 @@ typedef struct federation_run {
  * (the built-in craft and types, the scenario, its terrain database and
  * feature file) has loaded: a bad file is reported here, with its name and
  * line, before any federate starts.  -1 when one does not load. */
-static long long frames_of(const char *scenario)
+static long long frames_of(const lcac_fedl_options *o)
 {
     char err[LCAC_ERR_LEN];
     lcac_run_files files;
-    if (lcac_run_files_load(scenario, NULL, NULL, &files, err, sizeof err) != 0) {
-        fprintf(stderr, "lcac-federation: %s\n", err);
+    if (lcac_run_files_load(o->scenario, NULL, NULL, &files, err, sizeof err) != 0) {
+        lcac_fedl_log(o, LCAC_LOG_ERROR, "%s", err);
         return -1;
     }
-    const lcac_scenario *sc = &files.scenario;
+    lcac_scenario *sc = &files.scenario;
+    if (o->duration_s > 0.0) /* as every federate takes it (lcac_fed_world_load) */
+        sc->duration_s = o->duration_s;
     const long long run_ticks = lcac_sim_frame_count(sc) * LCAC_FRAME_TICKS;
     /* the instructor's timeline moves the run's origin (fed_run.h): a
      * reset at R to R, a restore at R of the save at S (origin O) to
@@ -140,7 +155,7 @@ static int make_folders(const lcac_fedl_options *o, char *logs, size_t size)
 {
     snprintf(logs, size, "%s/logs", o->out);
     if ((mkdir(o->out, 0755) != 0 && errno != EEXIST) || (mkdir(logs, 0755) != 0 && errno != EEXIST)) {
-        fprintf(stderr, "lcac-federation: cannot make %s: %s\n", logs, strerror(errno));
+        lcac_fedl_log(o, LCAC_LOG_ERROR, "cannot make %s: %s", logs, strerror(errno));
         return -1;
     }
     return 0;
@@ -159,23 +174,23 @@ static int choose_uri(const lcac_fedl_options *o)
     /* one identity per process: lcac-host's threads would share one */
     char uri[PATH_MAX + 16];
     if (o->threads) {
-        fprintf(stderr, "lcac-federation: LCAC_URI_DIR (an identity per federate) needs "
-                        "--hosting processes\n");
-        return 2;
+        return lcac_usage_error("lcac-federation", "LCAC_URI_DIR (an identity per federate) "
+                                "needs --hosting processes");
     }
     if (lcac_fedl_role_uri("launcher", uri, sizeof uri) != 0)
-        return 1;
+        return LCAC_EXIT_INPUT;
     setenv("CYCLONEDDS_URI", uri, 1);
     return 0;
 }
 
 /* Every role's program into programs: 0, or -1 with a message on stderr. */
-static int find_programs(char programs[LCAC_FEDL_NROLES][PATH_MAX])
+static int find_programs(const lcac_fedl_options *o, char programs[LCAC_FEDL_NROLES][PATH_MAX])
 {
     for (int r = 0; r < LCAC_FEDL_NROLES; r++)
         if (lcac_fedl_find_program(lcac_fedl_role_name(r), programs[r], PATH_MAX) != 0) {
-            fprintf(stderr, "lcac-federation: the program lcac-%s is not beside %s nor in ../federates\n",
-                    lcac_fedl_role_name(r), "this program");
+            lcac_fedl_log(o, LCAC_LOG_ERROR,
+                          "the program lcac-%s is not beside this program nor in ../federates",
+                          lcac_fedl_role_name(r));
             return -1;
         }
     return 0;
@@ -192,11 +207,12 @@ static void join_launcher(federation_run *r, char *argv0)
     fo.domain_id = r->o.domain;
     snprintf(fo.exercise, sizeof fo.exercise, "%s", r->o.exercise);
     fo.quiet = 1;
+    fo.log_level = r->o.log_level_value; /* Cyclone's lines in this process */
     lcac_fed_install_signals();
     r->fed = lcac_fed_join(&fo, err, sizeof err);
     r->status_reader = -1;
     if (!r->fed)
-        fprintf(stderr, "lcac-federation: no progress (%s)\n", err);
+        lcac_fedl_log(&r->o, LCAC_LOG_WARNING, "no progress (%s)", err);
     else
         r->status_reader = lcac_fed_reader(
             r->fed, lcac_fed_topic(r->fed, &lcac_fom_FederateStatus_desc, LCAC_TOPIC_FEDERATE_STATUS),
@@ -265,7 +281,7 @@ static int start_dis(federation_run *r)
     if (lcac_fedl_find_program("dis", program, sizeof program) == 0 &&
         lcac_fedl_spawn(&r->o, d, program, r->logs, NULL) == 0)
         return 0;
-    fprintf(stderr, "lcac-federation: cannot start the DIS gateway lcac-dis\n");
+    lcac_fedl_log(&r->o, LCAC_LOG_ERROR, "cannot start the DIS gateway lcac-dis");
     return -1;
 }
 
@@ -291,24 +307,64 @@ static void start(federation_run *r)
     lcac_child_set_init(&r->set, r->procs, r->n_waited, KILL_GRACE_S);
 }
 
-/* The progress line: the recorder's tick as a percentage of the run, or
- * the tick a federate is frozen at; rewritten only when it changes. */
+/* A line of this program's (lcac_fedl_log), after the '\r' progress line
+ * is ended, so that it starts a line of its own on the terminal. */
+static void run_log(federation_run *r, enum lcac_log_level level, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+static void run_log(federation_run *r, enum lcac_log_level level, const char *fmt, ...)
+{
+    char msg[LCAC_LOG_LINE_MAX];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (r->progress_open && (int)level <= r->o.log_level_value) {
+        fputc('\n', stderr);
+        r->progress_open = 0;
+    }
+    lcac_fedl_log(&r->o, level, "%s", msg);
+}
+
+/* One state of the progress: on a terminal the line rewritten with '\r';
+ * elsewhere (a log file, journald) an info line of its own, so that no
+ * '\r' ever reaches a file (at most one a percent of the run: a hundred
+ * lines, which the tests that wait for a tick read too). */
+static void progress_line(federation_run *r, const char *text)
+{
+    if (r->o.log_level_value < LCAC_LOG_INFO)
+        return;
+    if (!r->tty) {
+        lcac_fedl_log(&r->o, LCAC_LOG_INFO, "%s", text);
+        return;
+    }
+    fprintf(stderr, "\rlcac-federation: %s", text);
+    fflush(stderr);
+    r->progress_open = 1;
+}
+
+/* The progress: the recorder's tick as a percentage of the run, or the
+ * tick a federate is frozen at; shown only when it changes. */
 static void show_progress(federation_run *r)
 {
     const lcac_fedl_federate *rec = &r->kids[LCAC_FEDL_RECORDER];
     int frozen = -1;
+    char text[96];
     for (int i = 0; i < LCAC_FEDL_NROLES; i++)
         if (r->kids[i].have_status && r->kids[i].last.state == lcac_fom_FROZEN)
             frozen = i;
     if (frozen >= 0 && r->last_pct != -2) {
-        fprintf(stderr, "\rlcac-federation: frozen at tick %lld",
-                (long long)r->kids[frozen].last.tick);
+        snprintf(text, sizeof text, "frozen at tick %lld", (long long)r->kids[frozen].last.tick);
+        progress_line(r, text);
         r->last_pct = -2;
     } else if (frozen < 0 && rec->have_status && rec->last.tick >= 0) {
         const int pct = (int)(100 * (rec->last.tick / LCAC_FRAME_TICKS + 1) / r->frames);
         if (pct != r->last_pct) {
-            fprintf(stderr, "\rlcac-federation: %3d%% (tick %lld)", pct,
-                    (long long)rec->last.tick);
+            if (r->tty) /* the width kept, so the rewritten line does not jitter */
+                snprintf(text, sizeof text, "%3d%% (tick %lld)", pct, (long long)rec->last.tick);
+            else
+                snprintf(text, sizeof text, "%d%% (tick %lld)", pct, (long long)rec->last.tick);
+            progress_line(r, text);
             r->last_pct = pct;
         }
     }
@@ -352,7 +408,7 @@ static void check_stops(federation_run *r, double now)
     const int gave_up = r->failed ? -1 : failed_alone(r->waited, r->n_waited);
     if (gave_up >= 0) {
         const lcac_fedl_federate *c = &r->waited[gave_up];
-        fprintf(stderr, "\nlcac-federation: %s failed (exit %d): stopping the federates\n",
+        run_log(r, LCAC_LOG_ERROR, "%s failed (exit %d): stopping the federates",
                 lcac_fedl_federate_name(c), WEXITSTATUS(c->proc.status));
         r->failed = 1;
     }
@@ -361,14 +417,14 @@ static void check_stops(federation_run *r, double now)
     /* frozen time never counts against the run's bound: a trainer's
      * exercise is frozen as long as the instructor needs */
     if (!r->timed_out && now - r->t0 - r->frozen_s > r->o.timeout_s) {
-        fprintf(stderr, "\nlcac-federation: timeout after %.0f s running (%.0f s more frozen): "
-                        "stopping the federates\n",
+        run_log(r, LCAC_LOG_ERROR,
+                "timeout after %.0f s running (%.0f s more frozen): stopping the federates",
                 r->o.timeout_s, r->frozen_s);
         r->timed_out = 1;
         lcac_child_set_stop(&r->set, SIGTERM, now);
     }
     if (!r->interrupted && lcac_fed_should_stop(r->fed)) {
-        fprintf(stderr, "\nlcac-federation: interrupted: stopping the federates\n");
+        run_log(r, LCAC_LOG_WARNING, "interrupted: stopping the federates");
         r->interrupted = 1;
         lcac_child_set_stop(&r->set, SIGTERM, now);
     }
@@ -407,7 +463,7 @@ static int report_exits(federation_run *r)
         char ex[64];
         if (!lcac_child_succeeded(&r->kids[i].proc)) {
             const char *who = lcac_fedl_federate_name(&r->kids[i]);
-            fprintf(stderr, "lcac-federation: %s: %s (see %s/%s.log)\n", who,
+            run_log(r, LCAC_LOG_ERROR, "%s: %s (see %s/%s.log)", who,
                     lcac_child_exit_text(&r->kids[i].proc, ex, sizeof ex), r->logs, who);
             bad = 1;
         }
@@ -420,20 +476,21 @@ static int report_exits(federation_run *r)
  * status with a message on stderr. */
 static int prepare(federation_run *r)
 {
-    r->frames = frames_of(r->o.scenario);
+    r->frames = frames_of(&r->o);
     if (r->frames <= 0)
-        return 1;
+        return LCAC_EXIT_INPUT;
     /* real time runs by the clock: the default bound holds the whole run
      * (its frames at 30 Hz, and the start and the end) */
     const double run_s = (double)r->frames / 30.0 + REALTIME_MARGIN_S;
     if (!r->o.timeout_given && strcmp(r->o.mode, "realtime") == 0 && r->o.timeout_s < run_s)
         r->o.timeout_s = run_s;
     if (make_folders(&r->o, r->logs, sizeof r->logs) != 0)
-        return 1;
+        return LCAC_EXIT_FAILED;
     const int uri = choose_uri(&r->o);
     if (uri != 0)
         return uri;
-    return find_programs(r->programs) != 0 ? 1 : 0;
+    r->tty = isatty(STDERR_FILENO);
+    return find_programs(&r->o, r->programs) != 0 ? LCAC_EXIT_FAILED : LCAC_EXIT_OK;
 }
 
 int main(int argc, char **argv)
@@ -445,16 +502,14 @@ int main(int argc, char **argv)
             lcac_print_version(stdout, "lcac-federation");
         else if (a > 0)
             lcac_fedl_usage(stdout);
-        else
-            fprintf(stderr, "lcac-federation: try 'lcac-federation --help'\n");
-        return a > 0 ? 0 : 2;
+        return a > 0 ? LCAC_EXIT_OK : LCAC_EXIT_USAGE;
     }
     const int prepared = prepare(&r);
     if (prepared != 0)
         return prepared;
     join_launcher(&r, argv[0]);
-    fprintf(stderr, "lcac-federation: %s, %s, %lld frames, domain %d, exercise %s -> %s\n",
-            r.o.scenario, r.o.mode, r.frames, r.o.domain, r.o.exercise, r.o.out);
+    run_log(&r, LCAC_LOG_INFO, "%s, %s, %lld frames, domain %d, exercise %s -> %s", r.o.scenario,
+            r.o.mode, r.frames, r.o.domain, r.o.exercise, r.o.out);
     start(&r);
     supervise(&r);
     const double wall = lcac_fed_monotonic_s() - r.t0;
@@ -462,13 +517,16 @@ int main(int argc, char **argv)
         lcac_fedl_read_status(r.fed, r.status_reader, r.kids, r.nkids);
     if (r.fed)
         lcac_fed_resign(r.fed);
-    fprintf(stderr, "\nlcac-federation: done in %.2f s\n", wall);
-    int rc = r.failed || r.timed_out || r.interrupted;
-    if (report_exits(&r))
-        rc = 1;
+    run_log(&r, LCAC_LOG_INFO, "done in %.2f s", wall);
+    int rc = r.interrupted ? LCAC_EXIT_INTERRUPTED
+             : r.timed_out ? LCAC_EXIT_TIMEOUT
+             : r.failed    ? LCAC_EXIT_FAILED
+                           : LCAC_EXIT_OK;
+    if (report_exits(&r) && rc == LCAC_EXIT_OK)
+        rc = LCAC_EXIT_FAILED;
     lcac_fedl_write_summary(&r.o, r.frames, r.kids, r.nkids, wall, r.frozen_s);
     lcac_fedl_plots(&r.o);
-    fprintf(stderr, "lcac-federation: %s/summary.txt, %s/%s, %s/recording.sqlite\n", r.o.out,
-            r.o.out, r.o.craft_count > 1 ? "trajectory-craft-ID.csv" : "trajectory.csv", r.o.out);
+    run_log(&r, LCAC_LOG_INFO, "%s/summary.txt, %s/%s, %s/recording.sqlite", r.o.out, r.o.out,
+            r.o.craft_count > 1 ? "trajectory-craft-ID.csv" : "trajectory.csv", r.o.out);
     return rc;
 }

@@ -4,6 +4,8 @@
  *
  *   lcac-host --roles scenario,weight,... [--db FILE --csv FILE] [common options]
  *
+ * Exit statuses: lcac/exit_codes.h (a hosted federate that fails makes it 1).
+ *
  * Each federate keeps its own participant, so the threads talk over the
  * same topics in the same DDS domain as federates in other processes,
  * which may join too.  The federates are the same libraries the lcac-ROLE
@@ -16,6 +18,8 @@
 #include <string.h>
 
 #include "fed_args.h"
+#include "fed_world.h"
+#include "lcac/exit_codes.h"
 #include "media.h"
 #include "cpu_plan.h"
 #include "motion.h"
@@ -76,7 +80,7 @@ static const char extra_usage[] =
 
 /* Fill h for role (the common options in base).  0, or -1 for an unknown role. */
 static int setup(hosted *h, const lcac_fed_options *base, const char *role, size_t len,
-                 const char *db, const char *csv, int external_pilot)
+                 const char *db, const char *csv, int external_pilot, const char *argv0)
 {
     memset(h, 0, sizeof *h);
     for (size_t i = 0; i < N_FEDERATES; i++) {
@@ -93,7 +97,7 @@ static int setup(hosted *h, const lcac_fed_options *base, const char *role, size
         h->files.csv_path = csv;
         return 0;
     }
-    fprintf(stderr, "lcac-host: --roles: unknown federate '%.*s'\n", (int)len, role);
+    lcac_usage_error(argv0, "--roles: unknown federate '%.*s'", (int)len, role);
     return -1;
 }
 
@@ -105,27 +109,23 @@ int main(int argc, char **argv)
         lcac_fed_take_option(&argc, argv, "--pilot", &pilot) < 0 ||
         lcac_fed_take_option(&argc, argv, "--db", &db) < 0 ||
         lcac_fed_take_option(&argc, argv, "--csv", &csv) < 0) {
-        fprintf(stderr, "lcac-host: an option needs a value (try --help)\n");
-        return 2;
+        return lcac_usage_error(argv[0], "--roles, --pilot, --db and --csv need a value");
     }
     const int pin = lcac_fed_take_flag(&argc, argv, "--pin");
     lcac_fed_options base;
     const int args = lcac_fed_parse_args(argc, argv, "host", extra_usage, &base);
     if (args != 0)
-        return args > 0 ? 0 : 2;
+        return args > 0 ? LCAC_EXIT_OK : LCAC_EXIT_USAGE;
     char pin_path[LCAC_FED_CPUS_LEN], pin_rest[LCAC_FED_CPUS_LEN], pin_err[160];
     if (pin && lcac_cpu_plan(pin_path, sizeof pin_path, pin_rest, sizeof pin_rest, pin_err,
                              sizeof pin_err) != 0) {
-        fprintf(stderr, "lcac-host: %s\n", pin_err);
-        return 2;
+        return lcac_usage_error(argv[0], "--pin: %s", pin_err);
     }
     if (pilot && strcmp(pilot, "external") != 0 && strcmp(pilot, "scenario") != 0) {
-        fprintf(stderr, "lcac-host: --pilot: scenario or external, got '%s'\n", pilot);
-        return 2;
+        return lcac_usage_error(argv[0], "--pilot: scenario or external, got '%s'", pilot);
     }
     if (!roles) {
-        fprintf(stderr, "lcac-host: --roles is required (try --help)\n");
-        return 2;
+        return lcac_usage_error(argv[0], "--roles is required");
     }
     hosted hosts[MAX_THREADS];
     size_t n = 0;
@@ -133,8 +133,8 @@ int main(int argc, char **argv)
         const char *comma = strchr(p, ',');
         const size_t len = comma ? (size_t)(comma - p) : strlen(p);
         if (n == MAX_THREADS || setup(&hosts[n], &base, p, len, db, csv,
-                                         pilot && strcmp(pilot, "external") == 0) != 0)
-            return 2;
+                                         pilot && strcmp(pilot, "external") == 0, argv[0]) != 0)
+            return LCAC_EXIT_USAGE;
         /* each thread its CPUs (fed_rt.h); Cyclone's threads follow the
          * federate whose participant comes first.  The priority stays
          * one for all: staggered as with processes, the threads hosting
@@ -145,6 +145,9 @@ int main(int argc, char **argv)
         n++;
         p += len + (comma ? 1 : 0);
     }
+    const int world = lcac_fed_check_world(&base);
+    if (world != LCAC_EXIT_OK)
+        return world;
     /* Cyclone's write batching is global to a process: federates sharing
      * one would hold each other's writes until a flush (fed_batch.h) */
     setenv("LCAC_FED_WRITE_BATCH", "0", 1);
@@ -154,15 +157,15 @@ int main(int argc, char **argv)
     int rc = 0;
     for (; started < n; started++)
         if (pthread_create(&threads[started], NULL, thread_main, &hosts[started]) != 0) {
-            fprintf(stderr, "lcac-host: cannot start the %s thread\n", hosts[started].o.role);
-            rc = 1;
+            lcac_fed_log_options(&hosts[started].o, LCAC_LOG_ERROR, "cannot start its thread");
+            rc = LCAC_EXIT_FAILED;
             break;
         }
     for (size_t i = 0; i < started; i++) {
         pthread_join(threads[i], NULL);
         if (hosts[i].rc != 0) {
-            fprintf(stderr, "lcac-host: %s: %s\n", hosts[i].o.role, hosts[i].err);
-            rc = 1;
+            lcac_fed_log_options(&hosts[i].o, LCAC_LOG_ERROR, "%s", hosts[i].err);
+            rc = LCAC_EXIT_FAILED;
         }
     }
     return rc;

@@ -1,6 +1,6 @@
 /*
  * lcac-instructor - the instructor's console: asks a running federation to
- * FREEZE, RUN, RESET or STOP.
+ * FREEZE, RUN, RESET, SAVE NAME, RESTORE NAME or STOP.
  *
  *   lcac-instructor COMMAND [NAME] [--wait S] [--domain N] [--exercise NAME] ...
  *
@@ -13,9 +13,13 @@
  * --wait it then waits up to S seconds until the federates that run
  * frames report the command done (FREEZE: all FROZEN; RUN: none FROZEN;
  * STOP: none alive; RESET: acknowledged is done) and
- * prints each one's state and tick.  Exit 0 when the request was
- * acknowledged (and, with --wait, done), 1 otherwise, 2 for a usage error.
+ * prints each one's state and tick.  Exit (lcac/exit_codes.h) 0 when the
+ * request was acknowledged (and, with --wait, done), 4 when no federation
+ * acknowledged it or it was not done within --wait, 1 when the console
+ * could not join, 2 for a usage error.
  */
+#include <errno.h>
+#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,6 +31,10 @@
 #include "fed_run.h"
 #include "fedl_uri.h"
 #include "fom.h"
+#include "lcac/exit_codes.h"
+#include "lcac/version.h"
+
+#define PROG "lcac-instructor"
 
 static const char *const frame_roles[] = {"scenario", "visual",   "media",
                                           "propulsion", "overland", "motion"};
@@ -35,8 +43,7 @@ static const char *const frame_roles[] = {"scenario", "visual",   "media",
 static const char extra_usage[] =
     "COMMAND: freeze, run, reset, stop, save NAME or restore NAME (the request goes\n"
     "to the instructor, the scenario federate, which schedules it for every federate\n"
-    "at one tick; a restore names an earlier save of the same run).\n"
-    "  --wait S   wait up to S seconds until the frame federates report it done\n";
+    "at one tick; a restore names an earlier save of the same run).\n";
 
 static int command_of(const char *word)
 {
@@ -109,39 +116,111 @@ static int wait_instructor(lcac_fed *f, double timeout_s, char *err, size_t err_
     return -1;
 }
 
-/* Take the command word (and a save's or a restore's name) out of argv,
- * so that what is left is the federate options: *command the command or
- * -1 when there is none, *save_name the name or NULL.  0, or -1 with a
- * message on stderr.  The command is the first word that is neither an
- * option nor an option's value. */
-static int take_command(int *argc, char **argv, int *command, const char **save_name)
+/* The console's own command line: the few common options it uses (the
+ * federation to reach, how long to wait, its log) and --wait, not the
+ * frame federates' (lcac_fed_parse_args checks and fills them from the
+ * argv built here, so the values are refused as a federate refuses them).
+ * The words left, in any place, are the command and a save's name. */
+typedef struct console_args {
+    int command;           /* an lcac_fom_ControlCommand, or -1 none given */
+    const char *save_name; /* save NAME, restore NAME: the name; else NULL */
+    double wait_s;         /* --wait S; 0 none */
+    char *common[16];      /* argv of the common options for lcac_fed_parse_args */
+    int ncommon;
+} console_args;
+
+static void console_usage(void)
 {
-    *command = -1;
-    *save_name = NULL;
-    for (int i = 1; i < *argc; i++) {
-        if (argv[i][0] == '-' || (i > 1 && argv[i - 1][0] == '-' && !strchr(argv[i - 1], '=')))
-            continue;
-        *command = command_of(argv[i]);
-        if (*command < 0) {
-            fprintf(stderr, "lcac-instructor: unknown command '%s' (freeze, run, reset, stop, "
-                    "save, restore)\n", argv[i]);
-            return -1;
-        }
-        int taken = 1;
-        if (*command == lcac_fom_SAVE || *command == lcac_fom_RESTORE) {
-            if (i + 1 >= *argc || argv[i + 1][0] == '-' ||
-                strlen(argv[i + 1]) >= sizeof(((lcac_fom_FederationControl *)0)->argument)) {
-                fprintf(stderr, "lcac-instructor: %s needs the save's name\n", argv[i]);
-                return -1;
-            }
-            *save_name = argv[i + 1];
-            taken = 2;
-        }
-        memmove(&argv[i], &argv[i + taken], (size_t)(*argc - i - taken + 1) * sizeof argv[0]);
-        *argc -= taken;
-        return 0;
-    }
+    printf("usage: lcac-instructor freeze|run|reset|stop|save NAME|restore NAME [options]\n"
+           "\n%s"
+           "  -d, --domain ID       the federation's DDS domain id, 0..232 (default 0)\n"
+           "  -e, --exercise NAME   its exercise, the DDS partition (default lcac)\n"
+           "  -Q, --qos FILE        QoS profile file (default $LCAC_QOS_FILE, else the\n"
+           "                        installed data's qos/lcac_qos.xml)\n"
+           "  -t, --timeout S       wait for the instructor and its acknowledgement up to S\n"
+           "                        seconds (default 30)\n"
+           "      --wait S          then wait up to S seconds (0..3600) until the frame\n"
+           "                        federates report it done, and show their states\n"
+           "  -n, --name NAME       this console's name in the exercise (default\n"
+           "                        instructor-console)\n"
+           "  -q, --quiet           no log on stderr\n"
+           "      --log-level L     %s (default info)\n"
+           "  -h, --help            this text\n"
+           "      --version         the version and the git revision it was built from\n"
+           "%s",
+           extra_usage, LCAC_LOG_LEVELS, LCAC_EXIT_CODES_HELP);
+}
+
+/* The command words left by getopt_long (which moves them to the end):
+ * 0, or LCAC_EXIT_USAGE with the message. */
+static int take_command(console_args *a, int argc, char **argv, int at)
+{
+    if (at >= argc)
+        return lcac_usage_error(PROG, "give a command: freeze, run, reset, stop, save NAME or "
+                                      "restore NAME");
+    a->command = command_of(argv[at]);
+    if (a->command < 0)
+        return lcac_usage_error(PROG, "unknown command '%s' (freeze, run, reset, stop, save, "
+                                      "restore)", argv[at]);
+    const int named = a->command == lcac_fom_SAVE || a->command == lcac_fom_RESTORE;
+    if (named && (at + 1 >= argc ||
+                  strlen(argv[at + 1]) >= sizeof(((lcac_fom_FederationControl *)0)->argument)))
+        return lcac_usage_error(PROG, "%s needs the save's name (under %zu characters)", argv[at],
+                                sizeof(((lcac_fom_FederationControl *)0)->argument));
+    a->save_name = named ? argv[at + 1] : NULL;
+    if (at + 1 + named < argc)
+        return lcac_usage_error(PROG, "unexpected argument '%s'", argv[at + 1 + named]);
     return 0;
+}
+
+/* --wait S: 0, or LCAC_EXIT_USAGE with the message. */
+static int take_wait(console_args *a, const char *arg)
+{
+    char *end;
+    errno = 0;
+    a->wait_s = strtod(arg, &end);
+    if (errno || end == arg || *end != '\0' || !(a->wait_s >= 0.0 && a->wait_s <= 3600.0))
+        return lcac_usage_error(PROG, "--wait: seconds in [0, 3600], got '%s'", arg);
+    return 0;
+}
+
+/* argv into a: 0 to run, 1 when --help or --version was printed, or
+ * LCAC_EXIT_USAGE with the message. */
+static int parse_console(int argc, char **argv, console_args *a)
+{
+    static const struct option longopts[] = {
+        {"domain", required_argument, NULL, 'd'}, {"exercise", required_argument, NULL, 'e'},
+        {"qos", required_argument, NULL, 'Q'},    {"timeout", required_argument, NULL, 't'},
+        {"name", required_argument, NULL, 'n'},   {"quiet", no_argument, NULL, 'q'},
+        {"log-level", required_argument, NULL, 'L'}, {"wait", required_argument, NULL, 'w'},
+        {"help", no_argument, NULL, 'h'},         {"version", no_argument, NULL, 'V'},
+        {NULL, 0, NULL, 0}};
+    *a = (console_args){.command = -1, .common = {argv[0]}, .ncommon = 1};
+    opterr = 0;
+    int ch, longindex;
+    while ((ch = getopt_long(argc, argv, ":d:e:Q:t:n:qh", longopts, &longindex)) != -1) {
+        if (ch == '?' || ch == ':')
+            return lcac_option_error(PROG, ch, argv[optind - 1], optopt);
+        if (ch == 'h' || ch == 'V') {
+            if (ch == 'h')
+                console_usage();
+            else
+                lcac_print_version(stdout, PROG);
+            return 1;
+        }
+        if (ch == 'w' && take_wait(a, optarg) != 0)
+            return LCAC_EXIT_USAGE;
+        if (ch == 'w')
+            continue;
+        static const char *const names[] = {"--domain", "--exercise", "--qos", "--timeout",
+                                            "--name", "--quiet", "--log-level"};
+        static const char letters[] = "deQtnqL";
+        a->common[a->ncommon++] = (char *)names[strchr(letters, ch) - letters];
+        if (optarg)
+            a->common[a->ncommon++] = optarg;
+    }
+    a->common[a->ncommon] = NULL;
+    return take_command(a, argc, argv, optind);
 }
 
 /* The request for command (save_name: a save's or a restore's argument). */
@@ -160,19 +239,23 @@ static lcac_fom_FederationControl request_of(int command, const char *save_name)
 }
 
 /* Publish req once the instructor can hear it (its control reader, and
- * the others', matched): 0 when a federation acknowledged it, else 1,
- * with a message. */
+ * the others', matched): 0 when a federation acknowledged it; else, with
+ * a message, LCAC_EXIT_FAILED when DDS failed, LCAC_EXIT_TIMEOUT when no
+ * instructor or federation answered in time. */
 static int send_request(lcac_fed *f, const lcac_fed_options *o,
                         const lcac_fom_FederationControl *req)
 {
     char err[512];
-    if (lcac_fed_open_control_writer(f, err, sizeof err) < 0 ||
-        wait_instructor(f, o->timeout_s, err, sizeof err) != 0 ||
+    if (lcac_fed_open_control_writer(f, err, sizeof err) < 0) {
+        lcac_fed_log_at(f, LCAC_LOG_ERROR, "%s", err);
+        return LCAC_EXIT_FAILED;
+    }
+    if (wait_instructor(f, o->timeout_s, err, sizeof err) != 0 ||
         lcac_fed_wait_matched(f, lcac_fed_control_writer(f), LCAC_TOPIC_FEDERATION_CONTROL, 2,
                               o->timeout_s, err, sizeof err) != 0 ||
         lcac_fed_publish_control(f, req, o->timeout_s, err, sizeof err) != 0) {
-        fprintf(stderr, "lcac-instructor: %s\n", err);
-        return 1;
+        lcac_fed_log_at(f, LCAC_LOG_ERROR, "%s", err);
+        return LCAC_EXIT_TIMEOUT;
     }
     dds_publication_matched_status_t m = {0};
     dds_get_publication_matched_status(lcac_fed_control_writer(f), &m);
@@ -180,18 +263,18 @@ static int send_request(lcac_fed *f, const lcac_fed_options *o,
            lcac_fed_command_name((int)req->command), (unsigned)m.current_count);
     if (m.current_count > 1) /* our own reader is one of them */
         return 0;
-    fprintf(stderr, "lcac-instructor: no federation in domain %d, exercise '%s'\n", o->domain_id,
-            o->exercise);
-    return 1;
+    lcac_fed_log_at(f, LCAC_LOG_ERROR, "no federation in domain %d, exercise '%s'", o->domain_id,
+                    o->exercise);
+    return LCAC_EXIT_TIMEOUT;
 }
 
 /* --wait: up to wait_s seconds until the frame federates report command
  * done, then each one's state (t0: when the request began).  0 when done,
- * else 1. */
+ * else LCAC_EXIT_TIMEOUT. */
 static int wait_done(lcac_fed *f, int command, double wait_s, double t0)
 {
     char err[256];
-    int rc = 1;
+    int rc = LCAC_EXIT_TIMEOUT;
     const long long polls = (long long)(wait_s / 0.01) + 1;
     for (long long k = 0; k < polls && !lcac_fed_should_stop(f); k++) {
         (void)lcac_fed_poll_peers(f, err, sizeof err);
@@ -210,29 +293,13 @@ static int wait_done(lcac_fed *f, int command, double wait_s, double t0)
 
 int main(int argc, char **argv)
 {
-    const char *wait_arg = NULL;
-    if (lcac_fed_take_option(&argc, argv, "--wait", &wait_arg) < 0) {
-        fprintf(stderr, "lcac-instructor: --wait needs seconds (try --help)\n");
-        return 2;
-    }
-    int command;
-    const char *save_name;
-    if (take_command(&argc, argv, &command, &save_name) != 0)
-        return 2;
+    console_args a;
+    const int parsed = parse_console(argc, argv, &a);
+    if (parsed != 0)
+        return parsed == 1 ? LCAC_EXIT_OK : LCAC_EXIT_USAGE;
     lcac_fed_options o;
-    const int a = lcac_fed_parse_args(argc, argv, "instructor-console", extra_usage, &o);
-    if (a != 0)
-        return a > 0 ? 0 : 2;
-    if (command < 0) {
-        fprintf(stderr, "lcac-instructor: give a command: freeze, run, reset, stop, save NAME or restore NAME\n");
-        return 2;
-    }
-    char *end = NULL;
-    const double wait_s = wait_arg ? strtod(wait_arg, &end) : 0.0;
-    if ((wait_arg && (end == wait_arg || *end != '\0')) || !(wait_s >= 0.0 && wait_s <= 3600.0)) {
-        fprintf(stderr, "lcac-instructor: --wait: seconds in [0, 3600], got '%s'\n", wait_arg);
-        return 2;
-    }
+    if (lcac_fed_parse_args(a.ncommon, a.common, "instructor-console", NULL, &o) != 0)
+        return LCAC_EXIT_USAGE;
     lcac_fed_install_signals();
     /* the launcher's default transport, so that the two meet as they are */
     if (!getenv("CYCLONEDDS_URI"))
@@ -240,15 +307,15 @@ int main(int argc, char **argv)
     char err[512];
     lcac_fed *f = lcac_fed_join(&o, err, sizeof err);
     if (!f) {
-        fprintf(stderr, "lcac-instructor: %s\n", err);
-        return 1;
+        lcac_fed_log_options(&o, LCAC_LOG_ERROR, "%s", err);
+        return LCAC_EXIT_FAILED;
     }
-    const lcac_fom_FederationControl req = request_of(command, save_name);
+    const lcac_fom_FederationControl req = request_of(a.command, a.save_name);
     lcac_fed_set_state(f, lcac_fom_RUNNING, -1);
     const double t0 = lcac_fed_monotonic_s();
     int rc = send_request(f, &o, &req);
-    if (rc == 0 && wait_s > 0.0)
-        rc = wait_done(f, command, wait_s, t0);
+    if (rc == 0 && a.wait_s > 0.0)
+        rc = wait_done(f, a.command, a.wait_s, t0);
     linger(f);
     lcac_fed_resign(f);
     return rc;

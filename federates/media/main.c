@@ -3,6 +3,8 @@
  */
 #include <stdio.h>
 
+#include "fed_world.h"
+#include "lcac/exit_codes.h"
 #include "media.h"
 
 int main(int argc, char **argv)
@@ -13,11 +15,14 @@ int main(int argc, char **argv)
         argc, argv, "media",
         "Publishes TerrainMedia at 30 Hz (and CollisionEvent on a change) from CraftState.\n", &o);
     if (rc != 0)
-        return rc > 0 ? 0 : 2;
+        return rc > 0 ? LCAC_EXIT_OK : LCAC_EXIT_USAGE;
+    const int world = lcac_fed_check_world(&o);
+    if (world != LCAC_EXIT_OK)
+        return world;
     char err[512];
     if (lcac_media_federate(&o, err, sizeof err) != 0) {
-        fprintf(stderr, "lcac-media: %s\n", err);
-        return 1;
+        lcac_fed_log_options(&o, LCAC_LOG_ERROR, "%s", err);
+        return LCAC_EXIT_FAILED;
     }
-    return 0;
+    return LCAC_EXIT_OK;
 }

@@ -41,6 +41,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_world.h"
 #include "fed_batch.h"
 #include "fed_frames.h"
 #include "fed_fom.h"
@@ -105,7 +106,7 @@ static void report_counters(motion_fed *m, int final)
 
 static int load_models(motion_fed *m, char *err, size_t err_size)
 {
-    if (lcac_world_load(&m->world, m->o->scenario, err, err_size) != 0)
+    if (lcac_fed_world_load(&m->world, m->o, err, err_size) != 0)
         return -1;
     m->motion = lcac_motion_new();
     if (!m->motion) {
@@ -191,7 +192,7 @@ static void motion_frozen(void *ctx, long long tick)
     motion_fed *m = ctx;
     char err[256];
     if (publish_held(m, tick, err, sizeof err) != 0)
-        lcac_fed_log(m->fed, "frozen at tick %lld: %s", tick, err);
+        lcac_fed_log_at(m->fed, LCAC_LOG_ERROR, "frozen at tick %lld: %s", tick, err);
 }
 
 /* ---- the frames ------------------------------------------------------------ */
@@ -413,7 +414,7 @@ int lcac_motion_federate_with(const lcac_fed_options *o, const lcac_fed_standby_
         lcac_fed_log(m->fed, "hot standby of '%s'", sb->primary);
     const int rc = run(m, err, err_size);
     if (rc != 0)
-        lcac_fed_log(m->fed, "%s", err);
+        lcac_fed_log_at(m->fed, LCAC_LOG_ERROR, "%s", err);
     lcac_fed_standby_report(&m->sb);
     lcac_fed_resign(m->fed);
     motion_fed_free(m);

@@ -34,6 +34,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_world.h"
 #include "fed_batch.h"
 #include "fed_frames.h"
 #include "fed_fom.h"
@@ -190,7 +191,7 @@ static void report_counters(overland_fed *ov, int final)
 
 static int load_models(overland_fed *ov, char *err, size_t err_size)
 {
-    if (lcac_world_load(&ov->world, ov->o->scenario, err, err_size) != 0)
+    if (lcac_fed_world_load(&ov->world, ov->o, err, err_size) != 0)
         return -1;
     return 0;
 }
@@ -247,7 +248,7 @@ static void publish_refusal(overland_fed *ov, int k, long long T, int status, in
     f.water_segments = water_segments;
     char ignored[128];
     if (publish(ov, &f, 0, ignored, sizeof ignored) != 0)
-        lcac_fed_log(ov->fed, "%s", ignored);
+        lcac_fed_log_at(ov->fed, LCAC_LOG_ERROR, "%s", ignored);
 }
 
 /* The inputs of frame T that earlier frames produced: the visual's
@@ -332,7 +333,7 @@ static int save_state(void *ctx, FILE *f, long long tick)
         overland_terrain t;
         char err[256];
         if (frame_terrain(ov, k, tick, &t, err, sizeof err) != 0) {
-            lcac_fed_log(ov->fed, "SAVE: %s", err);
+            lcac_fed_log_at(ov->fed, LCAC_LOG_ERROR, "SAVE: %s", err);
             return -1;
         }
         if (lcac_fed_save_put(f, &ov->crafts[k].mem, sizeof ov->crafts[k].mem) != 0 ||
@@ -520,7 +521,7 @@ int lcac_overland_federate_with(const lcac_fed_options *o, const lcac_overland_f
         lcac_fed_log(ov->fed, "hot standby of '%s'", oo->sb.primary);
     const int rc = run(ov, err, err_size);
     if (rc != 0)
-        lcac_fed_log(ov->fed, "%s", err);
+        lcac_fed_log_at(ov->fed, LCAC_LOG_ERROR, "%s", err);
     lcac_fed_standby_report(&ov->sb);
     lcac_fed_resign(ov->fed);
     overland_fed_free(ov);

@@ -29,6 +29,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_world.h"
 #include "fed_batch.h"
 #include "fed_frames.h"
 #include "fed_fom.h"
@@ -281,7 +282,7 @@ static int save_state(void *ctx, FILE *f, long long tick)
             const lcac_fom_BagPressure *bm =
                 frame_input(p, IN_BAG, k, tick - LCAC_FRAME_TICKS, err, sizeof err);
             if (!bm) {
-                lcac_fed_log(p->f, "SAVE: %s", err);
+                lcac_fed_log_at(p->f, LCAC_LOG_ERROR, "SAVE: %s", err);
                 return -1;
             }
             p_bag_psf = bm->p_bag_psf;
@@ -368,7 +369,7 @@ int lcac_propulsion_federate(const lcac_fed_options *o, char *err, size_t err_si
         free(p.crafts);
         return -1;
     }
-    if (lcac_world_load(&p.world, o->scenario, err, err_size) != 0) {
+    if (lcac_fed_world_load(&p.world, o, err, err_size) != 0) {
         cleanup(&p);
         return -1;
     }

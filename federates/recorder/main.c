@@ -11,6 +11,8 @@
 #include <string.h>
 
 #include "fed_args.h"
+#include "fed_world.h"
+#include "lcac/exit_codes.h"
 #include "recorder.h"
 
 static const char extra_usage[] =
@@ -30,8 +32,7 @@ int main(int argc, char **argv)
     for (int i = 0; i < 3; i++) {
         const int t = lcac_fed_take_option(&argc, argv, names[i], values[i]);
         if (t < 0) {
-            fprintf(stderr, "lcac-recorder: option '%s' needs a value (try --help)\n", names[i]);
-            return 2;
+            return lcac_usage_error(argv[0], "option '%s' needs a value", names[i]);
         }
         if (i == 1 && t > 0)
             given_csv = 1;
@@ -39,27 +40,28 @@ int main(int argc, char **argv)
     lcac_fed_options o;
     const int args = lcac_fed_parse_args(argc, argv, "recorder", extra_usage, &o);
     if (args != 0)
-        return args > 0 ? 0 : 2;
+        return args > 0 ? LCAC_EXIT_OK : LCAC_EXIT_USAGE;
     char err[512];
     if (export_db) {
         if (!given_csv) {
-            fprintf(stderr, "lcac-recorder: --export needs --csv FILE\n");
-            return 2;
+            return lcac_usage_error(argv[0], "--export needs --csv FILE");
         }
         const long long rows = lcac_recorder_export(export_db, o.craft_id, csv, err, sizeof err);
         if (rows < 0) {
-            fprintf(stderr, "lcac-recorder: %s\n", err);
-            return 1;
+            lcac_fed_log_options(&o, LCAC_LOG_ERROR, "%s", err);
+            return LCAC_EXIT_INPUT; /* the recording could not be read */
         }
-        if (!o.quiet)
-            fprintf(stderr, "lcac-recorder: %lld rows from %s -> %s\n", rows, export_db, csv);
-        return 0;
+        lcac_fed_log_options(&o, LCAC_LOG_INFO, "%lld rows from %s -> %s", rows, export_db, csv);
+        return LCAC_EXIT_OK;
     }
+    const int world = lcac_fed_check_world(&o);
+    if (world != LCAC_EXIT_OK)
+        return world;
     lcac_fed_install_signals();
     const lcac_recorder_files files = {db, csv};
     if (lcac_recorder_run(&o, &files, err, sizeof err) != 0) {
-        fprintf(stderr, "lcac-recorder: %s\n", err);
-        return 1;
+        lcac_fed_log_options(&o, LCAC_LOG_ERROR, "%s", err);
+        return LCAC_EXIT_FAILED;
     }
-    return 0;
+    return LCAC_EXIT_OK;
 }

@@ -36,6 +36,7 @@
 
 #include <sqlite3.h>
 
+#include "fed_world.h"
 #include "fed_ddslog.h"
 #include "fed_hold.h"
 #include "fed_input.h"
@@ -259,7 +260,7 @@ static int refuse_sample(recorder *r, int i, const void *s, const char *why, cha
 {
     const rec_topic *t = &rec_topics[i];
     if (r->refused[i]++ < REC_REFUSALS_LOGGED)
-        lcac_fed_log(r->fed, "%s: sample refused: %s", t->fom->name, why);
+        lcac_fed_log_at(r->fed, LCAC_LOG_WARNING, "%s: sample refused: %s", t->fom->name, why);
     set_refused_counter(r);
     const int has_craft = t->fom->craft_offset != REC_NONE;
     const long long tick = (long long)rec_get_i64(s, t->tick_off);
@@ -450,10 +451,10 @@ static void missing_message(const recorder *r, char *buf, size_t size)
                           rec_topics[rec_row_topics[k]].fom->name);
 }
 
-static long long scenario_frames(const char *scenario, char *err, size_t err_size)
+static long long scenario_frames(const lcac_fed_options *o, char *err, size_t err_size)
 {
     lcac_world w;
-    const long long frames = lcac_world_load(&w, scenario, err, err_size) == 0 ? w.frames : -1;
+    const long long frames = lcac_fed_world_load(&w, o, err, err_size) == 0 ? w.frames : -1;
     lcac_world_destroy(&w);
     return frames;
 }
@@ -464,7 +465,7 @@ static int recorder_start(recorder *r, const lcac_fed_options *o,
                           const lcac_recorder_files *files, char *err, size_t err_size)
 {
     memset(r, 0, sizeof *r);
-    r->frames = r->scenario_frames = scenario_frames(o->scenario, err, err_size);
+    r->frames = r->scenario_frames = scenario_frames(o, err, err_size);
     if (r->frames <= 0) {
         if (r->frames == 0)
             lcac_fed_fail(err, err_size, "the scenario '%s' has no frames", o->scenario);

@@ -121,18 +121,43 @@ int fed_state_is_leaving(lcac_fom_FederateState s)
 
 /* ---- log ------------------------------------------------------------------ */
 
-/* One line "[role name] message" on stderr, written with one stdio call so
- * that federates running as threads do not interleave within a line. */
-void lcac_fed_log(const lcac_fed *f, const char *fmt, ...)
+/* One line "TIME LEVEL [role name] message" on stderr (lcac/log.h), written
+ * with one stdio call so that federates running as threads do not
+ * interleave within a line. */
+static void log_v(const lcac_fed_options *o, enum lcac_log_level level, int even_quiet,
+                  const char *fmt, va_list ap)
 {
-    if (f && f->opts.quiet)
+    if (o && ((o->quiet && !even_quiet) || (int)level > o->log_level))
         return;
-    char msg[512];
+    if (!o && level > LCAC_LOG_LEVEL_DEFAULT)
+        return;
+    lcac_log_vwrite(stderr, level, o ? o->role : "fed", o ? o->name : "-", fmt, ap);
+}
+
+void lcac_fed_log_at(const lcac_fed *f, enum lcac_log_level level, const char *fmt, ...)
+{
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    log_v(f ? &f->opts : NULL, level, 0, fmt, ap);
     va_end(ap);
-    fprintf(stderr, "[%s %s] %s\n", f ? f->opts.role : "fed", f ? f->opts.name : "-", msg);
+}
+
+void lcac_fed_log(const lcac_fed *f, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    log_v(f ? &f->opts : NULL, LCAC_LOG_INFO, 0, fmt, ap);
+    va_end(ap);
+}
+
+void lcac_fed_log_options(const lcac_fed_options *o, enum lcac_log_level level, const char *fmt,
+                          ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    /* the reason a program exits non-zero is never silenced */
+    log_v(o, level, level == LCAC_LOG_ERROR, fmt, ap);
+    va_end(ap);
 }
 
 const lcac_fed_options *lcac_fed_options_of(const lcac_fed *f)
@@ -194,7 +219,8 @@ void fed_write_status(lcac_fed *f)
     f->last_status_ns = lcac_fed_monotonic_ns();
     f->status_pending = 0;
     if (rc != DDS_RETCODE_OK)
-        lcac_fed_log(f, "status not published: dds_write: %s", dds_strretcode(rc));
+        lcac_fed_log_at(f, LCAC_LOG_ERROR,
+                        "status not published: dds_write: %s", dds_strretcode(rc));
 }
 
 /* The heartbeat: the status is written again at least once a second.  With
@@ -282,7 +308,7 @@ static void fed_free(lcac_fed *f)
     if (f->participant > 0) {
         dds_return_t rc = dds_delete(f->participant);
         if (rc != DDS_RETCODE_OK)
-            lcac_fed_log(f, "dds_delete (participant): %s", dds_strretcode(rc));
+            lcac_fed_log_at(f, LCAC_LOG_ERROR, "dds_delete (participant): %s", dds_strretcode(rc));
     }
     lcac_qos_library_free(f->qos);
     lcac_fed_cpu_latency_release(f->cpu_latency_fd);
@@ -303,6 +329,7 @@ static int join_entities(lcac_fed *f, char *err, size_t err_size)
     }
     dds_qset_entity_name(pq, o->name); /* what DDS tools show for this participant */
     lcac_fed_ddslog_install(); /* before the participant: its first sample may be undecodable */
+    lcac_fed_ddslog_level(o->log_level);
     f->participant = dds_create_participant((dds_domainid_t)o->domain_id, pq, NULL);
     dds_delete_qos(pq);
     if (f->participant < 0) {
@@ -397,6 +424,12 @@ lcac_fed *lcac_fed_join(const lcac_fed_options *o, char *err, size_t err_size)
                  ", %s)",
                  o->exercise, o->domain_id, f->fom_hash, o->terrain_hash,
                  o->mode == LCAC_FED_REALTIME ? "real time" : "lockstep");
+    /* the rest of what it runs with, for whoever reads a log at debug */
+    lcac_fed_log_at(f, LCAC_LOG_DEBUG,
+                    "craft %d..%d, scenario %s%s, input timeout %g s, QoS %s, saves in %s",
+                    o->craft_id, o->craft_id + o->craft_count - 1, o->scenario,
+                    o->duration_s > 0.0 ? " (--duration given)" : "", o->timeout_s,
+                    o->qos_path[0] ? o->qos_path : "built-in", o->save_dir);
     if (o->rt_priority > 0)
         lcac_fed_log(f, "SCHED_FIFO priority %d%s%s", o->rt_priority, rt_warning[0] ? "; " : "",
                      rt_warning);
@@ -456,7 +489,7 @@ dds_entity_t lcac_fed_topic(lcac_fed *f, const dds_topic_descriptor_t *desc, con
         return f->control_topic;
     dds_entity_t t = dds_create_topic(f->participant, desc, name, NULL, NULL);
     if (t < 0)
-        lcac_fed_log(f, "dds_create_topic '%s': %s", name, dds_strretcode(t));
+        lcac_fed_log_at(f, LCAC_LOG_ERROR, "dds_create_topic '%s': %s", name, dds_strretcode(t));
     return t;
 }
 
@@ -469,7 +502,7 @@ static dds_entity_t fed_endpoint(lcac_fed *f, dds_entity_t topic, const char *pr
     err[0] = '\0';
     dds_entity_t e = fed_create_endpoint(f, topic, profile, kind, err, sizeof err);
     if (e < 0)
-        lcac_fed_log(f, "%s", err);
+        lcac_fed_log_at(f, LCAC_LOG_ERROR, "%s", err);
     return e;
 }
 
@@ -493,8 +526,9 @@ void lcac_fed_wait_acked(lcac_fed *f, dds_entity_t writer, double timeout_s)
     char topic[64];
     if (dds_get_name(dds_get_topic(writer), topic, sizeof topic) < 0)
         snprintf(topic, sizeof topic, "?");
-    lcac_fed_log(f, "%s: not all readers acknowledged within %.0f s (%s)", topic, timeout_s,
-                 dds_strretcode(rc));
+    lcac_fed_log_at(f, LCAC_LOG_WARNING,
+                    "%s: not all readers acknowledged within %.0f s (%s)", topic, timeout_s,
+                    dds_strretcode(rc));
 }
 
 /* ---- status --------------------------------------------------------------- */

@@ -30,12 +30,15 @@
 #include "fed_clock.h"
 #include "fed_rt.h"
 #include "lcac.h"
+#include "lcac/log.h"
 #include "qos.h"
 
 #define LCAC_FED_NAME_LEN 48
 /* The most craft one federate runs (--craft-count): the fleet benchmark's 300
  * with room; each craft costs its federates a ring per input (fed_input.h). */
 #define LCAC_FED_MAX_CRAFT 1000
+/* The longest run --duration gives (seconds): a day, lcac-sim's bound too. */
+#define LCAC_FED_MAX_DURATION_S 86400
 
 enum lcac_fed_mode { LCAC_FED_LOCKSTEP = 0, LCAC_FED_REALTIME = 1 };
 
@@ -54,7 +57,9 @@ typedef struct lcac_fed_options {
     uint64_t terrain_hash;              /* set by federates that load a terrain database; 0 none */
     char save_dir[256];                 /* where SAVE writes and RESTORE reads; default lcac-saves */
     int rejoin;                         /* --rejoin: restarted mid-run, catch up (fed_rejoin.h) */
-    int quiet;
+    int quiet;                          /* --quiet: no log at all */
+    int log_level;                      /* an lcac_log_level: the lines logged; default info */
+    double duration_s;                  /* --duration: the run's length, over the scenario's; 0 none */
     int rt_priority;                    /* 0: ordinary scheduling; 1..98: SCHED_FIFO (fed_rt.h) */
     int spin_us;                        /* real time: spin this long before a release; default 0 */
     char cpus[LCAC_FED_CPUS_LEN];       /* --cpus LIST (fed_rt.h); "" any CPU */
@@ -64,12 +69,14 @@ typedef struct lcac_fed_options {
 
 /*
  * Parse the common options (--name, --domain, --exercise, --craft, --craft-count,
- * --mode lockstep|realtime, --qos, --scenario, --timeout, --rt-priority,
- * --spin-us, --cpus, --cpu-latency-us, --quiet, --help) into o
+ * --mode lockstep|realtime, --qos, --scenario, --duration, --timeout,
+ * --rt-priority, --spin-us, --cpus, --cpu-latency-us, --quiet, --log-level,
+ * --help) into o
  * for a federate of role; extra_usage is printed after the common help.
  * (--help and --version print and return 1.)
  * Returns 0 to run, 1 when --help was given (usage printed to stdout), -1
- * for a usage error (message on stderr naming the option).
+ * for a usage error (lcac_usage_error's message on stderr naming the
+ * option; the program exits LCAC_EXIT_USAGE).
  * Uses getopt_long, whose state is global: not thread-safe, call it from
  * main before any federate thread starts; it resets getopt itself, so
  * several federates of one process may parse one after another.
@@ -295,9 +302,21 @@ long long lcac_fed_run_end(const lcac_fed *f);
 /* Install the SIGINT/SIGTERM handlers that set the process's stop flag. */
 void lcac_fed_install_signals(void);
 
-/* The options the federate joined with, and its log (stderr unless quiet). */
+/* The options the federate joined with. */
 const lcac_fed_options *lcac_fed_options_of(const lcac_fed *f);
-void lcac_fed_log(const lcac_fed *f, const char *fmt, ...);
+
+/* The federate's log on stderr: one line "TIME LEVEL [ROLE NAME] message"
+ * (lcac/log.h) when level is at or above its --log-level, nothing with
+ * --quiet.  lcac_fed_log logs at info.  f may be NULL ("[fed -]", info). */
+void lcac_fed_log_at(const lcac_fed *f, enum lcac_log_level level, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+void lcac_fed_log(const lcac_fed *f, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* The same for a federate not joined (yet, or any more): its options
+ * name it and give its level; for the thin mains' last word, so an error
+ * here is written even with --quiet (it says why the program failed). */
+void lcac_fed_log_options(const lcac_fed_options *o, enum lcac_log_level level, const char *fmt,
+                          ...) __attribute__((format(printf, 3, 4)));
 
 /* ---- errors --------------------------------------------------------------- */
 

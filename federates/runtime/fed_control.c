@@ -28,8 +28,9 @@ static void request_queue(lcac_fed *f, const lcac_fom_FederationControl *c)
             return; /* a repeat (durability, a second take) */
     f->seen_request[f->nseen_request++ % FED_CONTROL_QUEUE] = c->serial;
     if (f->nrequest == FED_CONTROL_QUEUE) {
-        lcac_fed_log(f, "request queue full (%d): request serial %d dropped", FED_CONTROL_QUEUE,
-                     (int)c->serial);
+        lcac_fed_log_at(f, LCAC_LOG_WARNING,
+                        "request queue full (%d): request serial %d dropped", FED_CONTROL_QUEUE,
+                        (int)c->serial);
         return;
     }
     f->request[f->nrequest] = *c;
@@ -67,14 +68,16 @@ static void control_queue(lcac_fed *f, const lcac_fom_FederationControl *c)
         return;
     if (c->command != lcac_fom_STOP && f->have_command_tick && c->tick < f->last_command_tick) {
         if (f->control_rejected++ < 10)
-            lcac_fed_log(f, "%s: sample refused: a command's tick %lld before the previous "
-                         "command's %lld (serial %d)", LCAC_TOPIC_FEDERATION_CONTROL,
-                         (long long)c->tick, f->last_command_tick, (int)c->serial);
+            lcac_fed_log_at(f, LCAC_LOG_WARNING,
+                            "%s: sample refused: a command's tick %lld before the previous "
+                            "command's %lld (serial %d)", LCAC_TOPIC_FEDERATION_CONTROL,
+                            (long long)c->tick, f->last_command_tick, (int)c->serial);
         return;
     }
     if (f->ncontrol == FED_CONTROL_QUEUE) {
-        lcac_fed_log(f, "control queue full (%d): command serial %d dropped", FED_CONTROL_QUEUE,
-                     (int)f->control[FED_CONTROL_QUEUE - 1].serial);
+        lcac_fed_log_at(f, LCAC_LOG_WARNING,
+                        "control queue full (%d): command serial %d dropped", FED_CONTROL_QUEUE,
+                        (int)f->control[FED_CONTROL_QUEUE - 1].serial);
         f->ncontrol--;
         if (at > f->ncontrol)
             return;
@@ -117,9 +120,10 @@ static enum lcac_fed_verdict control_verdict(lcac_fed *f, const lcac_fom_Federat
 void fed_control_refuse(lcac_fed *f, const lcac_fom_FederationControl *c, const char *why)
 {
     if (f->control_rejected++ < 10)
-        lcac_fed_log(f, "%s: sample refused: %s (serial %d, command %d, tick %lld)",
-                     LCAC_TOPIC_FEDERATION_CONTROL, why, (int)c->serial, (int)c->command,
-                     (long long)c->tick);
+        lcac_fed_log_at(f, LCAC_LOG_WARNING,
+                        "%s: sample refused: %s (serial %d, command %d, tick %lld)",
+                        LCAC_TOPIC_FEDERATION_CONTROL, why, (int)c->serial, (int)c->command,
+                        (long long)c->tick);
 }
 
 /* Decide a sample from participant who: queued, refused, or held. */
@@ -161,7 +165,7 @@ static void take_control(lcac_fed *f)
         dds_return_t n = dds_take(f->control_reader, f->control_ptrs, f->control_infos,
                                   FED_TAKE_BATCH, FED_TAKE_BATCH);
         if (n < 0) {
-            lcac_fed_log(f, "dds_take (control): %s", dds_strretcode(n));
+            lcac_fed_log_at(f, LCAC_LOG_ERROR, "dds_take (control): %s", dds_strretcode(n));
             return;
         }
         if (n > 0)

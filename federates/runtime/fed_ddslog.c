@@ -1,17 +1,21 @@
 /*
- * fed_ddslog.c - Cyclone's log lines to stderr, and the samples it failed
- * to deserialise counted by topic (fed_ddslog.h).
+ * fed_ddslog.c - Cyclone's log lines to stderr in the federates' format,
+ * and the samples it failed to deserialise counted by topic (fed_ddslog.h).
  *
  * Cyclone calls the sink from its receive threads, several at once, so
- * the counts are kept under a mutex of their own.
+ * the counts are kept under a mutex of their own and the level shown is
+ * an atomic.
  */
 #include "fed_ddslog.h"
 
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <string.h>
 
 #include <dds/dds.h>
+
+#include "lcac/log.h"
 
 #define TOPIC_NAME_LEN 64
 
@@ -26,6 +30,9 @@ typedef struct ddslog_counts {
 /* Cyclone's sink is one per process: so are its counts. */
 static ddslog_counts counts = {.lock = PTHREAD_MUTEX_INITIALIZER};
 static pthread_once_t installed = PTHREAD_ONCE_INIT;
+/* The most verbose --log-level of the process's federates (one sink for
+ * them all); -1 until one says, the default level then. */
+static atomic_int shown_level = -1;
 
 /* The topic of Cyclone's "deserialization TOPIC/TYPE failed" warning, or
  * NULL when msg is not one; its length in *len.  Cyclone's message is
@@ -60,12 +67,30 @@ static void count_undecodable(const char *topic, size_t len)
     pthread_mutex_unlock(&counts.lock);
 }
 
-/* Cyclone's default sink's output (header, message, newline), then the count. */
+/* Our level for a Cyclone priority (DDS_LC_*, ddsrt/log.h): its fatal and
+ * error lines are errors, its warnings warnings; its informational lines
+ * (and any other category) are chatter for a developer, shown at debug. */
+static enum lcac_log_level level_of(uint32_t priority)
+{
+    if (priority & (DDS_LC_FATAL | DDS_LC_ERROR))
+        return LCAC_LOG_ERROR;
+    if (priority & DDS_LC_WARNING)
+        return LCAC_LOG_WARNING;
+    return LCAC_LOG_DEBUG;
+}
+
+/* Cyclone's message (its own header, a raw epoch stamp and thread, left
+ * out) as one of our lines at the matching level, then the count, which
+ * holds whatever is shown. */
 static void sink(void *arg, const dds_log_data_t *data)
 {
     (void)arg;
-    fwrite(data->message - data->hdrsize, 1, data->hdrsize + data->size + 1, stderr);
-    fflush(stderr);
+    const enum lcac_log_level level = level_of(data->priority);
+    int shown = atomic_load(&shown_level);
+    if (shown < 0)
+        shown = LCAC_LOG_LEVEL_DEFAULT;
+    if ((int)level <= shown)
+        lcac_log_write(stderr, level, "dds", "cyclonedds", "%.*s", (int)data->size, data->message);
     size_t len = 0;
     const char *topic = undecodable_topic(data->message, &len);
     if (topic)
@@ -80,6 +105,13 @@ static void install(void)
 void lcac_fed_ddslog_install(void)
 {
     pthread_once(&installed, install);
+}
+
+void lcac_fed_ddslog_level(int log_level)
+{
+    int now = atomic_load(&shown_level);
+    while (log_level > now && !atomic_compare_exchange_weak(&shown_level, &now, log_level))
+        ;
 }
 
 long long lcac_fed_ddslog_undecodable(void)

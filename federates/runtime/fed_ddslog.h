@@ -1,7 +1,9 @@
 /*
  * fed_ddslog.h - Cyclone DDS's log, read by the process: every line is
- * still written to stderr as Cyclone writes it, and the samples Cyclone
- * refused to deserialise are counted by topic.
+ * written to stderr in the federates' format (lcac/log.h) as
+ * "TIME LEVEL [dds cyclonedds] message", Cyclone's errors and warnings at
+ * their level, its informational lines at debug; and the samples Cyclone
+ * refused to deserialise are counted by topic, whatever is shown.
  *
  * A sample whose enum is out of range, whose string is over its bound or
  * unterminated, or whose bytes are short never reaches a reader: Cyclone's
@@ -25,6 +27,11 @@
 
 /* Installs the sink (once per process; further calls do nothing). */
 void lcac_fed_ddslog_install(void);
+
+/* Show Cyclone's lines at log_level (an lcac_log_level) and above: the
+ * process's most verbose federate's level wins (until one is given, the
+ * default level, info: errors and warnings). */
+void lcac_fed_ddslog_level(int log_level);
 
 /* Samples of every topic that failed to deserialise, since the install. */
 long long lcac_fed_ddslog_undecodable(void);

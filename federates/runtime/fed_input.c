@@ -509,9 +509,9 @@ const void *lcac_fed_input_wait_k(lcac_fed_input *in, int k, long long tick, dou
             char who[160], craft[32];
             describe_publisher(in, who, sizeof who);
             craft_label(in, k, craft, sizeof craft);
-            lcac_fed_log(in->fed,
-                         "waiting %.0f s for %s tick %lld%s from %s; giving up after %.0f s",
-                         now - start, in->topic, tick, craft, who, timeout_s);
+            lcac_fed_log_at(in->fed, LCAC_LOG_WARNING,
+                            "waiting %.0f s for %s tick %lld%s from %s; giving up after %.0f s",
+                            now - start, in->topic, tick, craft, who, timeout_s);
             report_at += LCAC_FED_WAIT_REPORT_S;
             char ignored[256];
             (void)lcac_fed_poll_peers(in->fed, ignored, sizeof ignored); /* their latest state */

@@ -19,6 +19,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "lcac/exit_codes.h"
+#include "lcac/log.h"
 #include "lcac/version.h"
 
 
@@ -37,8 +39,11 @@ static void print_usage(FILE *out, const char *prog, const char *role, const cha
             "  -c, --craft ID          craft id, >= 0 (default: 1)\n"
             "  -N, --craft-count N     run the craft ID .. ID + N - 1, 1..%d (default: 1)\n"
             "  -m, --mode MODE         lockstep or realtime (default: lockstep)\n"
-            "  -Q, --qos FILE          QoS profile file (default: %s)\n"
+            "  -Q, --qos FILE          QoS profile file (default: $LCAC_QOS_FILE, else the\n"
+            "                          installed data's qos/lcac_qos.xml)\n"
             "  -s, --scenario NAME     built-in scenario or scenario file (default: beach)\n"
+            "      --duration S        the run's length in seconds, 0 < S <= %d, over the\n"
+            "                          scenario's (every federate of a run alike)\n"
             "  -t, --timeout SECONDS   lockstep: give up waiting for an input after this (default: 30)\n"
             "  -S, --save-dir DIR      where the instructor's SAVE writes and RESTORE reads\n"
             "                          (default: lcac-saves)\n"
@@ -54,17 +59,24 @@ static void print_usage(FILE *out, const char *prog, const char *role, const cha
             "  -R, --rejoin            restarted in the middle of a lockstep run: skip START's\n"
             "                          handshake and catch up from the peers (media, visual)\n"
             "  -q, --quiet             no log on stderr\n"
+            "      --log-level LEVEL   log %s and the levels before it\n"
+            "                          (default: info)\n"
             "  -h, --help              this help\n"
-            "      --version           the version and the git revision it was built from\n",
-            prog, role, role, LCAC_FED_MAX_CRAFT, lcac_qos_default_path(),
+            "      --version           the version and the git revision it was built from\n"
+            "%s",
+            prog, role, role, LCAC_FED_MAX_CRAFT, LCAC_FED_MAX_DURATION_S,
             LCAC_FED_RT_PRIORITY_MAX, LCAC_FED_SPIN_US_MAX, LCAC_FED_CPU_LATENCY_US_MAX,
-            LCAC_FED_CPU_LATENCY_PATH);
+            LCAC_FED_CPU_LATENCY_PATH, LCAC_LOG_LEVELS, LCAC_EXIT_CODES_HELP);
     if (extra_usage && extra_usage[0]) {
         fprintf(out, "\n%s", extra_usage);
         if (extra_usage[strlen(extra_usage) - 1] != '\n')
             fputc('\n', out);
     }
 }
+
+/* Every usage error in lcac_usage_error's one wording. */
+static void usage_error(const char *prog, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
 
 static void usage_error(const char *prog, const char *fmt, ...)
 {
@@ -73,7 +85,7 @@ static void usage_error(const char *prog, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    fprintf(stderr, "%s: %s (try --help)\n", prog, msg);
+    lcac_usage_error(prog, "%s", msg);
 }
 
 /* getopt values of the long options that have no short one */
@@ -82,6 +94,8 @@ static void usage_error(const char *prog, const char *fmt, ...)
 #define OPT_CPUS 1002
 #define OPT_CPU_LATENCY_US 1003
 #define OPT_VERSION 1004
+#define OPT_LOG_LEVEL 1005
+#define OPT_DURATION 1006
 
 static int parse_long(const char *s, long lo, long hi, long *out)
 {
@@ -119,6 +133,8 @@ static void options_default(lcac_fed_options *o, const char *role)
     fed_copy_bounded(o->save_dir, sizeof o->save_dir, "lcac-saves");
     o->terrain_hash = 0;
     o->quiet = 0;
+    o->log_level = LCAC_LOG_LEVEL_DEFAULT;
+    o->duration_s = 0.0;
 }
 
 /* The message for what getopt_long refused: a missing value (':') or an
@@ -314,6 +330,32 @@ static int set_realtime(int c, const option_value *a)
     }
 }
 
+/* The run's length and the log's level: --duration --log-level. */
+static int set_run(int c, const option_value *a)
+{
+    lcac_fed_options *o = a->o;
+    if (c == OPT_LOG_LEVEL) {
+        enum lcac_log_level level;
+        if (lcac_log_level_parse(a->value, &level) != 0) {
+            usage_error(a->prog, "%s: the level must be %s, got '%s'", a->label,
+                        LCAC_LOG_LEVELS, a->value);
+            return -1;
+        }
+        o->log_level = (int)level;
+        return 0;
+    }
+    char *end;
+    errno = 0;
+    const double d = strtod(a->value, &end);
+    if (errno || end == a->value || *end != '\0' || !(d > 0.0) || d > LCAC_FED_MAX_DURATION_S) {
+        usage_error(a->prog, "%s: the duration must be seconds in (0, %d], got '%s'", a->label,
+                    LCAC_FED_MAX_DURATION_S, a->value);
+        return -1;
+    }
+    o->duration_s = d;
+    return 0;
+}
+
 /* 1 with the reason in why when the options ask for a rejoin (fed_rejoin.h)
  * this federate cannot make lossless (its role, or real time); else 0. */
 static int rejoin_refused(const lcac_fed_options *o, char *why, size_t why_size)
@@ -385,6 +427,8 @@ static const struct option fed_longopts[] = {
     {"cpus", required_argument, NULL, OPT_CPUS},
     {"cpu-latency-us", required_argument, NULL, OPT_CPU_LATENCY_US},
     {"version", no_argument, NULL, OPT_VERSION},
+    {"log-level", required_argument, NULL, OPT_LOG_LEVEL},
+    {"duration", required_argument, NULL, OPT_DURATION},
     {NULL, 0, NULL, 0}};
 
 /* One option getopt_long returned: 0 taken, 1 --help or --version (printed),
@@ -406,6 +450,8 @@ static int take_option(int c, int longindex, int at, int argc, char **argv, cons
         return set_files(c, &a);
     case OPT_RT_PRIORITY: case OPT_SPIN_US: case OPT_CPUS: case OPT_CPU_LATENCY_US:
         return set_realtime(c, &a);
+    case OPT_LOG_LEVEL: case OPT_DURATION:
+        return set_run(c, &a);
     case 'R':
         o->rejoin = 1;
         return 0;
@@ -413,7 +459,7 @@ static int take_option(int c, int longindex, int at, int argc, char **argv, cons
         o->quiet = 1;
         return 0;
     case 'h':
-        print_usage(stdout, prog, role, extra_usage);
+        print_usage(stdout, lcac_program_name(prog), role, extra_usage);
         return 1;
     case OPT_VERSION:
         lcac_print_version(stdout, prog);

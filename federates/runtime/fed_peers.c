@@ -56,7 +56,7 @@ static void peer_gone(lcac_fed *f, fed_peer *p, const char *how)
     if (fed_state_is_leaving(p->state))
         return; /* its resign (or refusal) was logged when it was read */
     p->lost = 1;
-    lcac_fed_log(f, "'%s' (%s) %s", p->name, p->role, how);
+    lcac_fed_log_at(f, LCAC_LOG_WARNING, "'%s' (%s) %s", p->name, p->role, how);
 }
 
 /* A valid status sample of another federate, admitted, from participant. */
@@ -68,8 +68,9 @@ static void peer_update(lcac_fed *f, const lcac_fom_FederateStatus *s, const dds
     if (!p) {
         if (f->npeers == FED_MAX_PEERS) {
             if (!f->table_full_logged)
-                lcac_fed_log(f, "peer table full (%d federates): ignoring '%s' and any others",
-                             FED_MAX_PEERS, s->federate);
+                lcac_fed_log_at(f, LCAC_LOG_WARNING,
+                                "peer table full (%d federates): ignoring '%s' and any others",
+                                FED_MAX_PEERS, s->federate);
             f->table_full_logged = 1;
             return;
         }
@@ -167,7 +168,8 @@ static int peer_admitted(lcac_fed *f, const lcac_fom_FederateStatus *s, const dd
         return 1;
     f->refused[f->nrefused++ % FED_MAX_REFUSED] = *participant;
     f->peers_refused++;
-    lcac_fed_log(f, "'%s' (%s) refused, ignored from now on: %s", s->federate, s->role, why);
+    lcac_fed_log_at(f, LCAC_LOG_WARNING,
+                    "'%s' (%s) refused, ignored from now on: %s", s->federate, s->role, why);
     return 0;
 }
 
@@ -227,9 +229,10 @@ static int status_ok(lcac_fed *f, const lcac_fom_FederateStatus *s)
     if (!(f->status_reasons_logged & (1u << bit))) {
         f->status_reasons_logged |= 1u << bit;
         const int named = memchr(s->federate, '\0', sizeof s->federate) != NULL;
-        lcac_fed_log(f, "%s: sample refused: %s (federate '%s', state %d, tick %lld)",
-                     LCAC_TOPIC_FEDERATE_STATUS, why, named ? s->federate : "?", (int)s->state,
-                     (long long)s->tick);
+        lcac_fed_log_at(f, LCAC_LOG_WARNING,
+                        "%s: sample refused: %s (federate '%s', state %d, tick %lld)",
+                        LCAC_TOPIC_FEDERATE_STATUS, why, named ? s->federate : "?", (int)s->state,
+                        (long long)s->tick);
     }
     return 0;
 }
@@ -255,7 +258,7 @@ void fed_take_status(lcac_fed *f)
         dds_return_t n = dds_take(f->status_reader, f->status_ptrs, f->status_infos, FED_TAKE_BATCH,
                                   FED_TAKE_BATCH);
         if (n < 0) {
-            lcac_fed_log(f, "dds_take (status): %s", dds_strretcode(n));
+            lcac_fed_log_at(f, LCAC_LOG_ERROR, "dds_take (status): %s", dds_strretcode(n));
             return;
         }
         for (dds_return_t i = 0; i < n; i++) {
@@ -298,7 +301,8 @@ static void check_liveliness(lcac_fed *f)
     dds_liveliness_changed_status_t st;
     dds_return_t rc = dds_get_liveliness_changed_status(f->status_reader, &st);
     if (rc != DDS_RETCODE_OK) {
-        lcac_fed_log(f, "dds_get_liveliness_changed_status: %s", dds_strretcode(rc));
+        lcac_fed_log_at(f, LCAC_LOG_ERROR,
+                        "dds_get_liveliness_changed_status: %s", dds_strretcode(rc));
         return;
     }
     if (st.not_alive_count_change > 0 && st.last_publication_handle != 0) {
@@ -316,7 +320,8 @@ static void heartbeat(lcac_fed *f)
     if (f->manual_liveliness) {
         dds_return_t rc = dds_assert_liveliness(f->status_writer);
         if (rc != DDS_RETCODE_OK)
-            lcac_fed_log(f, "dds_assert_liveliness (status): %s", dds_strretcode(rc));
+            lcac_fed_log_at(f, LCAC_LOG_ERROR,
+                            "dds_assert_liveliness (status): %s", dds_strretcode(rc));
     }
     fed_write_status(f);
 }
@@ -327,9 +332,10 @@ static void log_undecodable(lcac_fed *f)
     char topic[64];
     long long n;
     while ((n = lcac_fed_ddslog_topic(f->undecodable_logged, topic, sizeof topic)) >= 0) {
-        lcac_fed_log(f, "%s: %lld sample%s failed to deserialise (an enum out of range, a string "
-                     "over its bound, or bytes short of the type): dropped by DDS, counted as "
-                     "rejected", topic, n, n == 1 ? "" : "s");
+        lcac_fed_log_at(f, LCAC_LOG_WARNING,
+                        "%s: %lld sample%s failed to deserialise (an enum out of range, a string "
+                        "over its bound, or bytes short of the type): dropped by DDS, counted as "
+                        "rejected", topic, n, n == 1 ? "" : "s");
         f->undecodable_logged++;
     }
 }
@@ -403,8 +409,9 @@ enum lcac_fed_verdict lcac_fed_participant_verdict(lcac_fed *f, const dds_guid_t
         /* silent past the grace: refused like a peer, remembered and counted */
         f->refused[f->nrefused++ % FED_MAX_REFUSED] = *who;
         f->peers_refused++;
-        lcac_fed_log(f, "a participant that writes %s sent no status within %.0f s: refused, "
-                     "ignored from now on", topic, (double)FED_ADMIT_GRACE_NS / 1e9);
+        lcac_fed_log_at(f, LCAC_LOG_WARNING,
+                        "a participant that writes %s sent no status within %.0f s: refused, "
+                        "ignored from now on", topic, (double)FED_ADMIT_GRACE_NS / 1e9);
         return LCAC_FED_REFUSED;
     }
     if (fed_writer_publishes(f, who, self, topic, NULL))

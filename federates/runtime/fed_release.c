@@ -52,7 +52,7 @@ void lcac_fed_release_tick(lcac_fed *f, long long tick)
         if (lcac_fed_should_stop(f))
             return;
     if (rc != 0)
-        lcac_fed_log(f, "clock_nanosleep: %s", strerror(rc));
+        lcac_fed_log_at(f, LCAC_LOG_ERROR, "clock_nanosleep: %s", strerror(rc));
     int64_t now = lcac_fed_monotonic_ns();
     /* bounded: the spin ends at the release, at most spin_us after the wake */
     for (long k = 0; f->opts.spin_us > 0 && now < scheduled && k < 100000000L; k++)

@@ -47,8 +47,9 @@ static void epoch_from_wall(lcac_fed_run *r, long long tick, long long wall_ns)
         /* a command's wall time is data like any other: one that would
          * hold the federate for hours (a rogue, a host's clock far off) is
          * not believed; the tick is released now */
-        lcac_fed_log(r->fed, "tick %lld: wall time %.1f s from now, beyond +-%.0f s: released now",
-                     tick, (double)ahead_ns / 1e9, (double)RUN_MAX_LEAD_NS / 1e9);
+        lcac_fed_log_at(r->fed, LCAC_LOG_WARNING,
+                        "tick %lld: wall time %.1f s from now, beyond +-%.0f s: released now",
+                        tick, (double)ahead_ns / 1e9, (double)RUN_MAX_LEAD_NS / 1e9);
         ahead_ns = 0;
     }
     const long long mono_at = (long long)lcac_fed_monotonic_ns() + ahead_ns;
@@ -74,9 +75,10 @@ static int take_new(lcac_fed_run *r)
         if (c.command == lcac_fom_START)
             continue; /* a repeat of the start, e.g. from a restarted instructor */
         if (pend(r, &c) != 0) {
-            lcac_fed_log(r->fed, "%d commands pending: %s for tick %lld (serial %d) dropped",
-                         LCAC_FED_RUN_PENDING, lcac_fed_command_name(c.command),
-                         (long long)c.tick, (int)c.serial);
+            lcac_fed_log_at(r->fed, LCAC_LOG_WARNING,
+                            "%d commands pending: %s for tick %lld (serial %d) dropped",
+                            LCAC_FED_RUN_PENDING, lcac_fed_command_name(c.command),
+                            (long long)c.tick, (int)c.serial);
             dropped++;
         }
     }
@@ -179,19 +181,22 @@ static FILE *open_save(const lcac_fed_run *r, const char *name, int write, char 
 {
     const lcac_fed_options *o = lcac_fed_options_of(r->fed);
     if (!save_name_ok(name)) {
-        lcac_fed_log(r->fed, "save name '%s': letters, digits, '-', '_' and '.' only", name);
+        lcac_fed_log_at(r->fed, LCAC_LOG_ERROR,
+                        "save name '%s': letters, digits, '-', '_' and '.' only", name);
         return NULL;
     }
     snprintf(path, size, "%s/%s", o->save_dir, name);
     if (write && ((mkdir(o->save_dir, 0755) != 0 && errno != EEXIST) ||
                   (mkdir(path, 0755) != 0 && errno != EEXIST))) {
-        lcac_fed_log(r->fed, "cannot make the save folder %s: %s", path, strerror(errno));
+        lcac_fed_log_at(r->fed, LCAC_LOG_ERROR,
+                        "cannot make the save folder %s: %s", path, strerror(errno));
         return NULL;
     }
     snprintf(path, size, "%s/%s/%s.save", o->save_dir, name, o->name);
     FILE *f = fopen(path, write ? "wb" : "rb");
     if (!f)
-        lcac_fed_log(r->fed, "cannot %s %s: %s", write ? "write" : "read", path, strerror(errno));
+        lcac_fed_log_at(r->fed, LCAC_LOG_ERROR,
+                        "cannot %s %s: %s", write ? "write" : "read", path, strerror(errno));
     return f;
 }
 
@@ -200,8 +205,9 @@ static void save(lcac_fed_run *r, const char *name, long long tick)
 {
     char path[512];
     if (!r->hooks) {
-        lcac_fed_log(r->fed, "SAVE '%s' at tick %lld: this federate has no state to save", name,
-                     tick);
+        lcac_fed_log_at(r->fed, LCAC_LOG_WARNING,
+                        "SAVE '%s' at tick %lld: this federate has no state to save", name,
+                        tick);
         return;
     }
     FILE *f = open_save(r, name, 1, path, sizeof path);
@@ -211,7 +217,8 @@ static void save(lcac_fed_run *r, const char *name, long long tick)
             tick, r->origin, lcac_fed_options_of(r->fed)->name);
     const int rc = r->hooks->save(r->hooks_ctx, f, tick);
     if (fclose(f) != 0 || rc != 0)
-        lcac_fed_log(r->fed, "SAVE '%s' at tick %lld: writing %s failed", name, tick, path);
+        lcac_fed_log_at(r->fed, LCAC_LOG_ERROR,
+                        "SAVE '%s' at tick %lld: writing %s failed", name, tick, path);
     else
         lcac_fed_log(r->fed, "SAVE '%s': the state before tick %lld in %s", name, tick, path);
 }
@@ -228,13 +235,15 @@ static FILE *open_restore(lcac_fed_run *r, const char *name, long long save_tick
     long long tick = -1, origin = -1;
     if (fscanf(f, "lcac-save 1 fom %llx tick %lld origin %lld federate %47s", &fom, &tick, &origin,
                fed) != 4 || fgetc(f) != '\n') {
-        lcac_fed_log(r->fed, "%s:1: not an lcac-save 1 header", path);
+        lcac_fed_log_at(r->fed, LCAC_LOG_ERROR, "%s:1: not an lcac-save 1 header", path);
     } else if (fom != lcac_fom_hash()) {
-        lcac_fed_log(r->fed, "%s: saved by a federate of object model %016llx, this is %016" PRIx64,
-                     path, fom, lcac_fom_hash());
+        lcac_fed_log_at(r->fed, LCAC_LOG_ERROR,
+                        "%s: saved by a federate of object model %016llx, this is %016" PRIx64,
+                        path, fom, lcac_fom_hash());
     } else if (tick != save_tick) {
-        lcac_fed_log(r->fed, "%s: saved at tick %lld, the RESTORE names tick %lld", path, tick,
-                     save_tick);
+        lcac_fed_log_at(r->fed, LCAC_LOG_ERROR,
+                        "%s: saved at tick %lld, the RESTORE names tick %lld", path, tick,
+                        save_tick);
     } else {
         return f;
     }
@@ -267,8 +276,9 @@ static int restore(lcac_fed_run *r, const char *arg, long long tick)
     char name[LCAC_FED_NAME_LEN];
     long long s_tick, s_origin;
     if (lcac_fed_parse_restore(arg, name, sizeof name, &s_tick, &s_origin) != 0) {
-        lcac_fed_log(r->fed, "RESTORE at tick %lld: argument '%s' is not NAME:TICK:ORIGIN", tick,
-                     arg);
+        lcac_fed_log_at(r->fed, LCAC_LOG_ERROR,
+                        "RESTORE at tick %lld: argument '%s' is not NAME:TICK:ORIGIN", tick,
+                        arg);
         return -1;
     }
     if (r->hooks) {
@@ -278,7 +288,8 @@ static int restore(lcac_fed_run *r, const char *arg, long long tick)
         const int rc = r->hooks->restore(r->hooks_ctx, f, s_tick, tick);
         fclose(f);
         if (rc != 0) {
-            lcac_fed_log(r->fed, "RESTORE '%s': its state could not be read", name);
+            lcac_fed_log_at(r->fed, LCAC_LOG_ERROR,
+                            "RESTORE '%s': its state could not be read", name);
             return -1;
         }
     }
@@ -353,9 +364,10 @@ enum lcac_fed_gate lcac_fed_run_gate(lcac_fed_run *r, long long tick, lcac_fed_f
         const lcac_fom_FederationControl c = r->pending[i];
         drop_pending(r, i);
         if (c.tick < tick)
-            lcac_fed_log(r->fed, "%s for tick %lld reached this federate at tick %lld, too late: "
-                         "applied now, so this run is not reproducible",
-                         lcac_fed_command_name(c.command), (long long)c.tick, tick);
+            lcac_fed_log_at(r->fed, LCAC_LOG_WARNING,
+                            "%s for tick %lld reached this federate at tick %lld, too late: "
+                            "applied now, so this run is not reproducible",
+                            lcac_fed_command_name(c.command), (long long)c.tick, tick);
         switch (c.command) {
         case lcac_fom_FREEZE:
             lcac_fed_log(r->fed, "FREEZE at tick %lld (serial %d)", tick, (int)c.serial);

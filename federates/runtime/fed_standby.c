@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "fed_args.h"
+#include "lcac/exit_codes.h"
 
 void lcac_fed_standby_init(lcac_fed_standby *sb, lcac_fed *f, int is_standby,
                            const char *primary_name)
@@ -183,7 +184,8 @@ static void take_over(lcac_fed_standby *sb, const char *why)
     const long long before = sb->republished;
     republish(sb);
     if (sb->takeovers++ < 10)
-        lcac_fed_log(sb->fed, "took over from '%s' (%s): writing with %s, republished %lld samples "
+        lcac_fed_log_at(sb->fed, LCAC_LOG_WARNING,
+                        "took over from '%s' (%s): writing with %s, republished %lld samples "
                  "from tick %lld", sb->primary, why, LCAC_FED_STANDBY_TAKEOVER_PROFILE,
                  sb->republished - before, sb->w[0].from + 1);
 }
@@ -288,7 +290,7 @@ int lcac_fed_take_standby_options(int *argc, char **argv, const char *prog, cons
     snprintf(out->primary, sizeof out->primary, "%s", role);
     const char *primary = NULL;
     if (lcac_fed_take_option(argc, argv, "--primary", &primary) < 0) {
-        fprintf(stderr, "%s: --primary needs the primary's name (try --help)\n", prog);
+        lcac_usage_error(prog, "--primary needs the primary's name");
         return -1;
     }
     if (primary)

@@ -10,6 +10,26 @@
 
 #include "fed_fom.h"
 #include "fom.h"
+#include "lcac/exit_codes.h"
+
+int lcac_fed_world_load(lcac_world *w, const lcac_fed_options *o, char *err, size_t err_size)
+{
+    if (lcac_world_load(w, o->scenario, err, err_size) != 0)
+        return -1;
+    return lcac_world_set_duration(w, o->duration_s, err, err_size);
+}
+
+int lcac_fed_check_world(const lcac_fed_options *o)
+{
+    char err[512];
+    lcac_world w;
+    const int rc = lcac_fed_world_load(&w, o, err, sizeof err);
+    lcac_world_destroy(&w);
+    if (rc == 0)
+        return LCAC_EXIT_OK;
+    lcac_fed_log_options(o, LCAC_LOG_ERROR, "%s", err);
+    return LCAC_EXIT_INPUT;
+}
 
 /* Load the craft, the types, o's scenario and its ground into w (zeroed
  * first); *opt becomes *o with the ground's terrain hash, which the
@@ -19,7 +39,7 @@ static int world_load(lcac_fed_world *w, const lcac_fed_options *o, lcac_fed_opt
                       char *err, size_t err_size)
 {
     memset(w, 0, sizeof *w);
-    if (lcac_world_load(&w->world, o->scenario, err, err_size) != 0)
+    if (lcac_fed_world_load(&w->world, o, err, err_size) != 0)
         return -1;
     if (lcac_ground_build(&w->world.scenario, &w->ground, err, err_size) != 0)
         return -1;

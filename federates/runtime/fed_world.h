@@ -4,7 +4,8 @@
  * the scenario and its ground: terrain database and feature index),
  * their two inputs (every craft's CraftState and WeightBalance, and the GC
  * offset each craft's weight gives) and the start of their run, fresh or
- * rejoining.
+ * rejoining.  And what every federate loads first: the world with the
+ * run's --duration (lcac_fed_world_load, lcac_fed_check_world).
  */
 #ifndef LCAC_FED_WORLD_H
 #define LCAC_FED_WORLD_H
@@ -25,6 +26,18 @@ typedef struct lcac_fed_world {
     int ncraft;
     int have_ground, have_inputs;
 } lcac_fed_world;
+
+/* What every federate loads before it joins: the world of o's scenario
+ * (lcac_world_load) with o's --duration over the scenario's, so that every
+ * federate of a run counts the same frames.  0, or -1 with err (the file
+ * and line of bad input); lcac_world_destroy frees what was loaded either
+ * way. */
+int lcac_fed_world_load(lcac_world *w, const lcac_fed_options *o, char *err, size_t err_size);
+
+/* A federate program's check before it starts: o's world loads.
+ * LCAC_EXIT_OK, or LCAC_EXIT_INPUT with the error in the federate's log,
+ * so that a bad file exits with its own status before any join. */
+int lcac_fed_check_world(const lcac_fed_options *o);
 
 /* How a federate rejoining a run (o->rejoin, fed_rejoin.h) finds its place
  * and rebuilds its memory: run started, *first its first tick. */

@@ -41,11 +41,8 @@
 #include <libxml/tree.h>
 #include <libxml/xmlerror.h>
 
+#include "lcac/data_dir.h"
 #include "lcac/text_file.h"
-
-#ifndef LCAC_QOS_SOURCE_FILE
-#define LCAC_QOS_SOURCE_FILE "qos/lcac_qos.xml"
-#endif
 
 const char *const qos_entity_element[N_ENTITIES] = {"topic_qos", "datareader_qos",
                                                        "datawriter_qos"};
@@ -425,11 +422,27 @@ dds_qos_t *lcac_qos_create(const lcac_qos_library *lib, const char *profile,
     return q;
 }
 
+/* The installed profile file, DATA_DIR/qos/lcac_qos.xml, found once per
+ * process (lcac-host's federates start as threads, so once is guarded). */
+static char installed_qos_path[PATH_MAX];
+static pthread_once_t installed_qos_once = PTHREAD_ONCE_INIT;
+
+static void find_installed_qos(void)
+{
+    if (lcac_data_path("qos/lcac_qos.xml", installed_qos_path, sizeof installed_qos_path) != 0 &&
+        !installed_qos_path[0])
+        snprintf(installed_qos_path, sizeof installed_qos_path, "share/lcac/qos/lcac_qos.xml");
+}
+
 /* The profile file to load: $LCAC_QOS_FILE when set and not empty, else
- * the source tree's qos/lcac_qos.xml (LCAC_QOS_SOURCE_FILE, set by CMake). */
+ * the data folder's (lcac/data_dir.h); when there is none, the path where
+ * it was looked for, so that loading names it. */
 const char *lcac_qos_default_path(void)
 {
     const char *env = getenv("LCAC_QOS_FILE");
 
-    return env && env[0] ? env : LCAC_QOS_SOURCE_FILE;
+    if (env && env[0])
+        return env;
+    pthread_once(&installed_qos_once, find_installed_qos);
+    return installed_qos_path;
 }

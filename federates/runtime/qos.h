@@ -33,8 +33,8 @@ void lcac_qos_library_free(lcac_qos_library *lib);
 dds_qos_t *lcac_qos_create(const lcac_qos_library *lib, const char *profile,
                            enum lcac_qos_entity entity, char *err, size_t err_size);
 
-/* The installed or source-tree path of qos/lcac_qos.xml (LCAC_QOS_FILE
- * in the environment overrides it). */
+/* The data folder's qos/lcac_qos.xml (lcac/data_dir.h), or LCAC_QOS_FILE
+ * from the environment when it is set and not empty. */
 const char *lcac_qos_default_path(void);
 
 #endif

@@ -61,7 +61,8 @@ static int issue_save(lcac_instructor *in, const char *name, long long tick, cha
     while (k < in->nsaves && strcmp(in->saves[k].name, name) != 0)
         k++;
     if (k == (int)(sizeof in->saves / sizeof in->saves[0])) {
-        lcac_fed_log(in->fed, "instructor: 16 saves already: SAVE '%s' not issued", name);
+        lcac_fed_log_at(in->fed, LCAC_LOG_WARNING,
+                        "instructor: 16 saves already: SAVE '%s' not issued", name);
         return 0;
     }
     snprintf(in->saves[k].name, sizeof in->saves[k].name, "%s", name);
@@ -79,8 +80,9 @@ static int issue_restore(lcac_instructor *in, const char *name, long long tick, 
     for (int k = 0; k < in->nsaves; k++)
         if (strcmp(in->saves[k].name, name) == 0) {
             if (in->saves[k].tick >= tick) {
-                lcac_fed_log(in->fed, "instructor: RESTORE '%s' at tick %lld before its SAVE at "
-                             "tick %lld: not issued", name, tick, in->saves[k].tick);
+                lcac_fed_log_at(in->fed, LCAC_LOG_WARNING,
+                                "instructor: RESTORE '%s' at tick %lld before its SAVE at "
+                                "tick %lld: not issued", name, tick, in->saves[k].tick);
                 return 0;
             }
             char arg[96];
@@ -88,7 +90,7 @@ static int issue_restore(lcac_instructor *in, const char *name, long long tick, 
                      in->saves[k].origin);
             return issue_arg(in, lcac_fom_RESTORE, tick, 0.0, arg, err, err_size);
         }
-    lcac_fed_log(in->fed, "instructor: RESTORE '%s': no such save", name);
+    lcac_fed_log_at(in->fed, LCAC_LOG_WARNING, "instructor: RESTORE '%s': no such save", name);
     return 0;
 }
 
@@ -122,8 +124,8 @@ static int request(lcac_instructor *in, const lcac_fom_FederationControl *r, lon
     case lcac_fom_RESTORE:
         return issue_restore(in, r->argument, at, err, err_size);
     default:
-        lcac_fed_log(in->fed, "instructor: request %s ignored while running",
-                     lcac_fed_command_name(r->command));
+        lcac_fed_log_at(in->fed, LCAC_LOG_WARNING, "instructor: request %s ignored while running",
+                        lcac_fed_command_name(r->command));
         return 0;
     }
 }
@@ -185,22 +187,23 @@ void lcac_instructor_frozen(void *ctx, long long tick)
             run = 1;
         } else if (r.command == lcac_fom_STOP) {
             if (issue(in, lcac_fom_STOP, tick, 0.0, err, sizeof err) != 0)
-                lcac_fed_log(in->fed, "instructor: %s", err);
+                lcac_fed_log_at(in->fed, LCAC_LOG_WARNING, "instructor: %s", err);
         } else if (r.command == lcac_fom_RESET) {
             /* after the RUN: the frozen tick itself has been reached by some */
             if (issue(in, lcac_fom_RESET, lcac_fed_command_tick(tick + LCAC_FED_COMMAND_LEAD), 0.0,
                       err, sizeof err) != 0)
-                lcac_fed_log(in->fed, "instructor: %s", err);
+                lcac_fed_log_at(in->fed, LCAC_LOG_WARNING, "instructor: %s", err);
         } else {
-            lcac_fed_log(in->fed, "instructor: request %s ignored while frozen",
-                         lcac_fed_command_name(r.command));
+            lcac_fed_log_at(in->fed, LCAC_LOG_WARNING,
+                            "instructor: request %s ignored while frozen",
+                            lcac_fed_command_name(r.command));
         }
     }
     if (!run)
         return;
     in->hold_tick = -1;
     if (issue(in, lcac_fom_RUN, tick, RUN_LEAD_S, err, sizeof err) != 0) {
-        lcac_fed_log(in->fed, "instructor: %s", err);
+        lcac_fed_log_at(in->fed, LCAC_LOG_ERROR, "instructor: %s", err);
         in->failed = 1;
     }
 }

@@ -3,6 +3,8 @@
 #include <string.h>
 
 #include "fed_args.h"
+#include "fed_world.h"
+#include "lcac/exit_codes.h"
 #include "scenario.h"
 
 static const char extra_usage[] =
@@ -18,24 +20,25 @@ int main(int argc, char **argv)
     lcac_fed_install_signals();
     const char *pilot = NULL;
     if (lcac_fed_take_option(&argc, argv, "--pilot", &pilot) < 0) {
-        fprintf(stderr, "lcac-scenario: option '--pilot' needs a value (try --help)\n");
-        return 2;
+        return lcac_usage_error(argv[0], "option '--pilot' needs a value");
     }
     lcac_scenario_fed_options so = {0};
     if (pilot && strcmp(pilot, "external") == 0) {
         so.external_pilot = 1;
     } else if (pilot && strcmp(pilot, "scenario") != 0) {
-        fprintf(stderr, "lcac-scenario: --pilot: scenario or external, got '%s'\n", pilot);
-        return 2;
+        return lcac_usage_error(argv[0], "--pilot: scenario or external, got '%s'", pilot);
     }
     lcac_fed_options o;
     const int rc = lcac_fed_parse_args(argc, argv, "scenario", extra_usage, &o);
     if (rc != 0)
-        return rc > 0 ? 0 : 2;
+        return rc > 0 ? LCAC_EXIT_OK : LCAC_EXIT_USAGE;
+    const int world = lcac_fed_check_world(&o);
+    if (world != LCAC_EXIT_OK)
+        return world;
     char err[512];
     if (lcac_scenario_federate_with(&o, &so, err, sizeof err) != 0) {
-        fprintf(stderr, "lcac-scenario: %s\n", err);
-        return 1;
+        lcac_fed_log_options(&o, LCAC_LOG_ERROR, "%s", err);
+        return LCAC_EXIT_FAILED;
     }
-    return 0;
+    return LCAC_EXIT_OK;
 }

@@ -17,6 +17,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_world.h"
 #include "fed_batch.h"
 #include "fed_frames.h"
 #include "fed_fom.h"
@@ -65,7 +66,7 @@ typedef struct scenario_fed {
 /* Load the scenario and compute its initial conditions (as lcac_sim_init). */
 static int load_and_trim(scenario_fed *s, char *err, size_t err_size)
 {
-    if (lcac_world_load(&s->world, s->o->scenario, err, err_size) != 0)
+    if (lcac_fed_world_load(&s->world, s->o, err, err_size) != 0)
         return -1;
     lcac_mass_props mass;
     if (lcac_scenario_mass(&s->world.craft, &s->world.scenario, &mass, err, err_size) != 0)
@@ -191,7 +192,7 @@ static int save_state(void *ctx, FILE *f, long long tick)
     for (int k = 0; k < s->ncraft; k++) {
         char err[256];
         if (state_before(s, k, tick, lcac_fed_monotonic_s(), err, sizeof err) != 0) {
-            lcac_fed_log(s->f, "SAVE: %s", err);
+            lcac_fed_log_at(s->f, LCAC_LOG_ERROR, "SAVE: %s", err);
             return -1;
         }
         if (lcac_fed_save_put(f, &s->prev[k], sizeof s->prev[k]) != 0)
@@ -230,13 +231,15 @@ static int wait_for_role(scenario_fed *s, size_t i, long long T, char *err, size
         if (rc != 1)
             return rc;
         if (left_s <= SCENARIO_WAIT_REPORT_S) {
-            lcac_fed_log(s->f, "a %s is still at tick %lld after %.0f s (tick %lld needs %lld): "
-                         "no longer waited for", role, at, s->o->timeout_s, T, need);
+            lcac_fed_log_at(s->f, LCAC_LOG_WARNING,
+                            "a %s is still at tick %lld after %.0f s (tick %lld needs %lld): "
+                            "no longer waited for", role, at, s->o->timeout_s, T, need);
             s->given_up[i] = 1;
             return 0;
         }
-        lcac_fed_log(s->f, "waiting %.0f s for a %s at tick %lld (tick %lld needs %lld)",
-                     waited_s + SCENARIO_WAIT_REPORT_S, role, at, T, need);
+        lcac_fed_log_at(s->f, LCAC_LOG_WARNING,
+                        "waiting %.0f s for a %s at tick %lld (tick %lld needs %lld)",
+                        waited_s + SCENARIO_WAIT_REPORT_S, role, at, T, need);
     }
     return 0;
 }
@@ -338,7 +341,7 @@ int lcac_scenario_federate_with(const lcac_fed_options *o, const lcac_scenario_f
     /* the timeline flies the craft: its controls are the pilot's, and no
      * one else may claim the pilot while it runs */
     if (!s.so.external_pilot && lcac_fed_hold_role(s.f, "pilot") != 0)
-        lcac_fed_log(s.f, "cannot hold the pilot role (name too long)");
+        lcac_fed_log_at(s.f, LCAC_LOG_WARNING, "cannot hold the pilot role (name too long)");
     if (load_and_trim(&s, err, err_size) != 0 || make_entities(&s, err, err_size) != 0 ||
         publish_initial(&s, err, err_size) != 0) {
         cleanup(&s);

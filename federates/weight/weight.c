@@ -15,6 +15,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fed_world.h"
 #include "fed_fom.h"
 #include "fom.h"
 #include "lcac/weight.h"
@@ -29,7 +30,7 @@ static int mass_of_scenario(const lcac_fed_options *o, lcac_mass_props *mass, ch
                             size_t err_size)
 {
     lcac_world w;
-    const int rc = lcac_world_load(&w, o->scenario, err, err_size) == 0
+    const int rc = lcac_fed_world_load(&w, o, err, err_size) == 0
                        ? lcac_scenario_mass(&w.craft, &w.scenario, mass, err, err_size)
                        : -1;
     lcac_world_destroy(&w);
@@ -79,7 +80,7 @@ static int stay(lcac_fed *f, const lcac_fed_options *o, char *err, size_t err_si
             lcac_fed_log(f, "every other federate has left");
             return 0;
         } else if (now - alone_since > o->timeout_s) {
-            lcac_fed_log(f, "no other federate for %.1f s", o->timeout_s);
+            lcac_fed_log_at(f, LCAC_LOG_WARNING, "no other federate for %.1f s", o->timeout_s);
             return 0;
         }
         struct timespec ts = {0, WEIGHT_POLL_NS};

@@ -112,7 +112,7 @@ if [ -n "$latency" ] && [ ! -w /dev/cpu_dma_latency ]; then
 fi
 fed=$(bench_find_fed "$root") || exit 1
 for tool in sqlite3 ddsperf timeout; do
-  command -v $tool >/dev/null || { echo "bench_federation: $tool is not installed (deploy/install-deps.sh)" >&2; exit 1; }
+  command -v $tool >/dev/null || { echo "bench_federation: $tool is not installed (deploy/install-deps.sh --tests)" >&2; exit 1; }
 done
 out=${out:-$(mktemp -d /tmp/bench-federation.XXXXXX)}
 mkdir -p "$out" || exit 1

@@ -103,7 +103,7 @@ case $prio$spin in ''|*[!0-9]*) echo "bench_realtime: --rt-priority and --spin-u
 case $hosting in processes|threads) ;; *) echo "bench_realtime: --hosting '$hosting': processes or threads" >&2; exit 2 ;; esac
 fed=$(bench_find_fed "$root") || exit 1
 for tool in sqlite3 timeout; do
-  command -v $tool >/dev/null || { echo "bench_realtime: $tool is not installed (deploy/install-deps.sh)" >&2; exit 1; }
+  command -v $tool >/dev/null || { echo "bench_realtime: $tool is not installed (deploy/install-deps.sh --tests)" >&2; exit 1; }
 done
 out=${out:-$(mktemp -d /tmp/bench-realtime.XXXXXX)}
 mkdir -p "$out" || exit 1
@@ -126,7 +126,7 @@ echo "bench_realtime: $scenario in real time, $hosting, $repeat runs of each of:
 # 2000000000 (the kernel's "no request") as the other configurations run
 floor() {
   if ! command -v cyclictest >/dev/null; then
-    echo "$1 cyclictest not installed (deploy/install-deps.sh: rt-tests)" >>"$out/floor.txt"; return
+    echo "$1 cyclictest not installed (deploy/install-deps.sh --tests: rt-tests)" >>"$out/floor.txt"; return
   fi
   local h="$out/cyclictest-$1.txt"
   if ! timeout 60 cyclictest -m -p "$prio" -t "$(nproc)" -a -i 33333 -l 600 -q -h 20000 \

@@ -109,13 +109,13 @@ fi
 
 # ---- the command line ----------------------------------------------------
 
-expect_error "unknown option" "unrecognized option '--bogus'" -- --bogus "${out[@]}"
+expect_error "unknown option" "lcac-sim: unknown option '--bogus' (see lcac-sim --help)" -- --bogus "${out[@]}"
 expect_error "unexpected argument" "unexpected argument 'extra'" -- "${out[@]}" extra
 for d in abc -1 nan inf 0 5s 1e999 ""; do
   expect_error "--duration '$d'" "--duration: expected seconds in (0, 86400], got '$d'" \
     -- --duration "$d" "${out[@]}"
 done
-expect_error "option without its argument" "requires an argument" -- "${out[@]}" --scenario
+expect_error "option without its argument" "option '--scenario' needs a value" -- "${out[@]}" --scenario
 expect_error "unknown --solver" "--solver: expected realtime, single, reference or coupled, got 'cvode'" \
   -- --solver cvode "${out[@]}"
 for n in 0 -3 1001 2.5 x ""; do

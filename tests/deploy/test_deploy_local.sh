@@ -97,8 +97,8 @@ dpid=""
 printf 'time sigterm %6.2f s from SIGTERM to lcac-deploy exit %d\n' "$dt" $rc
 grep -q "SIGTERM: passing it on" "$work/realtime/deploy.out" \
   && pass "SIGTERM is passed on to the federates" || fail "no SIGTERM forwarding reported"
-[ $rc -eq 1 ] && pass "lcac-deploy exits 1 (the run did not complete) in ${dt} s" \
-  || fail "lcac-deploy: exit $rc (expected 1) after ${dt} s"
+[ $rc -eq 5 ] && pass "lcac-deploy exits 5 (interrupted: the run did not complete) in ${dt} s" \
+  || fail "lcac-deploy: exit $rc (expected 5, interrupted) after ${dt} s"
 n=$(grep -cE '\(pid [0-9]+\) (exit [0-9]+|killed by signal [0-9]+) after' "$work/realtime/deploy.out")
 [ "$n" -eq 8 ] && pass "each of the 8 exits reported" || fail "$n exits reported, not 8"
 left=0

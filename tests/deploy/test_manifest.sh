@@ -39,16 +39,17 @@ hosts:
 EOF
 }
 
-# refused NAME EXPECTED: the manifest $work/NAME.yaml is refused (exit 2)
+# refused NAME EXPECTED: the manifest $work/NAME.yaml is refused (exit 3, a
+# file that does not load: lcac/exit_codes.h)
 # with a message containing EXPECTED (which names the file and line)
 refused() {
   local name=$1 expected=$2 out rc
   out=$("$deploy" --manifest "$work/$name.yaml" --check 2>&1)
   rc=$?
-  if [ $rc -eq 2 ] && [[ "$out" == *"$work/$name.yaml:$expected"* ]]; then
-    pass "$name: refused: ${out#lcac-deploy: }"
+  if [ $rc -eq 3 ] && [[ "$out" == *"$work/$name.yaml:$expected"* ]]; then
+    pass "$name: refused: ${out#*] }"
   else
-    fail "$name: exit $rc, expected 2 and '$name.yaml:$expected', got: $out"
+    fail "$name: exit $rc, expected 3 and '$name.yaml:$expected', got: $out"
   fi
 }
 
@@ -91,8 +92,8 @@ good | sed '$d' > "$work/cut.yaml" # cut short: the end marker gone
 refused cut "16: the file does not end with the YAML end marker"
 
 out=$("$deploy" --manifest "$work/no-such.yaml" --check 2>&1)
-[ $? -eq 2 ] && [[ "$out" == *"no-such.yaml"*"cannot open"* ]] \
-  && pass "a missing manifest: ${out#lcac-deploy: }" || fail "missing manifest: $out"
+[ $? -eq 3 ] && [[ "$out" == *"no-such.yaml"*"cannot open"* ]] \
+  && pass "a missing manifest: ${out#*] }" || fail "missing manifest: $out"
 out=$("$deploy" --manifest "$work/good.yaml" --host nowhere 2>&1)
 [ $? -eq 2 ] && [[ "$out" == *"has no host 'nowhere'; its hosts: a b"* ]] \
   && pass "an unknown --host names the manifest's hosts" || fail "unknown host: $out"

@@ -32,7 +32,7 @@ if [ $# -ne 1 ]; then
 fi
 fed=$1
 . "$(dirname "$0")/../federation/lib.sh"
-command -v sqlite3 >/dev/null || { echo "FAIL: sqlite3 is not installed (deploy/install-deps.sh)"; exit 1; }
+command -v sqlite3 >/dev/null || { echo "FAIL: sqlite3 is not installed (deploy/install-deps.sh --tests)"; exit 1; }
 
 # first_writes TABLE: "tick first_source_ts_ns" of every tick, in tick order
 first_writes() {

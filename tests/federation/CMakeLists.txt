@@ -148,3 +148,21 @@ add_test(NAME federation_launch_files
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_launch_files.sh $<TARGET_FILE:lcac-federation>
           ${LCAC_DEPLOY_DIR} ${PROJECT_BINARY_DIR}/core/terrain/beach.ltdb)
 set_tests_properties(federation_launch_files PROPERTIES LABELS federation TIMEOUT 120)
+
+# lcac-federation --duration S: every federate runs S seconds and the
+# lockstep trajectory equals lcac-sim --duration S's byte for byte; the
+# run's logs are in the one format (docs/operations.md), Cyclone's lines
+# too, with no '\r', and --log-level filters them.
+add_test(NAME federation_duration_logs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_ops_logs.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim> $<TARGET_FILE:lcac-csvdiff>)
+set_tests_properties(federation_duration_logs PROPERTIES LABELS federation TIMEOUT 300
+  RUN_SERIAL ON)
+
+# The plots of a run: the trajectory on the terrain map, heave and gap,
+# speed and heading, forces, pressures, attitude; titled with the run; the
+# track inside the map's window (tests/federation/test_plots.sh, domain 229).
+add_test(NAME federation_plots
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.sh $<TARGET_FILE:lcac-federation>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/plots_beach.yaml)
+set_tests_properties(federation_plots PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)

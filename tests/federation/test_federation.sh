@@ -104,7 +104,7 @@ UPDATE lcac_OverlandForces SET p_cushion_psf_2 = NULL WHERE tick = 10|lcac_Overl
 END
 }
 if ! command -v sqlite3 > /dev/null; then
-  fail "sqlite3 is not installed (deploy/install-deps.sh)"
+  fail "sqlite3 is not installed (deploy/install-deps.sh --tests)"
 elif [ -s "$db" ] && [ -x "$rec" ]; then
   check_recording_sql
   check_export

@@ -32,7 +32,7 @@ if [ $# -ne 4 ]; then
 fi
 fed=$1 sim=$2 scenario=$3 console=$4
 . "$(dirname "$0")/lib.sh"
-command -v sqlite3 >/dev/null || { echo "FAIL: sqlite3 is not installed (deploy/install-deps.sh)"; exit 1; }
+command -v sqlite3 >/dev/null || { echo "FAIL: sqlite3 is not installed (deploy/install-deps.sh --tests)"; exit 1; }
 
 domain=118 freeze_tick=225 reset_tick=450 hold_s=1.0
 frozen_roles="scenario visual media propulsion overland motion"

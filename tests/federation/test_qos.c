@@ -24,11 +24,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmocka.h>
 
 #include "fed_run.h"
+#include "lcac/data_dir.h"
 #include "lcac.h"
 #include "qos.h"
 #include "world.h"
@@ -876,6 +878,24 @@ static void test_load_files(void **state)
     unlink(path);
 }
 
+/* 1 when the two files hold the same bytes. */
+static int files_equal(const char *a, const char *b)
+{
+    FILE *fa = fopen(a, "rb"), *fb = fopen(b, "rb");
+    int same = fa && fb;
+    while (same) {
+        const int ca = fgetc(fa), cb = fgetc(fb);
+        same = ca == cb;
+        if (ca == EOF)
+            break;
+    }
+    if (fa)
+        fclose(fa);
+    if (fb)
+        fclose(fb);
+    return same;
+}
+
 static void test_default_path(void **state)
 {
     const char *p;
@@ -887,7 +907,38 @@ static void test_default_path(void **state)
     p = lcac_qos_default_path();
     assert_int_equal(unsetenv("LCAC_QOS_FILE"), 0);
     assert_string_equal(lcac_qos_default_path(), p);
-    assert_string_equal(p, LCAC_QOS_FILE_PATH);
+    /* with no LCAC_QOS_FILE: the data folder beside the program, which the
+     * build lays out as an installed prefix's share/lcac (lcac/data_dir.h),
+     * holding the source's file */
+    const char *tail = "/share/lcac/qos/lcac_qos.xml";
+    assert_true(strlen(p) > strlen(tail));
+    assert_string_equal(p + strlen(p) - strlen(tail), tail);
+    assert_null(strstr(p, "/.."));
+    assert_true(files_equal(p, LCAC_QOS_FILE_PATH));
+}
+
+/* LCAC_DATA_DIR wins over the program's location; one that is not a
+ * folder is named but not found. */
+static void test_data_dir_from_environment(void **state)
+{
+    char dir[4096], path[4096], tmpl[] = "/tmp/lcac-data-dir.XXXXXX";
+
+    (void)state;
+    assert_non_null(mkdtemp(tmpl));
+    assert_int_equal(setenv("LCAC_DATA_DIR", tmpl, 1), 0);
+    assert_int_equal(lcac_data_dir(dir, sizeof dir), 0);
+    assert_string_equal(dir, tmpl);
+    assert_int_equal(lcac_data_path("qos/lcac_qos.xml", path, sizeof path), 0);
+    assert_string_equal(path + strlen(tmpl), "/qos/lcac_qos.xml");
+    assert_int_equal(rmdir(tmpl), 0);
+    assert_int_equal(lcac_data_dir(dir, sizeof dir), -1);
+    assert_string_equal(dir, tmpl);
+    assert_int_equal(lcac_data_dir(dir, 8), -1); /* does not fit */
+    assert_string_equal(dir, "");
+    assert_int_equal(unsetenv("LCAC_DATA_DIR"), 0);
+    assert_int_equal(lcac_data_dir(dir, sizeof dir), 0);
+    assert_true(strlen(dir) > strlen("/share/lcac"));
+    assert_string_equal(dir + strlen(dir) - strlen("/share/lcac"), "/share/lcac");
 }
 
 /* ---- the shipped file ---------------------------------------------------- */
@@ -1243,6 +1294,7 @@ int main(void)
         cmocka_unit_test(test_unknown_profile),
         cmocka_unit_test(test_load_files),
         cmocka_unit_test(test_default_path),
+        cmocka_unit_test(test_data_dir_from_environment),
     };
     const struct CMUnitTest shipped_file[] = {
         cmocka_unit_test(test_shipped_deadlines),

@@ -29,7 +29,7 @@ if [ $# -ne 2 ]; then
 fi
 fed=$1 sim=$2
 . "$(dirname "$0")/lib.sh"
-command -v sqlite3 >/dev/null || { echo "FAIL: sqlite3 is not installed (deploy/install-deps.sh)"; exit 1; }
+command -v sqlite3 >/dev/null || { echo "FAIL: sqlite3 is not installed (deploy/install-deps.sh --tests)"; exit 1; }
 domain=119
 
 timed sim "$sim" --scenario hover --out "$work/lockstep.csv" --quiet || fail "lcac-sim hover"

@@ -16,7 +16,7 @@ if [ $# -ne 3 ]; then
 fi
 fed=$1 sim=$2 programs=$3
 source "$(dirname "$0")/lib.sh"
-command -v valgrind > /dev/null || { fail "valgrind is not installed (deploy/install-deps.sh)"; lib_finish; exit 1; }
+command -v valgrind > /dev/null || { fail "valgrind is not installed (deploy/install-deps.sh --tests)"; lib_finish; exit 1; }
 roles="scenario weight visual media propulsion overland motion recorder"
 mkdir -p "$work/wrap"
 for r in $roles; do
