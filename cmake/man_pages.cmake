@@ -20,7 +20,9 @@ set(LCAC_MAN_PAGES
   "lcac-overland|the overland cushion dynamics federate"
   "lcac-motion|the equations of motion federate"
   "lcac-recorder|the recorder federate: SQLite recording and CSV export"
-  "lcac-dis|the DIS gateway: Entity State PDUs of every craft over UDP")
+  "lcac-dis|the DIS gateway: Entity State PDUs of every craft over UDP"
+  "lcac-entity|the entity view: every craft's EntityState for any DDS reader"
+  "lcac-replay|a recording republished on DDS: paced, paused, sought, recorded again")
 
 set(LCAC_MAN_DIR ${PROJECT_BINARY_DIR}/share/man/man1)
 set(pages)

@@ -35,6 +35,7 @@ add_library(lcac_fedrt STATIC
   runtime/fom_ranges.c
   runtime/fom_checks.c
   runtime/fed_run.c
+  runtime/fed_snapshots.c
   runtime/fed_rt.c
   runtime/fed_standby.c
   runtime/fed_rejoin.c
@@ -76,10 +77,12 @@ function(lcac_federate role)
   install(TARGETS lcac-${role})
 endfunction()
 
-foreach(role IN ITEMS scenario weight visual media propulsion overland motion recorder)
+foreach(role IN ITEMS scenario weight visual media propulsion overland motion recorder replay)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${role}/CMakeLists.txt)
     include(${role}/CMakeLists.txt)
   endif()
 endforeach()
 include(launch/CMakeLists.txt)
 add_subdirectory(dis)
+# the entity view: the DIS gateway's geodesy and identity as a DDS topic
+include(entity/CMakeLists.txt)

@@ -41,6 +41,7 @@
     static_data             WeightBalance, InitialConditions
     control                 FederationControl, CollisionEvent
     status                  FederateStatus
+    entity_view             EntityState (lcac-entity; for any DDS tool)
 
   Deadlines are two to three periods, so one late frame is not a miss but a
   stalled federate is; each federate counts the missed deadlines its readers
@@ -474,6 +475,86 @@
           <kind>AUTOMATIC_LIVELINESS_QOS</kind>
           <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
         </liveliness>
+      </datawriter_qos>
+    </qos_profile>
+
+    <!--
+      entity_view: the craft as entities for any DDS reader - a generic
+      tool, another vendor's program - that takes its vendor's default QoS
+      and asks only for reliability and transient-local durability (Fast
+      DDS, Cyclone, Connext: shared ownership, no deadline, automatic
+      liveliness with an infinite lease, keep last 1, by reception).
+      Topic: EntityState.  Every policy a reader can request is here at
+      the value such a reader requests or at one it accepts:
+       - shared ownership: an exclusive writer matches no default reader
+         (INCOMPATIBLE_QOS on both ends), which is what shuts such readers
+         out of CraftState, OverlandForces and BagPressure;
+       - reliable, transient local, the writer keeping the last sample of
+         each craft (history and durability service keep_last 1): a reader
+         that joins late gets every craft's latest state at once, then
+         every frame; an entity view is a last value, not a log, so a slow
+         reader skips frames rather than holds the writer;
+       - no deadline, automatic liveliness with an infinite lease: the view
+         promises nothing periodic (the frames stop while the federation
+         is frozen), and these are the defaults a reader requests; only a
+         reader that asks for a deadline or a finite lease is refused;
+       - our own reader (the recorder) keeps all it receives.
+    -->
+    <qos_profile name="entity_view">
+      <topic_qos>
+        <reliability>
+          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
+        </reliability>
+        <history><kind>KEEP_LAST_HISTORY_QOS</kind><depth>1</depth></history>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <durability_service>
+          <service_cleanup_delay><sec>0</sec><nanosec>0</nanosec></service_cleanup_delay>
+          <history_kind>KEEP_LAST_HISTORY_QOS</history_kind>
+          <history_depth>1</history_depth>
+          <max_samples>LENGTH_UNLIMITED</max_samples>
+          <max_instances>LENGTH_UNLIMITED</max_instances>
+          <max_samples_per_instance>LENGTH_UNLIMITED</max_samples_per_instance>
+        </durability_service>
+        <liveliness>
+          <kind>AUTOMATIC_LIVELINESS_QOS</kind>
+          <lease_duration><sec>DURATION_INFINITE_SEC</sec><nanosec>DURATION_INFINITE_NSEC</nanosec></lease_duration>
+        </liveliness>
+        <ownership><kind>SHARED_OWNERSHIP_QOS</kind></ownership>
+      </topic_qos>
+      <datareader_qos>
+        <reliability>
+          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
+        </reliability>
+        <history><kind>KEEP_ALL_HISTORY_QOS</kind></history>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC_LIVELINESS_QOS</kind>
+          <lease_duration><sec>DURATION_INFINITE_SEC</sec><nanosec>DURATION_INFINITE_NSEC</nanosec></lease_duration>
+        </liveliness>
+        <ownership><kind>SHARED_OWNERSHIP_QOS</kind></ownership>
+      </datareader_qos>
+      <datawriter_qos>
+        <reliability>
+          <kind>RELIABLE_RELIABILITY_QOS</kind>
+          <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
+        </reliability>
+        <history><kind>KEEP_LAST_HISTORY_QOS</kind><depth>1</depth></history>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <durability_service>
+          <service_cleanup_delay><sec>0</sec><nanosec>0</nanosec></service_cleanup_delay>
+          <history_kind>KEEP_LAST_HISTORY_QOS</history_kind>
+          <history_depth>1</history_depth>
+          <max_samples>LENGTH_UNLIMITED</max_samples>
+          <max_instances>LENGTH_UNLIMITED</max_instances>
+          <max_samples_per_instance>LENGTH_UNLIMITED</max_samples_per_instance>
+        </durability_service>
+        <liveliness>
+          <kind>AUTOMATIC_LIVELINESS_QOS</kind>
+          <lease_duration><sec>DURATION_INFINITE_SEC</sec><nanosec>DURATION_INFINITE_NSEC</nanosec></lease_duration>
+        </liveliness>
+        <ownership><kind>SHARED_OWNERSHIP_QOS</kind></ownership>
       </datawriter_qos>
     </qos_profile>
 

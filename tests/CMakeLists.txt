@@ -73,6 +73,7 @@ add_test(NAME cli_version
           $<TARGET_FILE:lcac-scenario> $<TARGET_FILE:lcac-weight> $<TARGET_FILE:lcac-visual>
           $<TARGET_FILE:lcac-media> $<TARGET_FILE:lcac-propulsion> $<TARGET_FILE:lcac-overland>
           $<TARGET_FILE:lcac-motion> $<TARGET_FILE:lcac-recorder> $<TARGET_FILE:lcac-dis>
+          $<TARGET_FILE:lcac-entity> $<TARGET_FILE:lcac-replay>
           $<TARGET_FILE:lcac-federation> $<TARGET_FILE:lcac-host>
           $<TARGET_FILE:lcac-instructor> $<TARGET_FILE:lcac-deploy>
           $<TARGET_FILE:lcac-csvdiff>)
@@ -87,6 +88,7 @@ add_test(NAME cli_ops
           $<TARGET_FILE:lcac-scenario> $<TARGET_FILE:lcac-weight> $<TARGET_FILE:lcac-visual>
           $<TARGET_FILE:lcac-media> $<TARGET_FILE:lcac-propulsion> $<TARGET_FILE:lcac-overland>
           $<TARGET_FILE:lcac-motion> $<TARGET_FILE:lcac-recorder> $<TARGET_FILE:lcac-dis>
+          $<TARGET_FILE:lcac-entity>
           $<TARGET_FILE:lcac-federation> $<TARGET_FILE:lcac-host>
           $<TARGET_FILE:lcac-instructor> $<TARGET_FILE:lcac-deploy>)
 set_tests_properties(cli_ops PROPERTIES LABELS core TIMEOUT 300)
@@ -95,6 +97,7 @@ add_subdirectory(federation)
 add_subdirectory(fuzz)
 add_subdirectory(deploy)
 add_subdirectory(dis)
+add_subdirectory(replay)
 
 # What `cmake --install` and CPack's .deb lay out, and that the installed
 # tree, moved or unpacked, runs with the source and build trees hidden.

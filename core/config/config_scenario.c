@@ -489,14 +489,80 @@ static int read_collisions(const lcac_ymap *root, lcac_scenario *s)
     return 0;
 }
 
+/* An event's command and the keys it takes: freeze with hold_s; reset;
+ * save and restore with a name; rewind with to_s, before at_s. */
+static int read_event_command(lcac_ymap *em, const char *command, lcac_instructor_event *e)
+{
+    static const struct { const char *word; enum lcac_instructor_command c; } known[] = {
+        {"freeze", LCAC_INSTRUCT_FREEZE}, {"reset", LCAC_INSTRUCT_RESET},
+        {"save", LCAC_INSTRUCT_SAVE},     {"restore", LCAC_INSTRUCT_RESTORE},
+        {"rewind", LCAC_INSTRUCT_REWIND}};
+    size_t k = 0;
+    while (k < sizeof known / sizeof known[0] && strcmp(command, known[k].word) != 0)
+        k++;
+    if (k == sizeof known / sizeof known[0])
+        return lcac_ymap_fail(em, "command",
+                              "unknown command '%s' (freeze, reset, save, restore or rewind)",
+                              command);
+    e->command = known[k].c;
+    if (e->command != LCAC_INSTRUCT_FREEZE && lcac_ymap_get(em, "hold_s"))
+        return lcac_ymap_fail(em, "hold_s", "is for a freeze, not a %s", command);
+    if (e->command != LCAC_INSTRUCT_REWIND && lcac_ymap_get(em, "to_s"))
+        return lcac_ymap_fail(em, "to_s", "is for a rewind, not a %s", command);
+    if (e->command == LCAC_INSTRUCT_FREEZE) {
+        if (lcac_ymap_number(em, "hold_s", &e->hold_s) != 0)
+            return -1;
+        if (!(e->hold_s >= 0.0 && e->hold_s <= 3600.0))
+            return lcac_ymap_fail(em, "hold_s", "must be in [0, 3600] s, got %g", e->hold_s);
+    }
+    if (e->command == LCAC_INSTRUCT_REWIND) {
+        if (lcac_ymap_number(em, "to_s", &e->to_s) != 0)
+            return -1;
+        if (!(e->to_s >= 0.0 && e->to_s < e->at_s))
+            return lcac_ymap_fail(em, "to_s", "a rewind goes back: in [0, at_s = %g) s, got %g",
+                                  e->at_s, e->to_s);
+    }
+    return 0;
+}
+
+/* A save's or a restore's name: letters, digits, '-' and '_'; a restore's
+ * made by an earlier event. */
+static int read_event_name(lcac_ymap *em, const lcac_scenario *s, size_t i,
+                           lcac_instructor_event *e, const char *command)
+{
+    const int named = e->command == LCAC_INSTRUCT_SAVE || e->command == LCAC_INSTRUCT_RESTORE;
+    if (!named && lcac_ymap_get(em, "name"))
+        return lcac_ymap_fail(em, "name", "is for a save or a restore, not a %s", command);
+    if (!named)
+        return 0;
+    if (lcac_ymap_string(em, "name", e->name, sizeof e->name) != 0)
+        return -1;
+    if (!e->name[0])
+        return lcac_ymap_fail(em, "name", "a save needs a name");
+    for (const char *c = e->name; *c; c++)
+        if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') ||
+              *c == '-' || *c == '_'))
+            return lcac_ymap_fail(em, "name", "'%s': letters, digits, '-' and '_' only", e->name);
+    if (e->command == LCAC_INSTRUCT_RESTORE) {
+        int saved = 0;
+        for (size_t k = 0; k < i; k++)
+            saved |= s->instructor[k].command == LCAC_INSTRUCT_SAVE &&
+                     strcmp(s->instructor[k].name, e->name) == 0;
+        if (!saved)
+            return lcac_ymap_fail(em, "name", "restores '%s', which no earlier event saves",
+                                  e->name);
+    }
+    return 0;
+}
+
 /* instructor: [{at_s: T, command: freeze, hold_s: S}, {at_s: T, command: reset},
- *              {at_s: T, command: save, name: N}, {at_s: T, command: restore, name: N}]
- * - the instructor's timeline, in ascending at_s; a restore names an
- * earlier save. */
+ *              {at_s: T, command: save, name: N}, {at_s: T, command: restore, name: N},
+ *              {at_s: T, command: rewind, to_s: T0}]
+ * - the instructor's timeline, in ascending at_s. */
 static int read_instructor_event(const lcac_ymap *root, yaml_node_t *seq, size_t i,
                                  lcac_scenario *s)
 {
-    static const char *const keys[] = {"at_s", "command", "hold_s", "name", NULL};
+    static const char *const keys[] = {"at_s", "command", "hold_s", "name", "to_s", NULL};
     lcac_instructor_event *e = &s->instructor[i];
     char command[16];
     lcac_ymap em;
@@ -509,44 +575,9 @@ static int read_instructor_event(const lcac_ymap *root, yaml_node_t *seq, size_t
     if (i > 0 && !(e->at_s > s->instructor[i - 1].at_s))
         return lcac_ymap_fail(&em, "at_s", "events must be in strictly ascending at_s: %g follows %g",
                               e->at_s, s->instructor[i - 1].at_s);
-    if (strcmp(command, "freeze") == 0) {
-        e->command = LCAC_INSTRUCT_FREEZE;
-        if (lcac_ymap_number(&em, "hold_s", &e->hold_s) != 0)
-            return -1;
-        if (!(e->hold_s >= 0.0 && e->hold_s <= 3600.0))
-            return lcac_ymap_fail(&em, "hold_s", "must be in [0, 3600] s, got %g", e->hold_s);
-    } else if (strcmp(command, "reset") == 0 || strcmp(command, "save") == 0 ||
-               strcmp(command, "restore") == 0) {
-        e->command = strcmp(command, "reset") == 0  ? LCAC_INSTRUCT_RESET
-                     : strcmp(command, "save") == 0 ? LCAC_INSTRUCT_SAVE
-                                                    : LCAC_INSTRUCT_RESTORE;
-        if (lcac_ymap_get(&em, "hold_s"))
-            return lcac_ymap_fail(&em, "hold_s", "is for a freeze, not a %s", command);
-    } else {
-        return lcac_ymap_fail(&em, "command",
-                              "unknown command '%s' (freeze, reset, save or restore)", command);
-    }
-    const int named = e->command == LCAC_INSTRUCT_SAVE || e->command == LCAC_INSTRUCT_RESTORE;
-    if (!named && lcac_ymap_get(&em, "name"))
-        return lcac_ymap_fail(&em, "name", "is for a save or a restore, not a %s", command);
-    if (named && lcac_ymap_string(&em, "name", e->name, sizeof e->name) != 0)
+    if (read_event_command(&em, command, e) != 0)
         return -1;
-    if (named && !e->name[0])
-        return lcac_ymap_fail(&em, "name", "a save needs a name");
-    for (const char *c = e->name; *c; c++)
-        if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') ||
-              *c == '-' || *c == '_'))
-            return lcac_ymap_fail(&em, "name", "'%s': letters, digits, '-' and '_' only", e->name);
-    if (e->command == LCAC_INSTRUCT_RESTORE) {
-        int saved = 0;
-        for (size_t k = 0; k < i; k++)
-            saved |= s->instructor[k].command == LCAC_INSTRUCT_SAVE &&
-                     strcmp(s->instructor[k].name, e->name) == 0;
-        if (!saved)
-            return lcac_ymap_fail(&em, "name", "restores '%s', which no earlier event saves",
-                                  e->name);
-    }
-    return 0;
+    return read_event_name(&em, s, i, e, command);
 }
 
 static int read_instructor(const lcac_ymap *root, lcac_scenario *s)

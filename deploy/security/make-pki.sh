@@ -121,14 +121,14 @@ out=$(cd "$out" && pwd)
 umask 077 # private keys stay private
 
 # ---- who may do what -------------------------------------------------------
-roles=(scenario weight visual media propulsion overland motion recorder launcher monitor)
+roles=(scenario weight visual media propulsion overland motion recorder launcher monitor entity)
 T_STATE=lcac_CraftState T_POINTS=lcac_TerrainPoints T_MEDIA=lcac_TerrainMedia
 T_FAN=lcac_FanFlow T_BAG=lcac_BagPressure T_THRUST=lcac_PropulsionForces
 T_WEIGHT=lcac_WeightBalance T_FORCES=lcac_OverlandForces T_CONTROLS=lcac_PilotControls
 T_EVENT=lcac_CollisionEvent T_IC=lcac_InitialConditions T_STATUS=lcac_FederateStatus
-T_CONTROL=lcac_FederationControl
+T_CONTROL=lcac_FederationControl T_ENTITY=lcac_EntityState
 all_topics="$T_STATE $T_POINTS $T_MEDIA $T_FAN $T_BAG $T_THRUST $T_WEIGHT $T_FORCES $T_CONTROLS \
-$T_EVENT $T_IC $T_STATUS $T_CONTROL"
+$T_EVENT $T_IC $T_STATUS $T_CONTROL $T_ENTITY"
 declare -A pub sub
 # scenario is also the instructor: it may issue FederationControl and reads
 # the collision events (idl/README.md).
@@ -143,6 +143,8 @@ sub[overland]="$T_STATE $T_POINTS $T_MEDIA $T_FAN $T_WEIGHT $T_IC"
 pub[motion]="$T_STATE";                          sub[motion]="$T_IC $T_WEIGHT $T_FORCES $T_THRUST"
 pub[recorder]="";                                sub[recorder]="$all_topics"
 pub[launcher]="";                                sub[launcher]=""
+# the entity view (lcac-entity, lcac-federation --entity-view)
+pub[entity]="$T_ENTITY";                         sub[entity]="$T_STATE $T_FORCES"
 pub[monitor]="";                                 sub[monitor]="$all_topics"
 
 subject_of() { echo "/C=US/O=LCAC Federation/OU=test PKI/CN=lcac-$1"; }

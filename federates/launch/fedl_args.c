@@ -38,6 +38,7 @@ void lcac_fedl_usage(FILE *f)
             "                       [--pilot scenario|external] [--solver realtime|reference]\n"
             "                       [--standby overland|motion|overland,motion]\n"
             "                       [--craft-count N] [--dis HOST:PORT [--dis-every-frame]]\n"
+            "                       [--entity-view]\n"
             "                       [--rt-priority N] [--spin-us US] [--pin]\n"
             "                       [--cpu-latency-us US] [--duration S]\n"
             "                       [--log-level error|warning|info|debug]\n"
@@ -65,6 +66,9 @@ void lcac_fedl_usage(FILE *f)
             "                    lcac-host process, one thread each)\n"
             "  --pilot WHO       scenario (default) flies the scenario's timeline; external:\n"
             "                    another program publishes PilotControls(T) every frame\n"
+            "  --snapshot-every S  every federate's state saved every S seconds of run time\n"
+            "                    in OUT/saves/snapshot-TICK/ for lcac-instructor rewind\n"
+            "                    (0 none, up to 3600; default 10; the newest 30 kept)\n"
             "  --solver S        the overland federate's pressure solution: realtime (default)\n"
             "                    or reference (CVODE over each frame; processes hosting only)\n"
             "  --standby ROLES   also start a hot standby of overland and/or motion\n"
@@ -76,6 +80,9 @@ void lcac_fedl_usage(FILE *f)
             "  --dis HOST:PORT   also run the DIS gateway (lcac-dis): every craft's Entity\n"
             "                    State PDUs to HOST:PORT over UDP (processes hosting only);\n"
             "                    --dis-every-frame: one every frame, not by the thresholds\n"
+            "  --entity-view     also run the entity view (lcac-entity): every craft's\n"
+            "                    lcac_EntityState (WGS84, SI) every frame, with QoS any DDS\n"
+            "                    reader matches (processes hosting only)\n"
             "  --rt-priority N   every federate but the recorder at SCHED_FIFO priority N\n"
             "                    (1..98), memory locked (needs root or CAP_SYS_NICE); scenario,\n"
             "                    media and weight at N - 1, below the frame's critical path\n"
@@ -231,6 +238,21 @@ static int run_options(int ch, const char *arg, lcac_fedl_options *o)
     return 0;
 }
 
+/* --snapshot-every S, checked as the scenario federate checks it and
+ * passed on to it: 0, or -1 with a message. */
+static int snapshot_option(const char *arg, lcac_fedl_options *o)
+{
+    char *end;
+    errno = 0;
+    const double s = strtod(arg, &end);
+    if (errno || end == arg || *end != '\0' || !(s >= 0.0 && s <= 3600.0)) {
+        lcac_usage_error(PROG, "--snapshot-every: seconds in [0, 3600], got '%s'", arg);
+        return -1;
+    }
+    o->snapshot_every = arg;
+    return 0;
+}
+
 /* The options that take a name, a count or a number of seconds, and
  * those passed on to the federates as they are once checked (NULL for
  * integer_option's value): 0, or -1 with a message on stderr. */
@@ -274,6 +296,7 @@ static int value_options(int ch, char *arg, lcac_fedl_options *o)
         o->timeout_given = 1;
         return seconds_option("timeout", arg, &o->timeout_s);
     case 'J': return seconds_option("input-timeout", arg, &o->input_timeout_s);
+    case 'K': return snapshot_option(arg, o);
     case 'T': return run_options(ch, arg, o);
     case 'G': return run_options(ch, arg, o);
     default: return -1;
@@ -289,6 +312,7 @@ static int take_option(int ch, char *arg, lcac_fedl_options *o)
     case 'I': o->pin = 1; return 0;
     case 'D': o->dis = arg; return 0;
     case 'E': o->dis_every_frame = 1; return 0;
+    case 'Y': o->entity_view = 1; return 0;
     case 's': o->scenario = arg; return 0;
     case 'o': o->out = arg; return 0;
     case 'r': o->reverse = 1; return 0;
@@ -327,6 +351,10 @@ static int check_options(lcac_fedl_options *o)
         lcac_usage_error(PROG, "--dis needs --hosting processes");
         return -1;
     }
+    if (o->entity_view && o->threads) {
+        lcac_usage_error(PROG, "--entity-view needs --hosting processes");
+        return -1;
+    }
     char pin_err[160];
     if (o->pin && lcac_cpu_plan(o->pin_path, sizeof o->pin_path, o->pin_rest, sizeof o->pin_rest,
                                 pin_err, sizeof pin_err) != 0) {
@@ -351,6 +379,8 @@ int lcac_fedl_parse_args(int argc, char **argv, lcac_fedl_options *o)
         {"input-timeout", required_argument, NULL, 'J'}, {"dis", required_argument, NULL, 'D'},
         {"dis-every-frame", no_argument, NULL, 'E'}, {"version", no_argument, NULL, 'V'},
         {"duration", required_argument, NULL, 'T'}, {"log-level", required_argument, NULL, 'G'},
+        {"snapshot-every", required_argument, NULL, 'K'},
+        {"entity-view", no_argument, NULL, 'Y'},
         {NULL, 0, NULL, 0}};
     const long pid = (long)getpid();
     *o = (lcac_fedl_options){.scenario = "beach", .out = "lcac-federation-out",

@@ -36,7 +36,9 @@ typedef struct lcac_fedl_options {
     double input_timeout_s;     /* --input-timeout S, each federate's --timeout; 0: the default */
     const char *dis;            /* --dis HOST:PORT: the DIS gateway's destination; NULL: none */
     int dis_every_frame;        /* --dis-every-frame: its PDUs every frame */
+    int entity_view;            /* --entity-view: the entity view (lcac-entity) too */
     const char *duration;       /* --duration S: passed on to every federate; NULL the scenario's */
+    const char *snapshot_every; /* --snapshot-every S: passed to the scenario federate; NULL its default */
     double duration_s;          /* its value; 0 none */
     const char *log_level;      /* --log-level LEVEL: passed on to every federate; NULL the default */
     int log_level_value;        /* an lcac_log_level: this program's own lines */

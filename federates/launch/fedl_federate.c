@@ -69,15 +69,18 @@ int lcac_fedl_role_uri(const char *role, char *uri, size_t size)
 /* A federate's argument vector and the text of the numbers and paths in
  * it: one per start, on the stack. */
 typedef struct federate_argv {
-    char *v[48];
+    char *v[64];
     int n;
     char domain[16], timeout[32], craft_count[16], rt_priority[16];
     char saves[PATH_MAX], db[PATH_MAX], csv[PATH_MAX];
 } federate_argv;
 
+/* One more argument; the vector's room is more than every option at once
+ * takes, and its last slot is always left for the closing NULL. */
 static void push(federate_argv *a, const char *arg)
 {
-    a->v[a->n++] = (char *)arg;
+    if (a->n < (int)(sizeof a->v / sizeof a->v[0]) - 1)
+        a->v[a->n++] = (char *)arg;
 }
 
 static void push_option(federate_argv *a, const char *option, const char *value)
@@ -120,6 +123,8 @@ static void run_args(federate_argv *a, const lcac_fedl_options *o, const lcac_fe
         push_option(a, "--roles", host_roles);
     if (o->external_pilot && (host_roles || strcmp(f->role, "scenario") == 0))
         push_option(a, "--pilot", "external");
+    if (o->snapshot_every && (host_roles || strcmp(f->role, "scenario") == 0))
+        push_option(a, "--snapshot-every", o->snapshot_every);
     if (f->standby) {
         push(a, "--standby");
         push_option(a, "--name", f->name);

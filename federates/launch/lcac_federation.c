@@ -76,8 +76,9 @@
 
 #define KILL_GRACE_S 3.0
 #define REALTIME_MARGIN_S 120.0 /* a real-time run's start and end, beyond its frames */
-/* Every role, at most a hot standby of each, and the DIS gateway. */
-#define MAX_FEDERATES (2 * LCAC_FEDL_NROLES + 1)
+/* Every role, at most a hot standby of each, the DIS gateway and the
+ * entity view. */
+#define MAX_FEDERATES (2 * LCAC_FEDL_NROLES + 2)
 
 /* One run: its options, its federates, and how it is going. */
 typedef struct federation_run {
@@ -270,18 +271,19 @@ static int start_processes(federation_run *r)
     return failed ? -1 : 0;
 }
 
-/* The DIS gateway, before the federates: it reads CraftState from the
- * first frame, and a lockstep scenario holds the run for it once it is
- * there (scenario.c).  0, or -1 with a message. */
-static int start_dis(federation_run *r)
+/* A reader off the frame's path (role "dis", the DIS gateway, or
+ * "entity", the entity view), before the federates: it reads CraftState
+ * from the first frame, and a lockstep scenario holds the run for it once
+ * it is there (scenario.c).  0, or -1 with a message naming what. */
+static int start_beside(federation_run *r, const char *role, const char *what)
 {
     char program[PATH_MAX];
     lcac_fedl_federate *d = &r->kids[r->nkids++];
-    *d = (lcac_fedl_federate){.role = "dis"};
-    if (lcac_fedl_find_program("dis", program, sizeof program) == 0 &&
+    *d = (lcac_fedl_federate){.role = role};
+    if (lcac_fedl_find_program(role, program, sizeof program) == 0 &&
         lcac_fedl_spawn(&r->o, d, program, r->logs, NULL) == 0)
         return 0;
-    lcac_fedl_log(&r->o, LCAC_LOG_ERROR, "cannot start the DIS gateway lcac-dis");
+    lcac_fedl_log(&r->o, LCAC_LOG_ERROR, "cannot start %s lcac-%s", what, role);
     return -1;
 }
 
@@ -294,7 +296,9 @@ static void start(federation_run *r)
         r->kids[role].role = lcac_fedl_role_name(role);
     r->t0 = lcac_fed_monotonic_s();
     r->last_pct = -1;
-    if (r->o.dis && start_dis(r) != 0)
+    if (r->o.dis && start_beside(r, "dis", "the DIS gateway") != 0)
+        r->failed = 1;
+    else if (r->o.entity_view && start_beside(r, "entity", "the entity view") != 0)
         r->failed = 1;
     else if (r->o.threads)
         r->failed = start_host(r) != 0;

@@ -73,14 +73,15 @@ static const char extra_usage[] =
     "                          (scenario, weight, visual, media, propulsion, overland, motion,\n"
     "                          recorder)\n"
     "  --db FILE, --csv FILE   the recorder's recording and CSV\n"
-    "  --pilot external        the scenario federate publishes no PilotControls\n"
+    "  --pilot, --snapshot-every   the scenario federate's (lcac-scenario --help)\n"
     "  --pin                   motion, overland and propulsion on the first CPU this\n"
     "                          process may use, the other federates on the others\n"
     "                          (cpu_plan.h; each thread's --cpus)\n";
 
 /* Fill h for role (the common options in base).  0, or -1 for an unknown role. */
 static int setup(hosted *h, const lcac_fed_options *base, const char *role, size_t len,
-                 const char *db, const char *csv, int external_pilot, const char *argv0)
+                 const char *db, const char *csv, const lcac_scenario_fed_options *so,
+                 const char *argv0)
 {
     memset(h, 0, sizeof *h);
     for (size_t i = 0; i < N_FEDERATES; i++) {
@@ -92,7 +93,7 @@ static int setup(hosted *h, const lcac_fed_options *base, const char *role, size
         h->run = federates[i].run;
         h->is_recorder = federates[i].run == NULL;
         h->is_scenario = federates[i].run == lcac_scenario_federate;
-        h->scenario.external_pilot = external_pilot;
+        h->scenario = *so;
         h->files.db_path = db;
         h->files.csv_path = csv;
         return 0;
@@ -104,13 +105,14 @@ static int setup(hosted *h, const lcac_fed_options *base, const char *role, size
 int main(int argc, char **argv)
 {
     const char *roles = NULL, *db = "lcac-recording.sqlite", *csv = "lcac-recorder.csv";
-    const char *pilot = NULL;
+    lcac_scenario_fed_options so = LCAC_SCENARIO_FED_OPTIONS_DEFAULT;
     if (lcac_fed_take_option(&argc, argv, "--roles", &roles) < 0 ||
-        lcac_fed_take_option(&argc, argv, "--pilot", &pilot) < 0 ||
         lcac_fed_take_option(&argc, argv, "--db", &db) < 0 ||
         lcac_fed_take_option(&argc, argv, "--csv", &csv) < 0) {
-        return lcac_usage_error(argv[0], "--roles, --pilot, --db and --csv need a value");
+        return lcac_usage_error(argv[0], "--roles, --db and --csv need a value");
     }
+    if (lcac_scenario_take_options(&argc, argv, &so) != 0)
+        return LCAC_EXIT_USAGE;
     const int pin = lcac_fed_take_flag(&argc, argv, "--pin");
     lcac_fed_options base;
     const int args = lcac_fed_parse_args(argc, argv, "host", extra_usage, &base);
@@ -121,9 +123,6 @@ int main(int argc, char **argv)
                              sizeof pin_err) != 0) {
         return lcac_usage_error(argv[0], "--pin: %s", pin_err);
     }
-    if (pilot && strcmp(pilot, "external") != 0 && strcmp(pilot, "scenario") != 0) {
-        return lcac_usage_error(argv[0], "--pilot: scenario or external, got '%s'", pilot);
-    }
     if (!roles) {
         return lcac_usage_error(argv[0], "--roles is required");
     }
@@ -132,8 +131,7 @@ int main(int argc, char **argv)
     for (const char *p = roles; *p;) {
         const char *comma = strchr(p, ',');
         const size_t len = comma ? (size_t)(comma - p) : strlen(p);
-        if (n == MAX_THREADS || setup(&hosts[n], &base, p, len, db, csv,
-                                         pilot && strcmp(pilot, "external") == 0, argv[0]) != 0)
+        if (n == MAX_THREADS || setup(&hosts[n], &base, p, len, db, csv, &so, argv[0]) != 0)
             return LCAC_EXIT_USAGE;
         /* each thread its CPUs (fed_rt.h); Cyclone's threads follow the
          * federate whose participant comes first.  The priority stays

@@ -1,10 +1,13 @@
 /*
  * lcac-instructor - the instructor's console: asks a running federation to
- * FREEZE, RUN, RESET, SAVE NAME, RESTORE NAME or STOP.
+ * FREEZE, RUN, RESET, SAVE NAME, RESTORE NAME, REWIND to a run time, or STOP.
  *
- *   lcac-instructor COMMAND [NAME] [--wait S] [--domain N] [--exercise NAME] ...
+ *   lcac-instructor COMMAND [NAME] [--to-s T] [--wait S] [--domain N] [--exercise NAME] ...
  *
- * COMMAND: freeze, run, reset, stop, or save NAME / restore NAME.
+ * COMMAND: freeze, run, reset, stop, save NAME / restore NAME, rewind
+ * --to-s T (back to the run as it was at T seconds: the instructor's
+ * latest snapshot at or before T, fed_snapshots.h), or seek TICK (in a
+ * replay's exercise, whose instructor is lcac-replay).
  *
  * It joins the exercise as a federate of role "instructor-console" and
  * publishes a request (FederationControl with serial < 0, tick -1); the
@@ -12,7 +15,7 @@
  * on the command grid (fed_run.h) that every federate applies.  With
  * --wait it then waits up to S seconds until the federates that run
  * frames report the command done (FREEZE: all FROZEN; RUN: none FROZEN;
- * STOP: none alive; RESET: acknowledged is done) and
+ * STOP: none alive; RESET, REWIND: acknowledged is done) and
  * prints each one's state and tick.  Exit (lcac/exit_codes.h) 0 when the
  * request was acknowledged (and, with --wait, done), 4 when no federation
  * acknowledged it or it was not done within --wait, 1 when the console
@@ -28,6 +31,7 @@
 #include "fed.h"
 #include "fed_args.h"
 #include "fed_fom.h"
+#include "fed_roles.h"
 #include "fed_run.h"
 #include "fedl_uri.h"
 #include "fom.h"
@@ -41,15 +45,20 @@ static const char *const frame_roles[] = {"scenario", "visual",   "media",
 #define N_FRAME_ROLES (sizeof frame_roles / sizeof frame_roles[0])
 
 static const char extra_usage[] =
-    "COMMAND: freeze, run, reset, stop, save NAME or restore NAME (the request goes\n"
-    "to the instructor, the scenario federate, which schedules it for every federate\n"
-    "at one tick; a restore names an earlier save of the same run).\n";
+    "COMMAND: freeze, run, reset, stop, save NAME, restore NAME, rewind --to-s T, or\n"
+    "seek TICK.  The request goes to the instructor (the scenario federate, or\n"
+    "lcac-replay in a replay's exercise), which schedules it for every federate at\n"
+    "one tick.  A restore names an earlier save of the same run; a rewind goes back\n"
+    "to the run as it was at T seconds of run time, from the latest of the snapshots\n"
+    "the federation takes every --snapshot-every seconds; a seek (a replay's) goes on\n"
+    "from that tick of the recording; a replay pauses on freeze and resumes on run.\n";
 
 static int command_of(const char *word)
 {
     static const struct { const char *name; lcac_fom_ControlCommand c; } known[] = {
         {"freeze", lcac_fom_FREEZE}, {"run", lcac_fom_RUN}, {"reset", lcac_fom_RESET},
-        {"stop", lcac_fom_STOP}, {"save", lcac_fom_SAVE}, {"restore", lcac_fom_RESTORE}};
+        {"stop", lcac_fom_STOP}, {"save", lcac_fom_SAVE}, {"restore", lcac_fom_RESTORE},
+        {"rewind", lcac_fom_REWIND}, {"seek", lcac_fom_SEEK}};
     for (size_t i = 0; i < sizeof known / sizeof known[0]; i++)
         if (strcmp(word, known[i].name) == 0)
             return (int)known[i].c;
@@ -108,6 +117,9 @@ static int wait_instructor(lcac_fed *f, double timeout_s, char *err, size_t err_
             return -1;
         if (lcac_fed_peer_state(f, "scenario", &alive) >= 0 && alive)
             return 0;
+        /* a replay's exercise: the replay is its instructor */
+        if (lcac_fed_peer_state(f, LCAC_FED_ROLE_REPLAY, &alive) >= 0 && alive)
+            return 0;
         const struct timespec pause = {0, 10000000};
         nanosleep(&pause, NULL);
     }
@@ -125,13 +137,15 @@ typedef struct console_args {
     int command;           /* an lcac_fom_ControlCommand, or -1 none given */
     const char *save_name; /* save NAME, restore NAME: the name; else NULL */
     double wait_s;         /* --wait S; 0 none */
+    double to_s;           /* rewind --to-s T: the run time to go back to, s; < 0 none */
     char *common[16];      /* argv of the common options for lcac_fed_parse_args */
     int ncommon;
 } console_args;
 
 static void console_usage(void)
 {
-    printf("usage: lcac-instructor freeze|run|reset|stop|save NAME|restore NAME [options]\n"
+    printf("usage: lcac-instructor freeze|run|reset|stop|save NAME|restore NAME|rewind --to-s T|\n"
+           "                       seek TICK [options]\n"
            "\n%s"
            "  -d, --domain ID       the federation's DDS domain id, 0..232 (default 0)\n"
            "  -e, --exercise NAME   its exercise, the DDS partition (default lcac)\n"
@@ -139,6 +153,7 @@ static void console_usage(void)
            "                        installed data's qos/lcac_qos.xml)\n"
            "  -t, --timeout S       wait for the instructor and its acknowledgement up to S\n"
            "                        seconds (default 30)\n"
+           "      --to-s T          rewind: the run time to go back to, seconds (0..86400)\n"
            "      --wait S          then wait up to S seconds (0..3600) until the frame\n"
            "                        federates report it done, and show their states\n"
            "  -n, --name NAME       this console's name in the exercise (default\n"
@@ -156,16 +171,21 @@ static void console_usage(void)
 static int take_command(console_args *a, int argc, char **argv, int at)
 {
     if (at >= argc)
-        return lcac_usage_error(PROG, "give a command: freeze, run, reset, stop, save NAME or "
-                                      "restore NAME");
+        return lcac_usage_error(PROG, "give a command: freeze, run, reset, stop, save NAME, "
+                                      "restore NAME, rewind --to-s T or seek TICK");
     a->command = command_of(argv[at]);
     if (a->command < 0)
         return lcac_usage_error(PROG, "unknown command '%s' (freeze, run, reset, stop, save, "
-                                      "restore)", argv[at]);
-    const int named = a->command == lcac_fom_SAVE || a->command == lcac_fom_RESTORE;
+                                      "restore, rewind, seek)", argv[at]);
+    if ((a->command == lcac_fom_REWIND) != (a->to_s >= 0.0))
+        return lcac_usage_error(PROG, a->to_s >= 0.0 ? "--to-s is for rewind"
+                                                     : "rewind needs --to-s T");
+    const int named = a->command == lcac_fom_SAVE || a->command == lcac_fom_RESTORE ||
+                      a->command == lcac_fom_SEEK; /* seek TICK: a replay's */
     if (named && (at + 1 >= argc ||
                   strlen(argv[at + 1]) >= sizeof(((lcac_fom_FederationControl *)0)->argument)))
-        return lcac_usage_error(PROG, "%s needs the save's name (under %zu characters)", argv[at],
+        return lcac_usage_error(PROG, "%s needs %s (under %zu characters)", argv[at],
+                                a->command == lcac_fom_SEEK ? "the tick" : "the save's name",
                                 sizeof(((lcac_fom_FederationControl *)0)->argument));
     a->save_name = named ? argv[at + 1] : NULL;
     if (at + 1 + named < argc)
@@ -184,6 +204,17 @@ static int take_wait(console_args *a, const char *arg)
     return 0;
 }
 
+/* --to-s T: 0, or LCAC_EXIT_USAGE with the message. */
+static int take_to_s(console_args *a, const char *arg)
+{
+    char *end;
+    errno = 0;
+    a->to_s = strtod(arg, &end);
+    if (errno || end == arg || *end != '\0' || !(a->to_s >= 0.0 && a->to_s <= 86400.0))
+        return lcac_usage_error(PROG, "--to-s: seconds in [0, 86400], got '%s'", arg);
+    return 0;
+}
+
 /* argv into a: 0 to run, 1 when --help or --version was printed, or
  * LCAC_EXIT_USAGE with the message. */
 static int parse_console(int argc, char **argv, console_args *a)
@@ -193,9 +224,10 @@ static int parse_console(int argc, char **argv, console_args *a)
         {"qos", required_argument, NULL, 'Q'},    {"timeout", required_argument, NULL, 't'},
         {"name", required_argument, NULL, 'n'},   {"quiet", no_argument, NULL, 'q'},
         {"log-level", required_argument, NULL, 'L'}, {"wait", required_argument, NULL, 'w'},
+        {"to-s", required_argument, NULL, 'T'},
         {"help", no_argument, NULL, 'h'},         {"version", no_argument, NULL, 'V'},
         {NULL, 0, NULL, 0}};
-    *a = (console_args){.command = -1, .common = {argv[0]}, .ncommon = 1};
+    *a = (console_args){.command = -1, .to_s = -1.0, .common = {argv[0]}, .ncommon = 1};
     opterr = 0;
     int ch, longindex;
     while ((ch = getopt_long(argc, argv, ":d:e:Q:t:n:qh", longopts, &longindex)) != -1) {
@@ -208,9 +240,9 @@ static int parse_console(int argc, char **argv, console_args *a)
                 lcac_print_version(stdout, PROG);
             return 1;
         }
-        if (ch == 'w' && take_wait(a, optarg) != 0)
+        if ((ch == 'w' && take_wait(a, optarg) != 0) || (ch == 'T' && take_to_s(a, optarg) != 0))
             return LCAC_EXIT_USAGE;
-        if (ch == 'w')
+        if (ch == 'w' || ch == 'T')
             continue;
         static const char *const names[] = {"--domain", "--exercise", "--qos", "--timeout",
                                             "--name", "--quiet", "--log-level"};
@@ -223,8 +255,9 @@ static int parse_console(int argc, char **argv, console_args *a)
     return take_command(a, argc, argv, optind);
 }
 
-/* The request for command (save_name: a save's or a restore's argument). */
-static lcac_fom_FederationControl request_of(int command, const char *save_name)
+/* The request for command (save_name: a save's or a restore's argument;
+ * to_s: a rewind's run time, s). */
+static lcac_fom_FederationControl request_of(int command, const char *save_name, double to_s)
 {
     lcac_fom_FederationControl req;
     memset(&req, 0, sizeof req);
@@ -235,6 +268,8 @@ static lcac_fom_FederationControl request_of(int command, const char *save_name)
     req.tick = -1;
     if (save_name)
         snprintf(req.argument, sizeof req.argument, "%s", save_name);
+    if (command == lcac_fom_REWIND)
+        snprintf(req.argument, sizeof req.argument, "%.3f", to_s);
     return req;
 }
 
@@ -310,7 +345,7 @@ int main(int argc, char **argv)
         lcac_fed_log_options(&o, LCAC_LOG_ERROR, "%s", err);
         return LCAC_EXIT_FAILED;
     }
-    const lcac_fom_FederationControl req = request_of(a.command, a.save_name);
+    const lcac_fom_FederationControl req = request_of(a.command, a.save_name, a.to_s);
     lcac_fed_set_state(f, lcac_fom_RUNNING, -1);
     const double t0 = lcac_fed_monotonic_s();
     int rc = send_request(f, &o, &req);

@@ -58,7 +58,7 @@ int main(int argc, char **argv)
     if (world != LCAC_EXIT_OK)
         return world;
     lcac_fed_install_signals();
-    const lcac_recorder_files files = {db, csv};
+    const lcac_recorder_files files = {db, csv, 0};
     if (lcac_recorder_run(&o, &files, err, sizeof err) != 0) {
         lcac_fed_log_options(&o, LCAC_LOG_ERROR, "%s", err);
         return LCAC_EXIT_FAILED;

@@ -12,6 +12,7 @@
 #include "lcac/config.h"
 #include "lcac/state.h"
 #include "recorder.h"
+#include "rec_read.h"
 #include "rec_schema.h"
 #include "sim.h" /* the CSV: lcac-sim's columns */
 
@@ -242,13 +243,9 @@ static long long csv_from_db(sqlite3 *db, int first, int count, const char *csv_
 long long lcac_recorder_export(const char *db_path, int craft_id, const char *csv_path, char *err,
                                size_t err_size)
 {
-    sqlite3 *db = NULL;
-    if (sqlite3_open_v2(db_path, &db, SQLITE_OPEN_READONLY, NULL) != SQLITE_OK) {
-        lcac_fed_fail(err, err_size, "cannot open the recording '%s': %s", db_path,
-                 db ? sqlite3_errmsg(db) : "out of memory");
-        sqlite3_close(db);
+    sqlite3 *db = rec_read_open(db_path, err, err_size); /* refused whole when damaged */
+    if (!db)
         return -1;
-    }
     const long long rows = csv_from_db(db, craft_id, 1, csv_path, err, err_size);
     sqlite3_close(db);
     return rows;

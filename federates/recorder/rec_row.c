@@ -1,7 +1,7 @@
 /*
  * rec_row.c - a sample as its table's row and a row back as a sample
  * (rec_schema.h): each field bound to its SQL column, an array's elements
- * to a column each, and the fields the CSV needs read back.
+ * to a column each, and every field read back.
  *
  * Doubles go in REAL columns, which keep every finite double exactly but
  * for the sign of zero: SQLite writes a REAL that is a whole number as an
@@ -149,37 +149,101 @@ int rec_row_insert(sqlite3_stmt *st, const rec_topic *t, const void *s, int64_t 
     return 0;
 }
 
-/* Field c of the row, result column k on, into sample s when the CSV needs
- * it (a number, or an array of numbers); 0, or -1 with the column's name
- * in err when one of its columns holds no number. */
-static int read_field(sqlite3_stmt *st, int k, const rec_col *c, void *s, char *err,
-                      size_t err_size)
+/* Column at of the row holds a number (an INTEGER, or a REAL for a
+ * double): 0, or -1 with the column's name (element i of c) in err. */
+static int want_number(sqlite3_stmt *st, int at, const rec_col *c, size_t i, int real_ok,
+                       char *err, size_t err_size)
 {
-    char *p = (char *)s + c->off;
+    const int type = sqlite3_column_type(st, at);
+    if (type == SQLITE_INTEGER || (real_ok && type == SQLITE_FLOAT))
+        return 0;
+    char name[REC_NAME_LEN];
+    rec_col_name(c, i, name, sizeof name);
+    lcac_fed_fail(err, err_size, "its column %s holds no %s", name, real_ok ? "number" : "integer");
+    return -1;
+}
+
+/* A number field (a scalar, or an array's elements) from column k on. */
+static int read_numbers(sqlite3_stmt *st, int k, const rec_col *c, char *p, char *err,
+                        size_t err_size)
+{
     const enum col_kind kind = c->kind;
-    if (kind != C_I32 && kind != C_F64 && !rec_col_is_array(c))
-        return 0; /* not needed for the CSV */
+    const int real = kind == C_F64 || kind == C_F64A;
     for (size_t i = 0; i < rec_col_width(c); i++) {
         const int at = k + (int)i;
-        const int type = sqlite3_column_type(st, at);
-        if (type != SQLITE_FLOAT && type != SQLITE_INTEGER) {
-            char name[REC_NAME_LEN];
-            rec_col_name(c, i, name, sizeof name);
-            lcac_fed_fail(err, err_size, "its column %s holds no number", name);
+        if (want_number(st, at, c, i, real, err, err_size) != 0)
             return -1;
-        }
-        if (kind == C_F64 || kind == C_F64A) {
+        if (real) {
             const double v = sqlite3_column_double(st, at);
             memcpy(p + i * sizeof v, &v, sizeof v);
-        } else if (kind == C_I64A) {
-            const int64_t v = sqlite3_column_int64(st, at);
+        } else if (kind == C_I64A || kind == C_I64 || kind == C_U64) {
+            const int64_t v = sqlite3_column_int64(st, at); /* a u64: its bits */
             memcpy(p + i * sizeof v, &v, sizeof v);
+        } else if (kind == C_BOOL) {
+            *(bool *)(void *)p = sqlite3_column_int64(st, at) != 0;
         } else {
             const int32_t v = sqlite3_column_int(st, at);
             memcpy(p + i * sizeof v, &v, sizeof v);
         }
     }
     return 0;
+}
+
+/* A string field (c->n the buffer's bytes) from column k. */
+static int read_text(sqlite3_stmt *st, int k, const rec_col *c, char *p, char *err,
+                     size_t err_size)
+{
+    const unsigned char *text = sqlite3_column_text(st, k);
+    const size_t len = text ? (size_t)sqlite3_column_bytes(st, k) : 0;
+    if (!text || len >= c->n) {
+        lcac_fed_fail(err, err_size, "its column %s holds %s", c->name,
+                      text ? "a text longer than its field" : "no text");
+        return -1;
+    }
+    memcpy(p, text, len);
+    memset(p + len, 0, c->n - len);
+    return 0;
+}
+
+/* The feature sequence from its BLOB (features_pack's layout) into the
+ * buffer the caller gave it; none given: left as it is. */
+static int read_features(sqlite3_stmt *st, int k, const rec_col *c, char *p, char *err,
+                         size_t err_size)
+{
+    dds_sequence_lcac_fom_Feature *seq = (dds_sequence_lcac_fom_Feature *)(void *)p;
+    if (!seq->_buffer)
+        return 0;
+    const unsigned char *blob = sqlite3_column_blob(st, k);
+    const size_t bytes = (size_t)sqlite3_column_bytes(st, k);
+    if (bytes % REC_FEATURE_BYTES != 0 || bytes / REC_FEATURE_BYTES > seq->_maximum ||
+        (bytes > 0 && !blob)) {
+        lcac_fed_fail(err, err_size, "its column %s holds %zu bytes, not up to %u features of %d",
+                      c->name, bytes, (unsigned)seq->_maximum, REC_FEATURE_BYTES);
+        return -1;
+    }
+    seq->_length = (uint32_t)(bytes / REC_FEATURE_BYTES);
+    for (size_t i = 0; i < seq->_length; i++) {
+        lcac_fom_Feature *ft = &seq->_buffer[i];
+        const unsigned char *q = blob + i * REC_FEATURE_BYTES;
+        memcpy(ft->base_ned_ft, q, 3 * sizeof(double));
+        memcpy(&ft->radius_ft, q + 24, sizeof(double));
+        memcpy(&ft->height_ft, q + 32, sizeof(double));
+        memcpy(&ft->type, q + 40, sizeof(int32_t));
+    }
+    return 0;
+}
+
+/* Field c of the row, result column k on, into sample s; 0, or -1 with
+ * the column's name in err when it holds what the field cannot. */
+static int read_field(sqlite3_stmt *st, int k, const rec_col *c, void *s, char *err,
+                      size_t err_size)
+{
+    char *p = (char *)s + c->off;
+    if (c->kind == C_STR)
+        return read_text(st, k, c, p, err, err_size);
+    if (c->kind == C_FEATURES)
+        return read_features(st, k, c, p, err, err_size);
+    return read_numbers(st, k, c, p, err, err_size);
 }
 
 /* The double of t's column named name[0 .. len) in sample s made -0.0;

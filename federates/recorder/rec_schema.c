@@ -9,7 +9,9 @@
 #include <stdarg.h>
 #include <stdio.h>
 
-#define COL(T, kind, field) {#field, kind, offsetof(T, field), 1}
+/* a string's n is its buffer's size, which reading it back needs */
+#define COL(T, kind, field)                                                                        \
+    {#field, kind, offsetof(T, field), (kind) == C_STR ? sizeof(((T *)0)->field) : 1}
 #define ARR(T, kind, field, n) {#field, kind, offsetof(T, field), n}
 
 typedef lcac_fom_CraftState CS;
@@ -78,6 +80,23 @@ typedef lcac_fom_FederationControl FC;
 static const rec_col cols_control[] = {COL(FC, C_I32, serial), COL(FC, C_I32, command),
                                        COL(FC, C_I64, wall_time_ns), COL(FC, C_STR, argument)};
 
+typedef lcac_fom_EntityState ES;
+static const rec_col cols_entity[] = {
+    COL(ES, C_F64, time_s),
+    COL(ES, C_I32, site_id),                  COL(ES, C_I32, application_id),
+    COL(ES, C_I32, entity_number),            COL(ES, C_I32, force_id),
+    COL(ES, C_I32, entity_kind),              COL(ES, C_I32, entity_domain),
+    COL(ES, C_I32, entity_country),           COL(ES, C_I32, entity_category),
+    COL(ES, C_I32, entity_subcategory),       COL(ES, C_I32, entity_specific),
+    COL(ES, C_I32, entity_extra),             COL(ES, C_STR, marking),
+    ARR(ES, C_F64A, position_ecef_m, 3),      COL(ES, C_F64, latitude_deg),
+    COL(ES, C_F64, longitude_deg),            COL(ES, C_F64, height_m),
+    ARR(ES, C_F64A, orientation_ecef_rad, 3), ARR(ES, C_F64A, orientation_ned_rad, 3),
+    ARR(ES, C_F64A, velocity_ecef_mps, 3),    ARR(ES, C_F64A, velocity_ned_mps, 3),
+    ARR(ES, C_F64A, acceleration_ecef_mps2, 3), ARR(ES, C_F64A, angular_velocity_body_rps, 3),
+    COL(ES, C_I32, dead_reckoning_algorithm), COL(ES, C_I32, appearance),
+    COL(ES, C_BOOL, on_cushion)};
+
 #define TOPIC(X, tick, cols)                                                                       \
     {&lcac_fom_topics[LCAC_FOM_T_##X], tick, cols, sizeof cols / sizeof cols[0]}
 
@@ -95,6 +114,7 @@ const rec_topic rec_topics[T_COUNT] = {
     TOPIC(INITIAL_CONDITIONS, offsetof(IC, state.tick), cols_initial),
     TOPIC(FEDERATE_STATUS, offsetof(FS, tick), cols_status),
     TOPIC(FEDERATION_CONTROL, offsetof(FC, tick), cols_control),
+    TOPIC(ENTITY_STATE, offsetof(ES, tick), cols_entity),
 };
 
 const int rec_row_topics[REC_ROW_TOPICS] = {T_STATE, T_OVERLAND, T_PROP, T_FAN, T_MEDIA};

@@ -30,7 +30,7 @@ typedef struct rec_col {
     const char *name;
     enum col_kind kind;
     size_t off;
-    size_t n; /* array elements */
+    size_t n; /* an array's elements; a string's buffer (its bound and the NUL); else 1 */
 } rec_col;
 
 #define REC_NONE ((size_t)-1)
@@ -47,7 +47,7 @@ typedef struct rec_topic {
 } rec_topic;
 
 enum { T_STATE, T_POINTS, T_MEDIA, T_FAN, T_BAG, T_PROP, T_WEIGHT, T_OVERLAND, T_CONTROLS,
-       T_COLLISION, T_INITIAL, T_STATUS, T_CONTROL, T_COUNT };
+       T_COLLISION, T_INITIAL, T_STATUS, T_CONTROL, T_ENTITY, T_COUNT };
 
 /* Every topic the recorder reads, indexed by T_*. */
 extern const rec_topic rec_topics[T_COUNT];
@@ -143,10 +143,13 @@ int rec_row_insert(sqlite3_stmt *st, const rec_topic *t, const void *s, int64_t 
                    size_t err_size);
 
 /* Read t's columns of one row, rec_select_list's from result column first
- * on, back into a sample (the inverse of rec_row_insert for the fields the
- * CSV needs: numbers and arrays of numbers; rec_row.c); 0, or -1 with a
- * message in err when one of them holds no number or negative_zeros names
- * a column that is not a zero of t's. */
+ * on, back into a sample: the inverse of rec_row_insert, every field bit
+ * for bit (rec_row.c).  The tick and craft_id are not among them.  A
+ * feature sequence is filled only when the caller gave it a buffer
+ * (_buffer, _maximum; the CSV needs none, and leaves it NULL).  0, or -1
+ * with a message in err when a column holds what its field cannot (no
+ * number, no text, a BLOB not of whole features or longer than the
+ * buffer) or negative_zeros names a column that is not a zero of t's. */
 int rec_row_read(sqlite3_stmt *st, int first, const rec_topic *t, void *s, char *err,
                  size_t err_size);
 

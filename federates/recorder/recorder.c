@@ -465,7 +465,8 @@ static int recorder_start(recorder *r, const lcac_fed_options *o,
                           const lcac_recorder_files *files, char *err, size_t err_size)
 {
     memset(r, 0, sizeof *r);
-    r->frames = r->scenario_frames = scenario_frames(o, err, err_size);
+    r->frames = r->scenario_frames =
+        files->frames > 0 ? files->frames : scenario_frames(o, err, err_size);
     if (r->frames <= 0) {
         if (r->frames == 0)
             lcac_fed_fail(err, err_size, "the scenario '%s' has no frames", o->scenario);
@@ -486,8 +487,9 @@ static int recorder_start(recorder *r, const lcac_fed_options *o,
         return -1;
     }
     lcac_fed_set_state(r->fed, lcac_fom_READY, -1);
-    lcac_fed_log(r->fed, "recording %s, %lld frames of %d craft, into %s", o->scenario, r->frames,
-                 r->ncraft, files->db_path ? files->db_path : "memory");
+    lcac_fed_log(r->fed, "recording %s, %lld frames of %d craft, into %s",
+                 files->frames > 0 ? "a replay" : o->scenario, r->frames, r->ncraft,
+                 files->db_path ? files->db_path : "memory");
     return 0;
 }
 
@@ -631,6 +633,6 @@ int lcac_recorder_run(const lcac_fed_options *o, const lcac_recorder_files *file
 
 int lcac_recorder_federate(const lcac_fed_options *o, char *err, size_t err_size)
 {
-    const lcac_recorder_files files = {"lcac-recording.sqlite", "lcac-recorder.csv"};
+    const lcac_recorder_files files = {"lcac-recording.sqlite", "lcac-recorder.csv", 0};
     return lcac_recorder_run(o, &files, err, err_size);
 }

@@ -43,10 +43,13 @@
 #include "fed.h"
 
 /* Where the recorder writes.  NULL db_path: an in-memory database (the CSV
- * is still made from it); NULL csv_path: no CSV. */
+ * is still made from it); NULL csv_path: no CSV.  frames: the run's
+ * frames when they are known without the scenario (a replay's, from its
+ * recording); 0: the scenario's (lcac_sim_frame_count). */
 typedef struct lcac_recorder_files {
     const char *db_path;
     const char *csv_path;
+    long long frames;
 } lcac_recorder_files;
 
 /*

@@ -236,7 +236,9 @@ int lcac_fed_wait_role_tick(lcac_fed *f, const char *role, long long min_tick, d
 
 /* The synchronisation point "all joined": every role of the federation
  * READY or RUNNING, so that no federate starts a run another would miss
- * the start of.  lcac_fed_wait_for_roles over lcac_fed_roles. */
+ * the start of.  lcac_fed_wait_for_roles over lcac_fed_roles; in a
+ * replay's exercise a replay READY or RUNNING, which stands in for them
+ * all (fed_roles.h). */
 int lcac_fed_wait_all_joined(lcac_fed *f, double timeout_s, char *err, size_t err_size);
 
 /* The next federation control command not yet returned, by serial (START,

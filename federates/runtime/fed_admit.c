@@ -11,9 +11,12 @@
 #include "fom.h"
 
 /* The roles beside the federates' (lcac_fed_roles) that take part: the
- * pilot's station, the launcher, the instructor's console and the DIS
- * gateway (which publishes none of the topics). */
-static const char *const other_roles[] = {"pilot", "launcher", "instructor-console", "dis"};
+ * pilot's station, the launcher, the instructor's console, the DIS
+ * gateway (which publishes none of the topics) and the entity view
+ * (lcac-entity, EntityState's publisher, which no federate reads), and
+ * the replay (fed_roles.h). */
+static const char *const other_roles[] = {"pilot", "launcher", "instructor-console", "dis",
+                                          "entity", LCAC_FED_ROLE_REPLAY};
 
 int lcac_fed_admit_role_known(const char *role)
 {
@@ -78,6 +81,9 @@ int lcac_fom_role_publishes(const char *topic, const char *role)
         return 0;
     if (strcmp(topic, LCAC_TOPIC_FEDERATE_STATUS) == 0)
         return lcac_fed_admit_role_known(role); /* every federate's own */
+    /* a recording republished: every topic's samples are the replay's */
+    if (strcmp(role, LCAC_FED_ROLE_REPLAY) == 0)
+        return 1;
     /* the pilot's controls: from whoever holds the pilot role, the
      * scenario (lcac_fed_hold_role) or an external pilot, never both */
     if (strcmp(topic, LCAC_TOPIC_PILOT_CONTROLS) == 0)

@@ -94,7 +94,7 @@ static void control_queue(lcac_fed *f, const lcac_fom_FederationControl *c)
         f->stop = 1;
 }
 
-/* Commands come from the instructor (the scenario federate), requests
+/* Commands come from the instructor (the scenario federate, or a replay), requests
  * (serial < 0) from the instructor's console: anyone else's are refused
  * and counted, so every federate applies the same commands.  A sample
  * from a participant whose status has not come yet (a console writes its
@@ -108,12 +108,17 @@ static enum lcac_fed_verdict control_verdict(lcac_fed *f, const lcac_fom_Federat
         f, who, LCAC_TOPIC_FEDERATION_CONTROL, (double)(lcac_fed_monotonic_ns() - since_ns) / 1e9, why);
     if (v != LCAC_FED_ADMITTED)
         return v;
-    if (fed_writer_publishes(f, who, lcac_fed_guid_equal(who, &f->self_guid),
-                         LCAC_TOPIC_FEDERATION_CONTROL,
-                         c->serial < 0 ? "instructor-console" : "scenario"))
+    const int self = lcac_fed_guid_equal(who, &f->self_guid);
+    if (fed_writer_publishes(f, who, self, LCAC_TOPIC_FEDERATION_CONTROL,
+                             c->serial < 0 ? "instructor-console" : "scenario"))
+        return LCAC_FED_ADMITTED;
+    /* a replay's exercise has no scenario federate: the replay is its
+     * instructor (fed_roles.h) */
+    if (c->serial > 0 &&
+        fed_writer_publishes(f, who, self, LCAC_TOPIC_FEDERATION_CONTROL, LCAC_FED_ROLE_REPLAY))
         return LCAC_FED_ADMITTED;
     *why = c->serial < 0 ? "a request not from the instructor's console"
-                         : "a command not from the instructor (scenario)";
+                         : "a command not from the instructor (scenario, or a replay)";
     return LCAC_FED_REFUSED;
 }
 

@@ -594,8 +594,10 @@ int lcac_fed_wait_role_tick(lcac_fed *f, const char *role, long long min_tick, d
     }
 }
 
-int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, double timeout_s,
-                            char *err, size_t err_size)
+/* lcac_fed_wait_for_roles, done as well once the role stand_in (NULL:
+ * none) is READY or RUNNING. */
+static int wait_roles_or(lcac_fed *f, const char *const *roles, size_t n, const char *stand_in,
+                         double timeout_s, char *err, size_t err_size)
 {
     if (!f || (n > 0 && !roles)) {
         lcac_fed_fail(err, err_size, "lcac_fed_wait_for_roles: no federate or no roles");
@@ -606,7 +608,8 @@ int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, dou
     for (long k = 0;; k++) {
         if (lcac_fed_poll_peers(f, err, err_size) != 0)
             return -1;
-        if (missing_roles(f, roles, n, missing, sizeof missing) == 0)
+        if (missing_roles(f, roles, n, missing, sizeof missing) == 0 ||
+            (stand_in && role_ready(f, stand_in)))
             return 0;
         if (lcac_fed_should_stop(f)) {
             lcac_fed_fail(err, err_size, "stopped while waiting for roles: %s", missing);
@@ -619,8 +622,18 @@ int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, dou
     }
 }
 
+int lcac_fed_wait_for_roles(lcac_fed *f, const char *const *roles, size_t n, double timeout_s,
+                            char *err, size_t err_size)
+{
+    return wait_roles_or(f, roles, n, NULL, timeout_s, err, err_size);
+}
+
+/* In a replay's exercise the replay (fed_roles.h) stands in for every
+ * federate of the run: their samples are its, and it starts the run once
+ * its readers (a recorder, lcac-dis) are READY. */
 int lcac_fed_wait_all_joined(lcac_fed *f, double timeout_s, char *err, size_t err_size)
 {
-    return lcac_fed_wait_for_roles(f, lcac_fed_roles, LCAC_FED_N_ROLES, timeout_s, err, err_size);
+    return wait_roles_or(f, lcac_fed_roles, LCAC_FED_N_ROLES, LCAC_FED_ROLE_REPLAY, timeout_s, err,
+                         err_size);
 }
 

@@ -3,6 +3,7 @@
  * boundaries where FREEZE, RUN and RESET apply, the end.
  */
 #include "fed_run.h"
+#include "fed_snapshots.h"
 
 #include <errno.h>
 #include <inttypes.h>
@@ -19,8 +20,8 @@
 
 const char *lcac_fed_command_name(int command)
 {
-    static const char *const names[] = {"START", "FREEZE", "RUN", "RESET",
-                                        "SAVE",  "RESTORE", "STOP"};
+    static const char *const names[] = {"START",   "FREEZE", "RUN",    "RESET", "SAVE",
+                                        "RESTORE", "STOP",   "REWIND", "SEEK"};
     return command >= 0 && command < (int)(sizeof names / sizeof names[0]) ? names[command] : "?";
 }
 
@@ -221,6 +222,13 @@ static void save(lcac_fed_run *r, const char *name, long long tick)
                         "SAVE '%s' at tick %lld: writing %s failed", name, tick, path);
     else
         lcac_fed_log(r->fed, "SAVE '%s': the state before tick %lld in %s", name, tick, path);
+    if (rc == 0 && lcac_fed_snapshot_tick(name) >= 0) {
+        const lcac_fed_options *o = lcac_fed_options_of(r->fed);
+        const int pruned = lcac_fed_snapshot_prune(o->save_dir, o->name);
+        if (pruned > 0)
+            lcac_fed_log_at(r->fed, LCAC_LOG_DEBUG, "snapshots: %d older one%s deleted", pruned,
+                            pruned == 1 ? "" : "s");
+    }
 }
 
 /* The save of NAME for this federate, past its header, checked against the

@@ -26,6 +26,7 @@ uint64_t lcac_fom_hash(void);
 #define LCAC_TOPIC_INITIAL_CONDITIONS "lcac_InitialConditions"
 #define LCAC_TOPIC_FEDERATE_STATUS "lcac_FederateStatus"
 #define LCAC_TOPIC_FEDERATION_CONTROL "lcac_FederationControl"
+#define LCAC_TOPIC_ENTITY_STATE "lcac_EntityState"
 
 /* The role that publishes a topic (federates/README.md's schedule), for
  * messages such as "waiting for lcac_CraftState from motion"; NULL for a

@@ -121,6 +121,11 @@ int lcac_fed_validate_control(const void *sample, char *why, size_t why_size)
     return -1;
 }
 
+int lcac_fed_validate_entity(const void *sample, char *why, size_t why_size)
+{
+    return RANGES(EntityState, sample);
+}
+
 lcac_fed_validate_fn lcac_fed_validator(const dds_topic_descriptor_t *desc)
 {
     static const struct {
@@ -140,6 +145,7 @@ lcac_fed_validate_fn lcac_fed_validator(const dds_topic_descriptor_t *desc)
         {&lcac_fom_InitialConditions_desc, lcac_fed_validate_initial},
         {&lcac_fom_FederateStatus_desc, lcac_fed_validate_status},
         {&lcac_fom_FederationControl_desc, lcac_fed_validate_control},
+        {&lcac_fom_EntityState_desc, lcac_fed_validate_entity},
     };
     for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
         if (map[i].desc == desc)

@@ -43,6 +43,10 @@ int lcac_fed_validate_status(const void *sample, char *why, size_t why_size);
  * a request (< 0), never 0. */
 int lcac_fed_validate_control(const void *sample, char *why, size_t why_size);
 
+/* EntityState: the ranges say it all (it is no federate's input; the
+ * recorder checks it). */
+int lcac_fed_validate_entity(const void *sample, char *why, size_t why_size);
+
 /* The check of a type (any of the object model's topic types), or NULL
  * for a type that is no topic's. */
 lcac_fed_validate_fn lcac_fed_validator(const dds_topic_descriptor_t *desc);

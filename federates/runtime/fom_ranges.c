@@ -48,6 +48,19 @@
 #define WALL_NS 9e18
 /* Overland's status: 0 computed, the core's and the media's stop codes below. */
 #define STATUS_MIN -100.0
+/* EntityState (SI, WGS84): geocentric coordinates of any point within
+ * POS_FT of an origin on the Earth, m; heights above the ellipsoid of
+ * such points (the tangent plane rises away from the Earth), m; speeds,
+ * SPEED_FPS in m/s and more; accelerations of a velocity that jumps
+ * within a frame (a RESTORE), m/s^2. */
+#define ECEF_M 2e7
+#define HEIGHT_M 1e7
+#define SPEED_MPS 1e4
+#define ACCEL_MPS2 1e6
+#define PI_RAD 3.14159265358979323846
+/* The 8- and 16-bit fields of a DIS Entity State PDU. */
+#define DIS_U8 255
+#define DIS_U16 65535
 
 #define P_MIN LCAC_FED_P_MIN_PSF
 #define P_MAX LCAC_FED_P_MAX_PSF
@@ -181,10 +194,39 @@ static const lcac_fom_range table[] = {
     E(FederateStatus, resets, 1, LCAC_FOM_I64, 0, COUNTER_MAX, "commands"),
 
     L(FederationControl, serial, 1, INT32_MIN, INT32_MAX, ""),
-    L(FederationControl, command, 1, lcac_fom_START, lcac_fom_STOP, "enum"),
+    L(FederationControl, command, 1, lcac_fom_START, lcac_fom_SEEK, "enum"),
     TICK(FederationControl, tick, 1, -1, 1),
     E(FederationControl, wall_time_ns, 1, LCAC_FOM_I64, 0, WALL_NS, "ns"),
     STR(FederationControl, argument),
+
+    CRAFT(EntityState),
+    TICK(EntityState, tick, 1, 0, LCAC_FRAME_TICKS),
+    F(EntityState, time_s, 1, 0.0, LCAC_FOM_MAX_TICK / 150.0, "s"),
+    L(EntityState, site_id, 1, 0, DIS_U16, "id"),
+    L(EntityState, application_id, 1, 0, DIS_U16, "id"),
+    L(EntityState, entity_number, 1, 0, DIS_U16, "id"),
+    L(EntityState, force_id, 1, 0, DIS_U8, "enum"),
+    L(EntityState, entity_kind, 1, 0, DIS_U8, "enum"),
+    L(EntityState, entity_domain, 1, 0, DIS_U8, "enum"),
+    L(EntityState, entity_country, 1, 0, DIS_U16, "enum"),
+    L(EntityState, entity_category, 1, 0, DIS_U8, "enum"),
+    L(EntityState, entity_subcategory, 1, 0, DIS_U8, "enum"),
+    L(EntityState, entity_specific, 1, 0, DIS_U8, "enum"),
+    L(EntityState, entity_extra, 1, 0, DIS_U8, "enum"),
+    STR(EntityState, marking),
+    F(EntityState, position_ecef_m, 3, -ECEF_M, ECEF_M, "m"),
+    F(EntityState, latitude_deg, 1, -90.0, 90.0, "deg"),
+    F(EntityState, longitude_deg, 1, -180.0, 180.0, "deg"),
+    F(EntityState, height_m, 1, -HEIGHT_M, HEIGHT_M, "m"),
+    F(EntityState, orientation_ecef_rad, 3, -PI_RAD, PI_RAD, "rad"),
+    F(EntityState, orientation_ned_rad, 3, -PI_RAD, PI_RAD, "rad"),
+    F(EntityState, velocity_ecef_mps, 3, -SPEED_MPS, SPEED_MPS, "m/s"),
+    F(EntityState, velocity_ned_mps, 3, -SPEED_MPS, SPEED_MPS, "m/s"),
+    F(EntityState, acceleration_ecef_mps2, 3, -ACCEL_MPS2, ACCEL_MPS2, "m/s^2"),
+    F(EntityState, angular_velocity_body_rps, 3, -RATE_RPS, RATE_RPS, "rad/s"),
+    L(EntityState, dead_reckoning_algorithm, 1, 0, DIS_U8, "enum"),
+    L(EntityState, appearance, 1, 0, INT32_MAX, "bits"),
+    E(EntityState, on_cushion, 1, LCAC_FOM_BOOL, 0, 1, ""),
 };
 
 const lcac_fom_range *lcac_fom_ranges(size_t *n)

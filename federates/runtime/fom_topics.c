@@ -31,6 +31,8 @@ const lcac_fom_topic lcac_fom_topics[LCAC_FOM_TOPIC_COUNT] = {
     ROW(INITIAL_CONDITIONS, InitialConditions, static_data, NONE, CRAFT, "scenario"),
     ROW(FEDERATE_STATUS, FederateStatus, status, TICK, NONE, NULL),
     ROW(FEDERATION_CONTROL, FederationControl, control, TICK, NONE, "scenario"),
+    /* the view for generic tools (lcac-entity): no federate reads it */
+    ROW(ENTITY_STATE, EntityState, entity_view, TICK, CRAFT, "entity"),
 };
 
 const lcac_fom_topic *lcac_fom_topic_of(const dds_topic_descriptor_t *desc)

@@ -1,3 +1,4 @@
 # The scenario federate (federates/README.md): library lcac_fed_scenario, program lcac-scenario.
-# The instructor's commands (instructor.c) are part of it.
-lcac_federate(scenario scenario/instructor.c)
+# The instructor's commands (instructor.c) and the federate's own options
+# (scenario_options.c) are part of it.
+lcac_federate(scenario scenario/instructor.c scenario/scenario_options.c)

@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fed_input.h"
@@ -14,7 +15,7 @@
 #define RUN_LEAD_S 0.1   /* real time: the frozen tick this long after RUN */
 
 void lcac_instructor_init(lcac_instructor *in, lcac_fed *f, const lcac_scenario *sc,
-                          const lcac_fed_run *run, double ack_timeout_s)
+                          const lcac_fed_run *run, double ack_timeout_s, double snapshot_every_s)
 {
     memset(in, 0, sizeof *in);
     in->fed = f;
@@ -23,6 +24,25 @@ void lcac_instructor_init(lcac_instructor *in, lcac_fed *f, const lcac_scenario 
     in->ack_timeout_s = ack_timeout_s;
     in->hold_tick = -1;
     in->run_at_s = -1.0;
+    in->snapshot_ticks = (long long)llround(snapshot_every_s * LCAC_FED_TICKS_PER_S);
+    in->next_snapshot = in->snapshot_ticks;
+    in->jump_tick = -1;
+}
+
+/* The run's origin at tick: the last RESET or RESTORE issued applies from
+ * its tick on, before the instructor's own run has reached it. */
+static long long origin_at(const lcac_instructor *in, long long tick)
+{
+    if (in->jump_tick >= 0 && tick >= in->jump_tick)
+        return in->jump_origin;
+    return in->run ? in->run->origin : 0;
+}
+
+/* A RESET or a RESTORE issued at tick: the origin from then on. */
+static void note_jump(lcac_instructor *in, long long tick, long long origin)
+{
+    in->jump_tick = tick;
+    in->jump_origin = origin;
 }
 
 static int realtime(const lcac_instructor *in)
@@ -41,6 +61,8 @@ static int issue_arg(lcac_instructor *in, lcac_fom_ControlCommand command, long 
     c.tick = tick;
     c.wall_time_ns = realtime(in) && lead_s > 0.0 ? lcac_fed_wall_ns() + (long long)(lead_s * 1e9)
                                                   : 0;
+    if (command == lcac_fom_RESET)
+        note_jump(in, tick, tick);
     lcac_fed_log(in->fed, "instructor: %s%s%s at tick %lld (serial %d)",
                  lcac_fed_command_name(command), c.argument[0] ? " " : "", c.argument, tick,
                  (int)c.serial);
@@ -67,7 +89,7 @@ static int issue_save(lcac_instructor *in, const char *name, long long tick, cha
     }
     snprintf(in->saves[k].name, sizeof in->saves[k].name, "%s", name);
     in->saves[k].tick = tick;
-    in->saves[k].origin = in->run ? in->run->origin : 0;
+    in->saves[k].origin = origin_at(in, tick);
     if (k == in->nsaves)
         in->nsaves++;
     return issue_arg(in, lcac_fom_SAVE, tick, 0.0, name, err, err_size);
@@ -88,10 +110,66 @@ static int issue_restore(lcac_instructor *in, const char *name, long long tick, 
             char arg[96];
             snprintf(arg, sizeof arg, "%s:%lld:%lld", name, in->saves[k].tick,
                      in->saves[k].origin);
+            note_jump(in, tick, tick - (in->saves[k].tick - in->saves[k].origin));
             return issue_arg(in, lcac_fom_RESTORE, tick, 0.0, arg, err, err_size);
         }
     lcac_fed_log_at(in->fed, LCAC_LOG_WARNING, "instructor: RESTORE '%s': no such save", name);
     return 0;
+}
+
+/* The snapshot due by the frame whose earliest command tick is earliest:
+ * SAVE "snapshot-TICK" at the first grid tick at or after its due time. */
+static int snapshot_if_due(lcac_instructor *in, long long earliest, char *err, size_t err_size)
+{
+    if (in->snapshot_ticks <= 0 || earliest < in->next_snapshot)
+        return 0;
+    const long long due = lcac_fed_command_tick(in->next_snapshot);
+    const long long at = due > earliest ? due : earliest;
+    while (in->next_snapshot <= at)
+        in->next_snapshot += in->snapshot_ticks;
+    char name[LCAC_FED_NAME_LEN];
+    lcac_fed_snapshot_name(at, name, sizeof name);
+    lcac_fed_snapshot_note(&in->snapshots, at, origin_at(in, at));
+    return issue_arg(in, lcac_fom_SAVE, at, 0.0, name, err, err_size);
+}
+
+/* Back to run time to_s, at tick: the RESTORE of the latest snapshot at
+ * or before it, a RESET when there is none (the run at time 0).  now is
+ * the instructor's frame: to_s must be behind the run's present. */
+static int issue_rewind(lcac_instructor *in, double to_s, long long tick, long long now,
+                        char *err, size_t err_size)
+{
+    const long long origin = origin_at(in, now);
+    const long long target = (long long)llround(to_s * LCAC_FED_TICKS_PER_S);
+    if (!(to_s >= 0.0) || target > now - origin) {
+        lcac_fed_log_at(in->fed, LCAC_LOG_WARNING,
+                        "instructor: REWIND to %.3f s: the run is at %.3f s; not issued", to_s,
+                        (double)(now - origin) / LCAC_FED_TICKS_PER_S);
+        return 0;
+    }
+    const int k = lcac_fed_snapshot_find(&in->snapshots, target, tick);
+    if (k < 0) {
+        lcac_fed_log(in->fed, "instructor: REWIND to %.3f s: no snapshot at or before it, the "
+                     "initial conditions", to_s);
+        return issue(in, lcac_fom_RESET, tick, 0.0, err, err_size);
+    }
+    char name[LCAC_FED_NAME_LEN], arg[96];
+    lcac_fed_snapshot_name(in->snapshots.kept[k].tick, name, sizeof name);
+    snprintf(arg, sizeof arg, "%s:%lld:%lld", name, in->snapshots.kept[k].tick,
+             in->snapshots.kept[k].origin);
+    const long long snap_run = in->snapshots.kept[k].tick - in->snapshots.kept[k].origin;
+    lcac_fed_log(in->fed, "instructor: REWIND to %.3f s: the snapshot of run time %.3f s", to_s,
+                 (double)snap_run / LCAC_FED_TICKS_PER_S);
+    note_jump(in, tick, tick - snap_run);
+    return issue_arg(in, lcac_fom_RESTORE, tick, 0.0, arg, err, err_size);
+}
+
+/* A REWIND request's argument, the run time in seconds: 0, or -1. */
+static int rewind_seconds(const char *argument, double *to_s)
+{
+    char *end;
+    *to_s = strtod(argument, &end);
+    return end != argument && *end == '\0' && isfinite(*to_s) ? 0 : -1;
 }
 
 int lcac_instructor_start(lcac_instructor *in, char *err, size_t err_size)
@@ -123,6 +201,14 @@ static int request(lcac_instructor *in, const lcac_fom_FederationControl *r, lon
         return issue_save(in, r->argument, at, err, err_size);
     case lcac_fom_RESTORE:
         return issue_restore(in, r->argument, at, err, err_size);
+    case lcac_fom_REWIND: {
+        double to_s;
+        if (rewind_seconds(r->argument, &to_s) == 0)
+            return issue_rewind(in, to_s, at, T, err, err_size);
+        lcac_fed_log_at(in->fed, LCAC_LOG_WARNING,
+                        "instructor: REWIND '%s': not a time in seconds; ignored", r->argument);
+        return 0;
+    }
     default:
         lcac_fed_log_at(in->fed, LCAC_LOG_WARNING, "instructor: request %s ignored while running",
                         lcac_fed_command_name(r->command));
@@ -150,6 +236,9 @@ int lcac_instructor_frame(lcac_instructor *in, long long T, char *err, size_t er
         } else if (e->command == LCAC_INSTRUCT_RESTORE) {
             c = lcac_fom_RESTORE;
             rc = issue_restore(in, e->name, at, err, err_size);
+        } else if (e->command == LCAC_INSTRUCT_REWIND) {
+            c = lcac_fom_RESTORE;
+            rc = issue_rewind(in, e->to_s, at, T, err, err_size);
         } else {
             c = e->command == LCAC_INSTRUCT_FREEZE ? lcac_fom_FREEZE : lcac_fom_RESET;
             rc = issue(in, c, at, 0.0, err, err_size);
@@ -163,6 +252,8 @@ int lcac_instructor_frame(lcac_instructor *in, long long T, char *err, size_t er
         }
         in->next_event++;
     }
+    if (snapshot_if_due(in, earliest, err, err_size) != 0)
+        return -1;
     lcac_fom_FederationControl r;
     while (lcac_fed_next_request(in->fed, &r))
         if (request(in, &r, T, err, err_size) != 0)
@@ -188,10 +279,16 @@ void lcac_instructor_frozen(void *ctx, long long tick)
         } else if (r.command == lcac_fom_STOP) {
             if (issue(in, lcac_fom_STOP, tick, 0.0, err, sizeof err) != 0)
                 lcac_fed_log_at(in->fed, LCAC_LOG_WARNING, "instructor: %s", err);
-        } else if (r.command == lcac_fom_RESET) {
+        } else if (r.command == lcac_fom_RESET || r.command == lcac_fom_REWIND) {
             /* after the RUN: the frozen tick itself has been reached by some */
-            if (issue(in, lcac_fom_RESET, lcac_fed_command_tick(tick + LCAC_FED_COMMAND_LEAD), 0.0,
-                      err, sizeof err) != 0)
+            const long long at = lcac_fed_command_tick(tick + LCAC_FED_COMMAND_LEAD);
+            double to_s = 0.0;
+            int rc = 0;
+            if (r.command == lcac_fom_RESET)
+                rc = issue(in, lcac_fom_RESET, at, 0.0, err, sizeof err);
+            else if (rewind_seconds(r.argument, &to_s) == 0)
+                rc = issue_rewind(in, to_s, at, tick, err, sizeof err);
+            if (rc != 0)
                 lcac_fed_log_at(in->fed, LCAC_LOG_WARNING, "instructor: %s", err);
         } else {
             lcac_fed_log_at(in->fed, LCAC_LOG_WARNING,

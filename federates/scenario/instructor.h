@@ -10,6 +10,10 @@
  *   SAVE     from the timeline or a request (argument: the save's name).
  *   RESTORE  of an earlier SAVE, argument "NAME:S:O" (fed_run.h).
  *   STOP     on a request, at once.
+ *   SAVE "snapshot-TICK" every snapshot_every_s of logical time, and for
+ *            a REWIND request or the timeline's rewind to run time T, the
+ *            RESTORE of the latest snapshot at or before T, or a RESET
+ *            before the first (fed_snapshots.h).
  * Requests come from lcac-instructor (FederationControl with serial < 0).
  * Each command is scheduled at a tick at least LCAC_FED_COMMAND_LEAD after
  * the instructor's current frame, on the LCAC_FED_COMMAND_GRID, and every
@@ -23,6 +27,7 @@
 
 #include "fed.h"
 #include "fed_run.h"
+#include "fed_snapshots.h"
 #include "lcac/scenario.h"
 
 typedef struct lcac_instructor {
@@ -41,10 +46,16 @@ typedef struct lcac_instructor {
         long long tick, origin;
     } saves[16];            /* the SAVEs issued, for their RESTOREs */
     int nsaves;
+    long long snapshot_ticks; /* the snapshots' period in ticks; 0 none */
+    long long next_snapshot;  /* the tick at or after which the next is due */
+    lcac_fed_snapshot_book snapshots;
+    long long jump_tick;      /* the last RESET or RESTORE issued; -1 none */
+    long long jump_origin;    /* the run's origin from then on */
 } lcac_instructor;
 
+/* snapshot_every_s: the snapshots' period in logical time, s (0: none). */
 void lcac_instructor_init(lcac_instructor *in, lcac_fed *f, const lcac_scenario *sc,
-                          const lcac_fed_run *run, double ack_timeout_s);
+                          const lcac_fed_run *run, double ack_timeout_s, double snapshot_every_s);
 
 /* START: 0, or -1 with a message. */
 int lcac_instructor_start(lcac_instructor *in, char *err, size_t err_size);

@@ -11,23 +11,15 @@ static const char extra_usage[] =
     "Publishes InitialConditions once (the scenario's trim) and PilotControls\n"
     "for every frame, reading CraftState(T-5) from motion for the pilot, and\n"
     "is the instructor: START, and the FREEZE, RUN and RESET of the scenario's\n"
-    "instructor timeline and of lcac-instructor's requests.\n"
-    "  --pilot WHO     scenario (default): the scenario's timeline flies the craft;\n"
-    "                  external: another program publishes PilotControls(T)\n";
+    "instructor timeline and of lcac-instructor's requests, with a snapshot of every\n"
+    "federate's state every --snapshot-every seconds for a rewind.\n" LCAC_SCENARIO_OPTIONS_USAGE;
 
 int main(int argc, char **argv)
 {
     lcac_fed_install_signals();
-    const char *pilot = NULL;
-    if (lcac_fed_take_option(&argc, argv, "--pilot", &pilot) < 0) {
-        return lcac_usage_error(argv[0], "option '--pilot' needs a value");
-    }
-    lcac_scenario_fed_options so = {0};
-    if (pilot && strcmp(pilot, "external") == 0) {
-        so.external_pilot = 1;
-    } else if (pilot && strcmp(pilot, "scenario") != 0) {
-        return lcac_usage_error(argv[0], "--pilot: scenario or external, got '%s'", pilot);
-    }
+    lcac_scenario_fed_options so = LCAC_SCENARIO_FED_OPTIONS_DEFAULT;
+    if (lcac_scenario_take_options(&argc, argv, &so) != 0)
+        return LCAC_EXIT_USAGE;
     lcac_fed_options o;
     const int rc = lcac_fed_parse_args(argc, argv, "scenario", extra_usage, &o);
     if (rc != 0)

@@ -30,14 +30,15 @@
 #include "initial.h"
 #include "world.h"
 
-/* Lockstep: frame T waits for every recorder, and every DIS gateway, to
- * have taken tick T - LCAC_FED_RECORDER_LAG_TICKS (fed_run.h): a reader
- * off the path further behind (300 craft, a recorder not real time beside
- * SCHED_FIFO federates) would lose samples.  Each publishes its tick every
- * 8 frames (40 ticks, recorder.c, dis_federate.c), so one that keeps up
- * never holds a frame back. */
+/* Lockstep: frame T waits for every recorder, every DIS gateway and every
+ * entity view to have taken tick T - LCAC_FED_RECORDER_LAG_TICKS
+ * (fed_run.h): a reader off the path further behind (300 craft, a recorder
+ * not real time beside SCHED_FIFO federates) would lose samples.  Each
+ * publishes its tick every 8 frames (40 ticks, recorder.c,
+ * dis_federate.c, entity.c), so one that keeps up never holds a frame
+ * back. */
 #define SCENARIO_WAIT_REPORT_S 2.0 /* a wait for a reader is logged every 2 s */
-static const char *const WAITED_ROLES[] = {"recorder", "dis"};
+static const char *const WAITED_ROLES[] = {"recorder", "dis", "entity"};
 #define N_WAITED_ROLES (sizeof WAITED_ROLES / sizeof WAITED_ROLES[0])
 
 /* ---- the federate's parts ---------------------------------------------- */
@@ -316,7 +317,7 @@ static void cleanup(scenario_fed *s)
 
 int lcac_scenario_federate(const lcac_fed_options *o, char *err, size_t err_size)
 {
-    const lcac_scenario_fed_options so = {0};
+    const lcac_scenario_fed_options so = LCAC_SCENARIO_FED_OPTIONS_DEFAULT;
     return lcac_scenario_federate_with(o, &so, err, err_size);
 }
 
@@ -348,7 +349,8 @@ int lcac_scenario_federate_with(const lcac_fed_options *o, const lcac_scenario_f
         return -1;
     }
     lcac_fed_set_state(s.f, lcac_fom_READY, 0);
-    lcac_instructor_init(&s.instructor, s.f, &s.world.scenario, &s.run, o->timeout_s);
+    lcac_instructor_init(&s.instructor, s.f, &s.world.scenario, &s.run, o->timeout_s,
+                         so->snapshot_every_s);
     /* START goes out once every role has joined and every federate's
      * control reader is matched, so that every one applies the same
      * commands (the control topic is kept for late joiners as well) */

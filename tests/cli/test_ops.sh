@@ -71,6 +71,8 @@ done
 usage_refused "--domain 999" "an integer 0..232, got '999'" lcac-federation --domain 999
 usage_refused "--substeps x" "--substeps: an integer" lcac-overland --substeps x
 usage_refused "--dis-site 0" "--dis-site" lcac-dis --dis-site 0
+usage_refused "--dis-site 0" "--dis-site" lcac-entity --dis-site 0
+usage_refused "--dis HOST:PORT" "lcac-entity sends no PDUs" lcac-entity --dis 127.0.0.1:3000
 usage_refused "--stagger x" "--stagger: seconds in [0, 60], got 'x'" lcac-federation --stagger x
 usage_refused "--timeout x" "--timeout: seconds > 0, got 'x'" lcac-deploy --manifest m --timeout x
 usage_refused "no command" "give a command" lcac-instructor

@@ -825,9 +825,12 @@ static void test_scenario_instructor(void **state)
     lcac_scenario s;
     load_shipped_types(&t);
     const edit ok = {28, LAST_KEYFRAME "  - {at_s: 1.5, command: freeze, hold_s: 2}\n"
-                                       "  - {at_s: 3, command: reset}"};
+                                       "  - {at_s: 3, command: reset}\n"
+                                       "  - {at_s: 7, command: rewind, to_s: 2.5}"};
     assert_int_equal(scenario_with(&ok, 1, &t, &s, err), 0);
-    assert_int_equal(s.n_instructor, 2);
+    assert_int_equal(s.n_instructor, 3);
+    assert_int_equal(s.instructor[2].command, LCAC_INSTRUCT_REWIND);
+    assert_near(s.instructor[2].to_s, 2.5, 0.0);
     assert_int_equal(s.instructor[0].command, LCAC_INSTRUCT_FREEZE);
     assert_near(s.instructor[0].at_s, 1.5, 0.0);
     assert_near(s.instructor[0].hold_s, 2.0, 0.0);
@@ -836,7 +839,13 @@ static void test_scenario_instructor(void **state)
     lcac_scenario_destroy(&s);
 
     scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: pause}", 30,
-                    "instructor[0].command", "unknown command 'pause' (freeze, reset, save or restore)");
+                    "instructor[0].command", "unknown command 'pause' (freeze, reset, save, restore or rewind)");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 3, command: rewind}", 30, "instructor[0].to_s",
+                    "missing required key");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 3, command: rewind, to_s: 3}", 30,
+                    "instructor[0].to_s", "a rewind goes back: in [0, at_s = 3) s, got 3");
+    scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 3, command: reset, to_s: 1}", 30,
+                    "instructor[0].to_s", "is for a rewind");
     scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: restore, name: a}", 30,
                     "instructor[0].name", "restores 'a', which no earlier event saves");
     scenario_fails1(28, LAST_KEYFRAME "  - {at_s: 1, command: save}", 30, "instructor[0].name",

@@ -38,6 +38,14 @@ add_test(NAME deploy_interop_pair
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/test_interop_pair.sh
           $<TARGET_FILE:lcac-fastdds-pilot> $<TARGET_FILE:interop_standin>)
 set_tests_properties(deploy_interop_pair PROPERTIES LABELS deploy TIMEOUT 300 RUN_SERIAL ON)
+# The entity view read by Fast DDS with its default DataReader QoS but
+# reliable and transient local (tests/federation/test_entity_view.sh,
+# domains 163, 164).
+add_test(NAME deploy_interop_entity
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/federation/test_entity_view.sh
+          $<TARGET_FILE:lcac-federation> $<TARGET_FILE:entity_check> fastdds
+          $<TARGET_FILE:lcac-fastdds-entity-reader> 163)
+set_tests_properties(deploy_interop_entity PROPERTIES LABELS deploy TIMEOUT 300 RUN_SERIAL ON)
 endif()
 # ---- end: another vendor's DDS ----
 

@@ -10,6 +10,14 @@ foreach(name IN ITEMS test_dis_pdu test_dis_geodesy test_dis_reckon)
   set_tests_properties(${name} PROPERTIES LABELS core TIMEOUT 300)
 endforeach()
 
+# The entity view's EntityState (federates/entity/entity_state.c) against
+# PROJ and the state's own axes: the gateway's geodesy and identity as a
+# DDS topic's sample (no DDS used).  Label: core.
+add_executable(test_entity_state test_entity_state.c)
+target_link_libraries(test_entity_state PRIVATE lcac_entity_state PkgConfig::CMOCKA)
+add_test(NAME test_entity_state COMMAND test_entity_state)
+set_tests_properties(test_entity_state PROPERTIES LABELS core TIMEOUT 300)
+
 # espdu_send: fixed entity states as PDUs to a loopback UDP port, and as
 # JSON lines; check_decoded.sh has open-dis decode them and compares.
 add_executable(espdu_send espdu_send.c)

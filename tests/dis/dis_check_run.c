@@ -3,11 +3,11 @@
  * decoded them (pdus_to_rows.js), against the run's CSV (lcac-sim's rows,
  * which the federation's equal byte for byte):
  *
- *   dis_check_run CSV ROWS every|thresholds [LAT LON ALT]
+ *   dis_check_run CSV ROWS every|thresholds [ENTITY] [LAT LON ALT]
  *
  * Every PDU: an Entity State PDU (type 1, family 1, 144 bytes) of version
- * 7, exercise 1, entity 1.1.1, force 1, entity type 1.3.225.11.1.0.0,
- * DRM(R,V,W), marking "LCAC 1"; its time stamp a tick of the CSV; its
+ * 7, exercise 1, entity 1.1.ENTITY (default 1, the craft id), force 1,
+ * entity type 1.3.225.11.1.0.0, DRM(R,V,W), marking "LCAC ENTITY"; its time stamp a tick of the CSV; its
  * location brought back to the terrain's axes within 1 cm of the row's,
  * its orientation within 1e-5 rad, its velocity within 1 mm/s.  "every":
  * one PDU per row.  "thresholds": the first row's PDU, no gap over the 5 s
@@ -141,13 +141,15 @@ static void truth(lcac_geodesy *g, const csv_row *r, double loc[3], double vel[3
     lcac_mat3_mul(rot, ecef_from_ned, s.c_bn);
 }
 
-static void check_fields(const pdu_row *p)
+static void check_fields(const pdu_row *p, unsigned entity)
 {
-    static const unsigned want[17] = {0, 7, 1, 1, 1, 144, 1, 1, 1, 1, 1, 3, 225, 11, 1, 0, 0};
+    const unsigned want[17] = {0, 7, 1, 1, 1, 144, 1, 1, entity, 1, 1, 3, 225, 11, 1, 0, 0};
     for (int i = 1; i < 17; i++)
         check(p->field[i] == want[i], "a header, id or type field", p->tick, p->field[i], want[i]);
     check(p->field[17] == 4, "dead reckoning algorithm", p->tick, p->field[17], 4);
-    check(strcmp(p->marking, "LCAC_1") == 0, "marking", p->tick, 0, 0);
+    char marking[32];
+    snprintf(marking, sizeof marking, "LCAC_%u", entity);
+    check(strcmp(p->marking, marking) == 0, "marking", p->tick, 0, 0);
 }
 
 /* PDU p against its row: location, orientation, velocity. */
@@ -204,18 +206,21 @@ static void check_reckoning(lcac_geodesy *g, const pdu_row *p, long np, const cs
 
 int main(int argc, char **argv)
 {
-    if (argc != 4 && argc != 7) {
-        fprintf(stderr, "usage: dis_check_run CSV ROWS every|thresholds [LAT LON ALT]\n");
+    if (argc < 4 || argc > 8 || argc == 6) {
+        fprintf(stderr, "usage: dis_check_run CSV ROWS every|thresholds [ENTITY] [LAT LON ALT]\n");
         return 2;
     }
+    const unsigned entity = argc == 5 || argc == 8 ? (unsigned)atoi(argv[4]) : 1;
+    const int at_origin = argc == 8 ? 5 : 4; /* the origin's first argument, when given */
     static csv_row rows[MAX_ROWS];
     static pdu_row pdus[MAX_ROWS];
     const long nr = read_csv(argv[1], rows), np = read_pdus(argv[2], pdus);
     const int every = strcmp(argv[3], "every") == 0;
     lcac_dis_origin o = {LCAC_ORIGIN_DEFAULT_LAT_DEG, LCAC_ORIGIN_DEFAULT_LON_DEG,
                          LCAC_ORIGIN_DEFAULT_ALT_M};
-    if (argc == 7)
-        o = (lcac_dis_origin){atof(argv[4]), atof(argv[5]), atof(argv[6])};
+    if (argc >= 7)
+        o = (lcac_dis_origin){atof(argv[at_origin]), atof(argv[at_origin + 1]),
+                              atof(argv[at_origin + 2])};
     char err[256];
     lcac_geodesy *g = lcac_geodesy_new(&o, err, sizeof err);
     if (nr <= 0 || np <= 0 || !g) {
@@ -226,7 +231,7 @@ int main(int argc, char **argv)
     double worst[3] = {0, 0, 0}, dr_worst[2] = {0, 0};
     long at = 0;
     for (long k = 0; k < np; k++) {
-        check_fields(&pdus[k]);
+        check_fields(&pdus[k], entity);
         while (at < nr && rows[at].tick < pdus[k].tick)
             at++;
         check(at < nr && rows[at].tick == pdus[k].tick, "a PDU's tick not in the CSV",

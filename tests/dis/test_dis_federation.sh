@@ -7,7 +7,10 @@
 # thresholds, no gap over the 5 s heartbeat), and the federation's CSV
 # stays lcac-sim's byte for byte with the gateway beside it.  Two runs of
 # `run` (accelerating over sand onto grass): by the thresholds, and with
-# --dis-every-frame.  Domain 141, UDP ports 30911 and 30912.
+# --dis-every-frame; then a real-time run (12 s, by the thresholds), its
+# PDUs held against its own CSV, and a lockstep run of two craft
+# (--craft-count 2): one entity per craft, each held against its craft's
+# CSV.  Domain 141, UDP ports 30911 to 30914.
 #
 #   bash tests/dis/test_dis_federation.sh LCAC_FEDERATION LCAC_SIM DIS_CHECK_RUN
 if [ $# -ne 3 ]; then
@@ -36,15 +39,15 @@ scenario=run
 timed sim "$sim" --scenario $scenario --out "$work/sim.csv" --quiet || fail "lcac-sim $scenario"
 rows=$(($(wc -l < "$work/sim.csv") - 1))
 
-# dis_run LABEL PORT [--dis-every-frame]: the federation with the gateway,
-# the decoder listening the while (until SIGTERM, 300 s at most).
+# dis_run LABEL PORT MODE [launcher options]: the federation with the
+# gateway, the decoder listening the while (until SIGTERM, 300 s at most).
 dis_run() {
-  local label=$1 port=$2
-  shift 2
+  local label=$1 port=$2 mode=$3
+  shift 3
   node "$here/open_dis_decode.js" "$port" 0 300000 > "$work/$label.jsonl" 2> "$work/$label.decoder" &
   local decoder=$!
   for _ in $(seq 100); do grep -q listening "$work/$label.decoder" && break; sleep 0.1; done
-  timed "$label" timeout -k 5 300 "$fed" --scenario $scenario --mode lockstep --domain 141 \
+  timed "$label" timeout -k 5 300 "$fed" --scenario $scenario --mode "$mode" --domain 141 \
     --exercise "dis-$$-$label" --out "$work/$label" --timeout 240 \
     --dis "127.0.0.1:$port" "$@"
   local rc=$?
@@ -53,12 +56,13 @@ dis_run() {
   wait "$decoder"
   check "$label: the federation with the gateway completed (exit $rc)" test "$rc" -eq 0
   check "$label: the decoder stopped cleanly" grep -q "PDUs" "$work/$label.decoder"
-  check "$label: the trajectory equals lcac-sim's byte for byte" \
-    cmp -s "$work/sim.csv" "$work/$label/trajectory.csv"
+  [ "$mode" = lockstep ] && [ -e "$work/$label/trajectory.csv" ] &&
+    check "$label: the trajectory equals lcac-sim's byte for byte" \
+      cmp -s "$work/sim.csv" "$work/$label/trajectory.csv"
   node "$here/pdus_to_rows.js" "$work/$label.jsonl" > "$work/$label.rows"
 }
 
-dis_run thresholds 30911
+dis_run thresholds 30911 lockstep
 "$checker" "$work/sim.csv" "$work/thresholds.rows" thresholds > "$work/thresholds.check" 2>&1
 rc=$?
 cat "$work/thresholds.check"
@@ -69,10 +73,34 @@ check "thresholds: fewer PDUs ($pdus) than frames ($rows)" test "$pdus" -lt "$ro
 check "thresholds: the gateway logs what it sent" \
   grep -q "sent $pdus Entity State PDUs for $rows craft frames" "$work/thresholds/logs/dis.log"
 
-dis_run every 30912 --dis-every-frame
+dis_run every 30912 lockstep --dis-every-frame
 "$checker" "$work/sim.csv" "$work/every.rows" every > "$work/every.check" 2>&1
 rc=$?
 cat "$work/every.check"
 check "every frame: a PDU per row, each matching it" test "$rc" -eq 0
+
+# Real time: the PDUs against the run's own rows (what motion published;
+# late inputs make it differ from lcac-sim's).
+dis_run realtime 30913 realtime --duration 12
+"$checker" "$work/realtime/trajectory.csv" "$work/realtime.rows" thresholds \
+  > "$work/realtime.check" 2>&1
+rc=$?
+cat "$work/realtime.check"
+check "real time: every PDU matches the run's row of its tick, the dead reckoning holds" \
+  test "$rc" -eq 0
+
+# Two craft: an entity each (the craft id is the entity number), each
+# entity's PDUs against its craft's CSV.
+dis_run fleet 30914 lockstep --duration 10 --craft-count 2
+ids=$(awk '{print $9}' "$work/fleet.rows" | sort -u | tr '\n' ' ')
+check "two craft: entities 1 and 2 and no other (got: $ids)" test "$ids" = "1 2 "
+for k in 1 2; do
+  awk -v k=$k '$9 == k' "$work/fleet.rows" > "$work/fleet-$k.rows"
+  "$checker" "$work/fleet/trajectory-craft-$k.csv" "$work/fleet-$k.rows" thresholds $k \
+    > "$work/fleet-$k.check" 2>&1
+  rc=$?
+  cat "$work/fleet-$k.check"
+  check "two craft: entity $k's PDUs match craft $k's rows" test "$rc" -eq 0
+done
 
 lib_finish

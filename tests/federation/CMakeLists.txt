@@ -15,6 +15,8 @@ lcac_add_fed_test(test_qos test_qos.c)
 lcac_add_fed_test(test_fom test_fom.c)
 lcac_add_fed_test(test_fed_runtime test_fed_runtime.c)
 lcac_add_fed_test(test_fed_input test_fed_input.c)
+# The snapshots' names, the instructor's book of them, the pruning.
+lcac_add_fed_test(test_snapshots test_snapshots.c)
 # Samples DDS failed to deserialise, counted from its log.
 lcac_add_fed_test(test_fed_ddslog test_fed_ddslog.c)
 # Samples held while their writer's status is on its way (fed_hold.h).
@@ -24,6 +26,10 @@ lcac_add_fed_test(test_fed_frames test_fed_frames.c)
 # The range of every field (federates/runtime/fom_ranges.h), and
 # idl/README.md's list of them.
 lcac_add_fed_test(test_fom_ranges test_fom_ranges.c)
+# The entity view's profile: a reader with the default QoS but reliable and
+# transient local matches it, late, and gets each craft's last sample;
+# the craft's owned topics refuse that reader (domain 165).
+lcac_add_fed_test(test_entity_qos test_entity_qos.c)
 target_compile_definitions(test_fom_ranges PRIVATE
   LCAC_IDL_README_PATH="${PROJECT_SOURCE_DIR}/idl/README.md")
 
@@ -166,3 +172,26 @@ add_test(NAME federation_plots
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.sh $<TARGET_FILE:lcac-federation>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/plots_beach.yaml)
 set_tests_properties(federation_plots PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
+
+# The entity view: a Cyclone reader with the default QoS but reliable and
+# transient local, started late in a real-time run with --entity-view,
+# matches and reads every craft's EntityState, each sample agreeing with
+# the run's CSV row of its tick (domains 161, 162).
+add_executable(entity_reader entity_reader.c)
+target_compile_definitions(entity_reader PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(entity_reader PRIVATE lcac_fedrt)
+add_executable(entity_check entity_check.c)
+target_link_libraries(entity_check PRIVATE lcac_entity_state)
+add_test(NAME federation_entity_view
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_entity_view.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:entity_check> cyclone $<TARGET_FILE:entity_reader> 161)
+set_tests_properties(federation_entity_view PROPERTIES LABELS federation TIMEOUT 300 RUN_SERIAL ON)
+
+# A rewind to the latest snapshot at or before a run time, in lockstep from
+# the timeline and in real time from the console; the snapshots kept
+# (domain 131).
+add_test(NAME federation_rewind
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_rewind.sh $<TARGET_FILE:lcac-federation>
+          $<TARGET_FILE:lcac-sim> ${CMAKE_CURRENT_SOURCE_DIR}/data/rewind.yaml
+          $<TARGET_FILE:lcac-instructor>)
+set_tests_properties(federation_rewind PROPERTIES LABELS federation TIMEOUT 600 RUN_SERIAL ON)

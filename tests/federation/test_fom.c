@@ -304,10 +304,40 @@ static void fill_FederationControl(void *p, gen *g)
 {
     lcac_fom_FederationControl *s = p;
     s->serial = gen_i32(g);
-    s->command = lcac_fom_STOP; /* the largest enumerator */
+    s->command = lcac_fom_SEEK; /* the largest enumerator */
     s->tick = gen_i64(g);
     s->wall_time_ns = gen_i64(g);
     gen_name(g, s->argument);
+}
+
+/* Every field distinct; the marking at its bound of 11 characters. */
+static void fill_EntityState(void *p, gen *g)
+{
+    lcac_fom_EntityState *s = p;
+    int32_t *const ids[] = {&s->site_id,          &s->application_id, &s->entity_number,
+                            &s->force_id,         &s->entity_kind,    &s->entity_domain,
+                            &s->entity_country,   &s->entity_category, &s->entity_subcategory,
+                            &s->entity_specific,  &s->entity_extra,   &s->dead_reckoning_algorithm,
+                            &s->appearance};
+    s->craft_id = gen_i32(g);
+    s->tick = gen_i64(g);
+    s->time_s = gen_double(g);
+    for (size_t i = 0; i < sizeof ids / sizeof ids[0]; i++)
+        *ids[i] = gen_i32(g);
+    for (size_t i = 0; i < sizeof s->marking - 1; i++)
+        s->marking[i] = (char)('A' + (g->k + i) % 26);
+    s->marking[sizeof s->marking - 1] = '\0';
+    gen_doubles(g, s->position_ecef_m, 3);
+    s->latitude_deg = gen_double(g);
+    s->longitude_deg = gen_double(g);
+    s->height_m = gen_double(g);
+    gen_doubles(g, s->orientation_ecef_rad, 3);
+    gen_doubles(g, s->orientation_ned_rad, 3);
+    gen_doubles(g, s->velocity_ecef_mps, 3);
+    gen_doubles(g, s->velocity_ned_mps, 3);
+    gen_doubles(g, s->acceleration_ecef_mps2, 3);
+    gen_doubles(g, s->angular_velocity_body_rps, 3);
+    s->on_cushion = true;
 }
 
 static void assert_name_equal(const char *want, const char *got, const char *what)
@@ -373,10 +403,47 @@ static void check_FederationControl(const void *pw, const void *pg)
     const lcac_fom_FederationControl *w = pw, *g = pg;
     assert_int_equal(g->serial, w->serial);
     assert_int_equal(g->command, w->command);
-    assert_int_equal((int)g->command, 6); /* @value(6) STOP */
+    assert_int_equal((int)g->command, 8); /* @value(8) SEEK, the largest */
     assert_true(g->tick == w->tick);
     assert_true(g->wall_time_ns == w->wall_time_ns);
     assert_name_equal(w->argument, g->argument, "FederationControl.argument");
+}
+
+/* Field for field: the struct's padding and the marking's NUL are no one's. */
+static void check_EntityState(const void *pw, const void *pg)
+{
+    const lcac_fom_EntityState *w = pw, *g = pg;
+#define SAME(f) assert_memory_equal(&g->f, &w->f, sizeof w->f)
+    SAME(craft_id);
+    SAME(tick);
+    SAME(time_s);
+    SAME(site_id);
+    SAME(application_id);
+    SAME(entity_number);
+    SAME(force_id);
+    SAME(entity_kind);
+    SAME(entity_domain);
+    SAME(entity_country);
+    SAME(entity_category);
+    SAME(entity_subcategory);
+    SAME(entity_specific);
+    SAME(entity_extra);
+    SAME(position_ecef_m);
+    SAME(latitude_deg);
+    SAME(longitude_deg);
+    SAME(height_m);
+    SAME(orientation_ecef_rad);
+    SAME(orientation_ned_rad);
+    SAME(velocity_ecef_mps);
+    SAME(velocity_ned_mps);
+    SAME(acceleration_ecef_mps2);
+    SAME(angular_velocity_body_rps);
+    SAME(dead_reckoning_algorithm);
+    SAME(appearance);
+#undef SAME
+    assert_string_equal(g->marking, w->marking);
+    assert_int_equal(strlen(g->marking), 11);
+    assert_true(g->on_cushion == w->on_cushion);
 }
 
 /* One topic of the object model: its DDS name (fom.h), descriptor, the
@@ -408,6 +475,7 @@ static const topic_case topic_cases[] = {
     PLAIN(InitialConditions, LCAC_TOPIC_INITIAL_CONDITIONS),
     CHECKED(FederateStatus, LCAC_TOPIC_FEDERATE_STATUS),
     CHECKED(FederationControl, LCAC_TOPIC_FEDERATION_CONTROL),
+    CHECKED(EntityState, LCAC_TOPIC_ENTITY_STATE),
 };
 #define N_TOPIC_CASES (sizeof topic_cases / sizeof topic_cases[0])
 

@@ -37,6 +37,7 @@ typedef struct samples {
     lcac_fom_InitialConditions initial;
     lcac_fom_FederateStatus status;
     lcac_fom_FederationControl control;
+    lcac_fom_EntityState entity;
 } samples;
 
 static void hover_state(lcac_fom_CraftState *m, long long tick)
@@ -92,6 +93,26 @@ static void make_overland(lcac_fom_OverlandForces *o)
     o->volume_ft3 = 20000.0;
 }
 
+/* The hover state's EntityState near the scenario format's default origin. */
+static void make_entity(lcac_fom_EntityState *e)
+{
+    *e = (lcac_fom_EntityState){.craft_id = 1, .tick = 15, .time_s = 0.1, .site_id = 1,
+                                .application_id = 1, .entity_number = 1, .force_id = 1,
+                                .entity_kind = 1, .entity_domain = 3, .entity_country = 225,
+                                .entity_category = 11, .entity_subcategory = 1,
+                                .position_ecef_m = {-2452880.0, -4711004.0, 3482900.0},
+                                .latitude_deg = 33.3, .longitude_deg = -117.5, .height_m = 1.4,
+                                .orientation_ecef_rad = {2.05, -0.58, -3.14},
+                                .orientation_ned_rad = {0.01, 0.002, -0.001},
+                                .velocity_ecef_mps = {1.0, -2.0, 3.0},
+                                .velocity_ned_mps = {3.6, 0.1, 0.0},
+                                .acceleration_ecef_mps2 = {0.1, 0.0, -0.1},
+                                .angular_velocity_body_rps = {0.0, 0.0, 0.01},
+                                .dead_reckoning_algorithm = 4, .appearance = 1L << 30,
+                                .on_cushion = true};
+    snprintf(e->marking, sizeof e->marking, "LCAC 1");
+}
+
 static void make_samples(samples *x)
 {
     memset(x, 0, sizeof *x);
@@ -118,6 +139,7 @@ static void make_samples(samples *x)
     x->status.first_late_tick = -1;
     x->status.mean_period_s = 1.0 / 30.0;
     x->control = (lcac_fom_FederationControl){3, lcac_fom_FREEZE, 45, 0, ""};
+    make_entity(&x->entity);
 }
 
 /* The sample an entry of type desc is poked in, and the topic type checked:
@@ -143,6 +165,7 @@ static void *sample_of(samples *x, const dds_topic_descriptor_t *desc,
         {&lcac_fom_InitialConditions_desc, offsetof(samples, initial)},
         {&lcac_fom_FederateStatus_desc, offsetof(samples, status)},
         {&lcac_fom_FederationControl_desc, offsetof(samples, control)},
+        {&lcac_fom_EntityState_desc, offsetof(samples, entity)},
     };
     *checked = desc == &lcac_fom_Feature_desc ? &lcac_fom_TerrainMedia_desc : desc;
     for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)

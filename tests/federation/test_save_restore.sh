@@ -16,6 +16,7 @@
 #     shows (30,000 frames: a shorter run could end before a second console
 #     process had joined and its restore was scheduled; beach's 1800 frames
 #     did on an idle machine, and 200 s did once lockstep ran 2,000 frames/s).
+#     The SAVE asked for is told from the snapshots by its name.
 #     bash tests/federation/test_save_restore.sh LCAC_FEDERATION LCAC_SIM SCENARIO_FILE LCAC_INSTRUCTOR
 set -uo pipefail
 if [ $# -ne 4 ]; then
@@ -83,7 +84,7 @@ sleep 0.5
 timeout 60 "$console" restore first "${copts[@]}" > "$work/restore.out" 2>&1 \
   && pass "console: restore requested" || fail "console restore: $(cat "$work/restore.out")"
 wait $run && pass "console: the 1000 s hover run completed" || { fail "console: the run failed"; tail -4 "$work/console.out"; }
-S=$(sqlite3 "$dir/recording.sqlite" "SELECT tick FROM lcac_FederationControl WHERE command=4 AND serial>0")
+S=$(sqlite3 "$dir/recording.sqlite" "SELECT tick FROM lcac_FederationControl WHERE command=4 AND serial>0 AND argument='first'")
 R=$(sqlite3 "$dir/recording.sqlite" "SELECT tick FROM lcac_FederationControl WHERE command=5 AND serial>0")
 if [ -n "$S" ] && [ -n "$R" ]; then
   csv="$dir/trajectory.csv"

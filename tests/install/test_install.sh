@@ -26,7 +26,7 @@ unset CYCLONEDDS_URI   # the installed programs run as the README shows: no envi
 cd "$work" || exit 1
 programs="lcac-sim lcac-terrain lcac-federation lcac-host lcac-deploy lcac-instructor
   lcac-scenario lcac-weight lcac-visual lcac-media lcac-propulsion lcac-overland lcac-motion
-  lcac-recorder lcac-dis"
+  lcac-recorder lcac-dis lcac-entity lcac-replay"
 data="idl/lcac.idl qos/lcac_qos.xml cyclonedds/loopback.xml craft/lcac.yaml terrain/types.yaml
   terrain/beach.ltdb terrain/valley.ltdb terrain/beach.png scenarios/hover.yaml
   manifests/one-host.yaml systemd/lcac-federate@.service systemd/lcac-exercise.target

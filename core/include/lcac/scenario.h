@@ -49,7 +49,8 @@ enum lcac_instructor_command {
     LCAC_INSTRUCT_FREEZE = 0, /* hold the state; RUN again after hold_s of wall-clock time */
     LCAC_INSTRUCT_RESET = 1,  /* back to the initial conditions */
     LCAC_INSTRUCT_SAVE = 2,   /* every federate's state, as `name` */
-    LCAC_INSTRUCT_RESTORE = 3 /* back to the save `name` */
+    LCAC_INSTRUCT_RESTORE = 3, /* back to the save `name` */
+    LCAC_INSTRUCT_REWIND = 4   /* back to the run as it was at to_s (the federation's snapshots) */
 };
 
 typedef struct lcac_instructor_event {
@@ -57,6 +58,7 @@ typedef struct lcac_instructor_event {
     enum lcac_instructor_command command;
     double hold_s;                        /* FREEZE: wall-clock seconds frozen */
     char name[LCAC_NAME_LEN];             /* SAVE, RESTORE: the save's name */
+    double to_s;                          /* REWIND: the run time to go back to, s (< at_s) */
 } lcac_instructor_event;
 
 #define LCAC_DESCRIPTION_LEN 160

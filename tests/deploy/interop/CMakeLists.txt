@@ -42,10 +42,15 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fom_text.c
   DEPENDS ${PROJECT_SOURCE_DIR}/idl/lcac.idl ${PROJECT_SOURCE_DIR}/federates/runtime/embed_fom.cmake
   COMMENT "Embedding the federation object model (Fast DDS pilot)" VERBATIM)
 
-add_executable(lcac-fastdds-pilot fastdds_pilot.cpp pilot_options.cpp federation_link.cpp fastdds_qos.cpp
+add_executable(lcac-fastdds-pilot fastdds_pilot.cpp asan_options.cpp pilot_options.cpp federation_link.cpp fastdds_qos.cpp
   fom_hash.cpp ${CMAKE_CURRENT_BINARY_DIR}/fom_text.c)
 target_link_libraries(lcac-fastdds-pilot PRIVATE lcac_fastdds_types)
 
+
+# A generic reader of the entity view (deploy_interop_entity): Fast DDS's
+# default DataReader QoS but reliable and transient local, nothing else.
+add_executable(lcac-fastdds-entity-reader fastdds_entity_reader.cpp asan_options.cpp fastdds_qos.cpp)
+target_link_libraries(lcac-fastdds-entity-reader PRIVATE lcac_fastdds_types)
 
 # The Cyclone end of the pair test (deploy_interop_pair): a stand-in for
 # motion on the project's runtime and QoS file, which checks every

@@ -27,27 +27,6 @@
 #include "fom_hash.hpp"
 #include "pilot_options.hpp"
 
-/* Debian 12's libfastrtps 2.9.1 deletes its statistics DataReader through
- * a base pointer of another size (AddressSanitizer: new-delete-type-
- * mismatch in StatisticsReaderImpl, inside the library, when the
- * participant is deleted).  Our sanitizer builds keep every other check;
- * only this one, which is the library's, is off by default here (an
- * ASAN_OPTIONS that names it still wins). */
-#if defined(__SANITIZE_ADDRESS__)
-#define LCAC_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define LCAC_ASAN 1
-#endif
-#endif
-#ifdef LCAC_ASAN
-extern "C" const char *__asan_default_options();
-extern "C" const char *__asan_default_options()
-{
-    return "new_delete_type_mismatch=0";
-}
-#endif
-
 namespace {
 
 using lcac_interop::FederationLink;
@@ -129,6 +108,41 @@ struct Run {
     std::string why_ended;
 };
 
+/* The states that came within timeout_s, recorded: how many. */
+size_t take_states(const PilotOptions &o, FederationLink &link, StatesCsv &csv, Run &run,
+                   double timeout_s, std::chrono::steady_clock::time_point t0)
+{
+    std::vector<lcac::fom::CraftState> got;
+    link.take_states(timeout_s, got);
+    for (const auto &s : got) {
+        if (s.craft_id() != o.craft_id) {
+            run.other_craft++;
+            continue;
+        }
+        run.states_received++;
+        if (o.verbose)
+            std::fprintf(stderr, "lcac-fastdds-pilot: %.6f s: state(%lld) read\n", seconds_since(t0),
+                         static_cast<long long>(s.tick()));
+        csv.row(s);
+        if (s.tick() > run.newest_tick) { // a tick seen twice (two owners) counts once
+            run.newest_tick = s.tick();
+            run.last = s;
+        }
+    }
+    return got.size();
+}
+
+/* The run is over by its writer's going: the states still on their way.
+ * The writer's resignation comes on another topic than its last states,
+ * and DDS orders samples within a topic only, so the pilot takes what
+ * still comes, until a tenth of a second brings nothing (at most 2 s). */
+void drain_states(const PilotOptions &o, FederationLink &link, StatesCsv &csv, Run &run,
+                  std::chrono::steady_clock::time_point t0)
+{
+    for (int k = 0; k < 20 && take_states(o, link, csv, run, 0.1, t0) > 0; k++) {
+    }
+}
+
 /* The schedule loop; returns the exit status. */
 int fly(const PilotOptions &o, FederationLink &link, StatesCsv &csv, Run &run)
 {
@@ -163,11 +177,13 @@ int fly(const PilotOptions &o, FederationLink &link, StatesCsv &csv, Run &run)
         }
         if (link.role_resigned("motion")) {
             run.why_ended = "motion resigned (run over)";
+            drain_states(o, link, csv, run, t0);
             return 0;
         }
         int ever = 0;
         if (link.state_writers_matched(&ever) == 0 && ever > 0 && run.states_received > 0) {
             run.why_ended = "the craft state's writer left (run over)";
+            drain_states(o, link, csv, run, t0);
             return 0;
         }
         const double t = seconds_since(t0);
@@ -183,23 +199,7 @@ int fly(const PilotOptions &o, FederationLink &link, StatesCsv &csv, Run &run)
             link.write_status(status_of(o, lcac::fom::RUNNING, next_T - 5));
             last_status_s = t;
         }
-        std::vector<lcac::fom::CraftState> got;
-        link.take_states(0.05, got);
-        for (const auto &s : got) {
-            if (s.craft_id() != o.craft_id) {
-                run.other_craft++;
-                continue;
-            }
-            run.states_received++;
-            if (o.verbose)
-                std::fprintf(stderr, "lcac-fastdds-pilot: %.6f s: state(%lld) read\n", seconds_since(t0),
-                             static_cast<long long>(s.tick()));
-            csv.row(s);
-            if (s.tick() > run.newest_tick) { // a tick seen twice (two owners) counts once
-                run.newest_tick = s.tick();
-                run.last = s;
-            }
-        }
+        take_states(o, link, csv, run, 0.05, t0);
     }
 }
 
