@@ -1,9 +1,11 @@
 /*
  * dis_federate.c - the DIS gateway federate (dis_federate.h): a frame
- * federate on the runtime's frame loop (fed_frames.h).  Its one input is
- * CraftState; per craft and frame it turns the state into geocentric
- * quantities (dis_entity.h), asks the dead reckoning whether a PDU is due
- * (dis_reckon.h) and sends it (dis_pdu.h, dis_udp.h).
+ * federate on the runtime's frame loop (fed_frames.h).  Its inputs are
+ * CraftState and OverlandForces (whether the craft is on its cushion, the
+ * appearance's bit); per craft and frame it turns the state into
+ * geocentric quantities (dis_entity.h), asks the dead reckoning whether a
+ * PDU is due (dis_reckon.h; a change of appearance is due at once) and
+ * sends it (dis_pdu.h, dis_udp.h).
  */
 #include "dis_federate.h"
 
@@ -35,8 +37,8 @@ typedef struct dis_fed {
     lcac_fed *f;
     lcac_world world;
     lcac_geodesy *geo;
-    lcac_fed_input state;
-    int have_state;
+    lcac_fed_input state, forces;
+    int have_state, have_forces;
     lcac_fed_run run;
     dis_craft *crafts;
     int ncraft;
@@ -67,8 +69,15 @@ static int dis_craft_frame(void *ctx, int k, long long T, double budget_end_s, c
     const lcac_fom_CraftState *m = lcac_fed_input_frame_k(&g->state, k, T, g->o->mode,
                                                           budget_end_s, g->o->timeout_s, err,
                                                           err_size);
-    if (!m)
+    const lcac_fom_OverlandForces *fo =
+        m ? lcac_fed_input_frame_k(&g->forces, k, T, g->o->mode, budget_end_s, g->o->timeout_s,
+                                   err, err_size)
+          : NULL;
+    if (!fo)
         return -1;
+    const uint32_t appearance = lcac_dis_on_cushion(fo->hull_fz_lbf, fo->cushion_fz_lbf)
+                                    ? LCAC_DIS_APPEARANCE_ON_CUSHION
+                                    : 0;
     lcac_craft_state s;
     lcac_fed_state_from_fom(m, &s);
     double location_m[3], velocity_mps[3], r_ecef_body[3][3], accel_mps2[3] = {0, 0, 0};
@@ -84,12 +93,13 @@ static int dis_craft_frame(void *ctx, int k, long long T, double budget_end_s, c
     g->frames_seen++;
     /* the time since the last PDU from whole ticks: the heartbeat falls on its frame */
     const double since_s = (double)(T - c->sent_tick) / LCAC_FED_TICKS_PER_S;
-    if (c->has_sent && !g->d->every_frame &&
+    if (c->has_sent && !g->d->every_frame && appearance == c->sent.appearance &&
         !lcac_dis_due(&c->sent, since_s, location_m, (const double(*)[3])r_ecef_body))
         return 0;
     lcac_dis_entity_identity(g->d, g->o->craft_id + k, T, &c->sent);
     lcac_dis_entity_motion(&s, location_m, velocity_mps, (const double(*)[3])r_ecef_body,
                            accel_mps2, &c->sent);
+    c->sent.appearance = appearance;
     c->sent_tick = T;
     c->has_sent = 1;
     return send_pdu(g, &c->sent, T, err, err_size);
@@ -111,8 +121,8 @@ static void dis_report(void *ctx, int last)
     dis_fed *g = ctx;
     if (++g->frames_reported % DIS_STATUS_FRAMES == 0)
         lcac_fed_flush_status(g->f);
-    lcac_fed_input *in = &g->state;
-    lcac_fed_inputs_report(g->f, &in, 1, last);
+    lcac_fed_input *in[2] = {&g->state, &g->forces};
+    lcac_fed_inputs_report(g->f, in, 2, last);
     if (last)
         lcac_fed_log(g->f, "sent %lld Entity State PDUs for %lld craft frames to %s:%s", g->pdus,
                      g->frames_seen, g->d->host, g->d->port);
@@ -133,6 +143,10 @@ static int dis_open(dis_fed *g, char *err, size_t err_size)
                                      g->o->craft_id, err, err_size) != 0)
         return -1;
     g->have_state = 1;
+    if (lcac_fed_input_open(&g->forces, g->f, &lcac_fom_OverlandForces_desc, g->o->craft_id, err,
+                            err_size) != 0)
+        return -1;
+    g->have_forces = 1;
     lcac_fed_set_state(g->f, lcac_fom_READY, 0);
     return lcac_fed_wait_all_joined(g->f, g->o->timeout_s, err, err_size) != 0 ||
                    lcac_fed_run_start(&g->run, g->f, g->world.frames * LCAC_FRAME_TICKS,
@@ -145,6 +159,8 @@ static void dis_close(dis_fed *g)
 {
     if (g->have_state)
         lcac_fed_input_destroy(&g->state);
+    if (g->have_forces)
+        lcac_fed_input_destroy(&g->forces);
     if (g->f)
         lcac_fed_resign(g->f);
     lcac_dis_udp_close(&g->udp);

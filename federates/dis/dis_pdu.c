@@ -225,3 +225,8 @@ double lcac_dis_timestamp_seconds(uint32_t timestamp)
 {
     return (double)(timestamp >> 1) * (3600.0 / TIMESTAMP_UNITS_PER_HOUR);
 }
+
+int lcac_dis_on_cushion(double hull_fz_lbf, double cushion_fz_lbf)
+{
+    return hull_fz_lbf == 0.0 && cushion_fz_lbf < 0.0;
+}

@@ -75,4 +75,20 @@ uint32_t lcac_dis_timestamp(double seconds_past_hour, int absolute);
  * lcac_dis_timestamp to within one unit, 3600/2^31 s). */
 double lcac_dis_timestamp_seconds(uint32_t timestamp);
 
+/* The appearance word: the DIS surface platform appearance record
+ * (SISO-REF-010), whose standard bits are all 0 here - uniform paint, no
+ * mobility kill, no damage, smoke, wake, lights or flames, not frozen,
+ * active - because the model carries none of them (a frozen federation
+ * publishes no frames, and the engines' state is not in CraftState).  The
+ * record has no bit for a craft on its cushion; bit 30, which it leaves
+ * unused, is the project's: 1 on cushion, 0 hull-borne.  A DIS receiver
+ * that decodes the standard record ignores it. */
+#define LCAC_DIS_APPEARANCE_ON_CUSHION (1u << 30)
+
+/* On cushion: the hull touches nothing (hull_fz_lbf 0, overland's hull
+ * contact) and the cushion's pressure lifts the craft (cushion_fz_lbf < 0,
+ * body Z down).  Else hull-borne (resting or sliding on the hull) or off
+ * the ground: 0. */
+int lcac_dis_on_cushion(double hull_fz_lbf, double cushion_fz_lbf);
+
 #endif

@@ -59,7 +59,7 @@ static int entity_craft_frame(void *ctx, int k, long long T, double budget_end_s
     lcac_fom_EntityState e;
     const int craft_id = v->o->craft_id + k;
     if (lcac_entity_fill(v->geo, v->d, craft_id, T, &s,
-                         lcac_entity_on_cushion(fo->hull_fz_lbf, fo->cushion_fz_lbf),
+                         lcac_dis_on_cushion(fo->hull_fz_lbf, fo->cushion_fz_lbf),
                          &v->memory[k], &e) != 0) {
         snprintf(err, err_size, "tick %lld: PROJ could not place craft %d", T, craft_id);
         return -1;

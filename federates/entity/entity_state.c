@@ -16,11 +16,6 @@
 #include "fed_clock.h"
 #include "lcac/vec3.h"
 
-int lcac_entity_on_cushion(double hull_fz_lbf, double cushion_fz_lbf)
-{
-    return hull_fz_lbf == 0.0 && cushion_fz_lbf < 0.0;
-}
-
 /* The gateway's identity of the craft (its PDU's fields) into e. */
 static void fill_identity(const lcac_dis_options *d, int craft_id, long long tick,
                           lcac_fom_EntityState *e)
@@ -96,6 +91,6 @@ int lcac_entity_fill(lcac_geodesy *g, const lcac_dis_options *d, int craft_id, l
     e->longitude_deg = lon_deg;
     e->height_m = h_m;
     e->on_cushion = on_cushion != 0;
-    e->appearance = on_cushion ? LCAC_ENTITY_APPEARANCE_ON_CUSHION : 0;
+    e->appearance = on_cushion ? (int32_t)LCAC_DIS_APPEARANCE_ON_CUSHION : 0;
     return 0;
 }

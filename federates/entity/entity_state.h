@@ -14,20 +14,15 @@
 #ifndef LCAC_ENTITY_STATE_H
 #define LCAC_ENTITY_STATE_H
 
+#include "dis_entity.h"
 #include "dis_geodesy.h"
 #include "dis_options.h"
 #include "lcac.h"
 #include "lcac/state.h"
 
-/* The appearance word: the DIS surface platform appearance record
- * (SISO-REF-010), whose standard bits are all 0 here - uniform paint, no
- * mobility kill, no damage, smoke, wake, lights or flames, not frozen,
- * active - because the model carries none of them (a frozen federation
- * publishes no frames, and the engines' state is not in CraftState).  The
- * record has no bit for a craft on its cushion; bit 30, which it leaves
- * unused, is the project's: 1 on cushion, 0 hull-borne.  A DIS receiver
- * that decodes the standard record ignores it. */
-#define LCAC_ENTITY_APPEARANCE_ON_CUSHION (1L << 30)
+/* The appearance word and the on-cushion rule are the DIS gateway's
+ * (dis_pdu.h: LCAC_DIS_APPEARANCE_ON_CUSHION, lcac_dis_on_cushion), so
+ * the entity view and the PDUs say the same. */
 
 /* The per-craft memory between frames: the last frame's geocentric
  * velocity and its tick, for the linear acceleration. */
@@ -37,11 +32,6 @@ typedef struct lcac_entity_memory {
     int has_velocity; /* 0: the run's first frame, or after a RESET */
 } lcac_entity_memory;
 
-/* On cushion: the hull touches nothing (hull_fz_lbf 0, overland's hull
- * contact) and the cushion's pressure lifts the craft (cushion_fz_lbf < 0,
- * body Z down).  Else hull-borne (resting or sliding on the hull) or off
- * the ground: 0. */
-int lcac_entity_on_cushion(double hull_fz_lbf, double cushion_fz_lbf);
 
 /*
  * e: craft craft_id's EntityState at tick, from its state s and whether it

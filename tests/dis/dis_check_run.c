@@ -7,8 +7,10 @@
  *
  * Every PDU: an Entity State PDU (type 1, family 1, 144 bytes) of version
  * 7, exercise 1, entity 1.1.ENTITY (default 1, the craft id), force 1,
- * entity type 1.3.225.11.1.0.0, DRM(R,V,W), marking "LCAC ENTITY"; its time stamp a tick of the CSV; its
- * location brought back to the terrain's axes within 1 cm of the row's,
+ * entity type 1.3.225.11.1.0.0, DRM(R,V,W), marking "LCAC ENTITY", the
+ * appearance's bit 30 as the row's forces say the craft is on its cushion
+ * or not (dis_pdu.h); its time stamp a tick of the CSV; its location
+ * brought back to the terrain's axes within 1 cm of the row's,
  * its orientation within 1e-5 rad, its velocity within 1 mm/s.  "every":
  * one PDU per row.  "thresholds": the first row's PDU, no gap over the 5 s
  * heartbeat, and between two PDUs every row within the thresholds of the
@@ -33,6 +35,7 @@
 typedef struct csv_row {
     long long tick;
     double ned_ft[3], euler_rad[3], vel_body_fps[3];
+    int on_cushion; /* from the row's hull and cushion forces (dis_pdu.h) */
 } csv_row;
 
 typedef struct pdu_row {
@@ -53,12 +56,15 @@ static void check(int ok, const char *what, long long tick, double got, double b
 /* The CSV's rows: the columns by name from its header. */
 static long read_csv(const char *path, csv_row *rows)
 {
-    static const char *const want[] = {"tick",     "north_ft", "east_ft",  "alt_ft",
-                                       "roll_rad", "pitch_rad", "yaw_rad", "u_fps",
-                                       "v_fps",    "w_fps"};
+    enum { NCOL = 12 };
+    static const char *const want[NCOL] = {"tick",     "north_ft",  "east_ft",    "alt_ft",
+                                           "roll_rad", "pitch_rad", "yaw_rad",    "u_fps",
+                                           "v_fps",    "w_fps",     "hull_fz_lbf", "cushion_fz_lbf"};
     FILE *f = fopen(path, "r");
     char line[8192];
-    int col[10] = {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
+    int col[NCOL];
+    for (int k = 0; k < NCOL; k++)
+        col[k] = -1;
     if (!f || !fgets(line, sizeof line, f)) {
         if (f)
             fclose(f);
@@ -66,10 +72,10 @@ static long read_csv(const char *path, csv_row *rows)
     }
     int i = 0;
     for (char *t = strtok(line, ",\n"); t; t = strtok(NULL, ",\n"), i++)
-        for (int k = 0; k < 10; k++)
+        for (int k = 0; k < NCOL; k++)
             if (strcmp(t, want[k]) == 0)
                 col[k] = i;
-    for (int k = 0; k < 10; k++)
+    for (int k = 0; k < NCOL; k++)
         if (col[k] < 0) {
             fclose(f);
             return -1;
@@ -87,6 +93,7 @@ static long read_csv(const char *path, csv_row *rows)
             r->euler_rad[k] = v[col[4 + k]];
             r->vel_body_fps[k] = v[col[7 + k]];
         }
+        r->on_cushion = lcac_dis_on_cushion(v[col[10]], v[col[11]]);
     }
     fclose(f);
     return n;
@@ -117,6 +124,7 @@ static long read_pdus(const char *path, pdu_row *p)
             r->e.dr_angular_rps[k] = (float)d[12 + k];
         }
         r->e.dr_algorithm = (uint8_t)r->field[17];
+        r->e.appearance = (uint32_t)d[15];
         r->tick = llround(lcac_dis_timestamp_seconds(r->field[0]) * 150.0);
         n++;
     }
@@ -157,6 +165,9 @@ static void check_state(lcac_geodesy *g, const pdu_row *p, const csv_row *r, dou
 {
     double loc[3], vel[3], rot[3][3], ned[3], euler[3], sent_rot[3][3];
     truth(g, r, loc, vel, rot);
+    const uint32_t appearance = r->on_cushion ? LCAC_DIS_APPEARANCE_ON_CUSHION : 0;
+    check(p->e.appearance == appearance, "appearance (the on-cushion bit of the row's forces)",
+          p->tick, p->e.appearance, appearance);
     lcac_geodesy_ecef_to_ned(g, p->e.location_m, ned);
     const double d_ft = hypot(hypot(ned[0] - r->ned_ft[0], ned[1] - r->ned_ft[1]),
                               ned[2] - r->ned_ft[2]);

@@ -10,7 +10,9 @@
 # --dis-every-frame; then a real-time run (12 s, by the thresholds), its
 # PDUs held against its own CSV, and a lockstep run of two craft
 # (--craft-count 2): one entity per craft, each held against its craft's
-# CSV.  Domain 141, UDP ports 30911 to 30914.
+# CSV; and liftoff, from resting on the hull onto the cushion: the
+# appearance's on-cushion bit follows the run's forces in every PDU, and
+# both values are sent.  Domain 141, UDP ports 30911 to 30915.
 #
 #   bash tests/dis/test_dis_federation.sh LCAC_FEDERATION LCAC_SIM DIS_CHECK_RUN
 if [ $# -ne 3 ]; then
@@ -102,5 +104,18 @@ for k in 1 2; do
   cat "$work/fleet-$k.check"
   check "two craft: entity $k's PDUs match craft $k's rows" test "$rc" -eq 0
 done
+
+# Liftoff: hull-borne, then on the cushion; the bit changes, so a PDU goes
+# out at the change whatever the thresholds.
+scenario=liftoff
+timed sim-liftoff "$sim" --scenario liftoff --out "$work/sim.csv" --quiet || fail "lcac-sim liftoff"
+dis_run liftoff 30915 lockstep
+"$checker" "$work/sim.csv" "$work/liftoff.rows" thresholds > "$work/liftoff.check" 2>&1
+rc=$?
+cat "$work/liftoff.check"
+check "liftoff: every PDU's appearance and state match its row" test "$rc" -eq 0
+kinds=$(awk '{print $34}' "$work/liftoff.rows" | sort -u | tr '\n' ' ')
+check "liftoff: hull-borne and on-cushion PDUs both sent (appearance: $kinds)" \
+  test "$kinds" = "0 1073741824 "
 
 lib_finish

@@ -225,17 +225,17 @@ static void the_acceleration_is_the_velocitys_change(void **state)
 static void on_cushion_from_the_hull_and_the_cushion(void **state)
 {
     (void)state;
-    assert_true(lcac_entity_on_cushion(0.0, -3.2e5));
-    assert_false(lcac_entity_on_cushion(-1500.0, -3.0e5)); /* the hull touches */
-    assert_false(lcac_entity_on_cushion(-3.4e5, 0.0));     /* resting on the hull */
-    assert_false(lcac_entity_on_cushion(0.0, 0.0));        /* off the ground, no lift */
+    assert_true(lcac_dis_on_cushion(0.0, -3.2e5));
+    assert_false(lcac_dis_on_cushion(-1500.0, -3.0e5)); /* the hull touches */
+    assert_false(lcac_dis_on_cushion(-3.4e5, 0.0));     /* resting on the hull */
+    assert_false(lcac_dis_on_cushion(0.0, 0.0));        /* off the ground, no lift */
     lcac_geodesy *g = geodesy();
     const double zero[3] = {0, 0, 0};
     const lcac_craft_state s = state_at(zero, 0, 0, 0, zero);
     lcac_entity_memory mem = {0};
     lcac_fom_EntityState e = fill(g, 1, 0, &s, 1, &mem);
     assert_true(e.on_cushion);
-    assert_int_equal(e.appearance, LCAC_ENTITY_APPEARANCE_ON_CUSHION);
+    assert_int_equal(e.appearance, LCAC_DIS_APPEARANCE_ON_CUSHION);
     e = fill(g, 1, 5, &s, 0, &mem);
     assert_false(e.on_cushion);
     assert_int_equal(e.appearance, 0);

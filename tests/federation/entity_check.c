@@ -119,8 +119,8 @@ static void check_identity(const sample *s, const frame_row *r)
         strcmp(s->type, "1.3.225.11.1.0.0") != 0 || s->drm != 4 || strcmp(s->marking, marking))
         fail_at(s->craft, s->tick, "identity (site, application, entity, force, type, DRM, "
                 "marking) not the gateway's", 0, 0);
-    const int on = lcac_entity_on_cushion(r->v[C_HULL_FZ], r->v[C_CUSHION_FZ]);
-    if (s->on_cushion != on || s->appearance != (on ? (int)LCAC_ENTITY_APPEARANCE_ON_CUSHION : 0))
+    const int on = lcac_dis_on_cushion(r->v[C_HULL_FZ], r->v[C_CUSHION_FZ]);
+    if (s->on_cushion != on || s->appearance != (on ? (int)LCAC_DIS_APPEARANCE_ON_CUSHION : 0))
         fail_at(s->craft, s->tick, "on_cushion / appearance against the row's forces",
                 s->on_cushion, on);
     if (fabs(s->time_s - (double)s->tick / 150.0) > 1e-12)
