@@ -653,6 +653,7 @@ static int read_origin(const lcac_ymap *root, lcac_scenario *s)
         return -1;
     if (!present)
         return 0;
+    s->origin_given = 1;
     s->origin_alt_m = 0.0;
     if (lcac_ymap_number(&om, "lat_deg", &s->origin_lat_deg) != 0 ||
         in_range(&om, "lat_deg", s->origin_lat_deg, -90.0, 90.0) != 0 ||

@@ -246,6 +246,8 @@ static int expect_keyword(reader *r, const char *keyword, const char *usage)
 
 typedef struct header {
     double origin_north_ft, origin_east_ft, cell_ft;
+    int has_geodetic;
+    double geodetic[3]; /* lat deg, lon deg, alt m */
     int rows, cols;
     lcac_terrain_types types;
 } header;
@@ -284,12 +286,42 @@ static int read_origin(reader *r, header *h)
     return expect_eol(r, "the origin");
 }
 
+/* The optional `geodetic LAT_DEG LON_DEG ALT_M` line after the origin. */
+static int read_geodetic(reader *r, header *h)
+{
+    static const char *const what[3] = {"geodetic latitude (deg)", "geodetic longitude (deg)",
+                                        "geodetic altitude (m)"};
+    static const double limit[3] = {90.0, 180.0, 10000.0};
+    for (int i = 0; i < 3; i++) {
+        if (read_double(r, what[i], &h->geodetic[i]) != 0)
+            return -1;
+        if (!(fabs(h->geodetic[i]) <= limit[i]))
+            return fail(r, "%s %g out of range [-%g, %g]", what[i], h->geodetic[i], limit[i],
+                        limit[i]);
+    }
+    h->has_geodetic = 1;
+    return expect_eol(r, "the geodetic point");
+}
+
 static int read_cell(reader *r, header *h)
 {
-    if (expect_keyword(r, "cell", "cell CELL_FT") != 0 ||
-        read_double(r, "cell size (ft)", &h->cell_ft) != 0)
-        return -1;
+    const char *t = "";
+    size_t n = 0;
     char s[SHOW_MAX + 4];
+    if (!next_line(r))
+        return fail(r, "unexpected end of file, expected 'cell CELL_FT'");
+    if (token(r, &t, &n) && token_is(t, n, "geodetic")) {
+        if (read_geodetic(r, h) != 0)
+            return -1;
+        if (!next_line(r))
+            return fail(r, "unexpected end of file, expected 'cell CELL_FT'");
+        t = "", n = 0;
+        (void)token(r, &t, &n);
+    }
+    if (!token_is(t, n, "cell"))
+        return fail(r, "expected 'cell CELL_FT', got '%s'", show(t, n, s));
+    if (read_double(r, "cell size (ft)", &h->cell_ft) != 0)
+        return -1;
     if (!(h->cell_ft > 0.0 && h->cell_ft <= LCAC_TERRAIN_MAX_CELL_FT))
         return fail(r, "cell size %s ft out of range (0, %g] (the paper's is %g)",
                     show(r->tok, r->tok_len, s), LCAC_TERRAIN_MAX_CELL_FT, LCAC_TERRAIN_CELL_FT);
@@ -533,6 +565,10 @@ static int allocate_if_fits(reader *r, const header *h, lcac_terrain_db *db)
                            h->origin_east_ft) != 0)
         return fail(r, "out of memory for %d x %d vertices", h->rows, h->cols);
     db->types = h->types;
+    db->has_geodetic = h->has_geodetic;
+    db->geodetic_lat_deg = h->geodetic[0];
+    db->geodetic_lon_deg = h->geodetic[1];
+    db->geodetic_alt_m = h->geodetic[2];
     return 0;
 }
 
@@ -648,6 +684,9 @@ static void write_header(const lcac_terrain_db *db, FILE *f)
 {
     fprintf(f, MAGIC " %d\n", LCAC_TERRAIN_FORMAT_VERSION);
     fprintf(f, "origin %.17g %.17g\n", db->origin_north_ft, db->origin_east_ft);
+    if (db->has_geodetic)
+        fprintf(f, "geodetic %.17g %.17g %.17g\n", db->geodetic_lat_deg, db->geodetic_lon_deg,
+                db->geodetic_alt_m);
     fprintf(f, "cell %.17g\n", db->cell_ft);
     fprintf(f, "size %d %d\n", db->rows, db->cols);
     fprintf(f, "types %d\n", db->types.n_types);

@@ -351,6 +351,41 @@ static void alt_range(const lcac_terrain_db *db, lcac_dem_info *info)
     }
 }
 
+/* The WGS84 point of the terrain's north 0, east 0, altitude 0 when the
+ * DEM's CRS is known: vertex (0, 0), the DEM's south-west corner, lies at
+ * (origin_north_ft, origin_east_ft), so the terrain's (0, 0) is that far
+ * south-west of the corner in map units; GDAL's transformation (PROJ)
+ * gives its latitude and longitude; the DEM's height 0 is the terrain's
+ * altitude 0.  The terrain's north is the grid's: in a projected CRS it
+ * differs from true north by the grid convergence (under 3 deg within a
+ * UTM zone).  No CRS, or one PROJ cannot convert: no geodetic point. */
+static void dem_geodetic(const dem_job *j, lcac_terrain_db *db)
+{
+    const dem_src *s = j->src;
+    OGRSpatialReferenceH srs = GDALGetSpatialRef(s->ds);
+    if (!srs || !OSRIsProjected(srs))
+        return;
+    const double hu = j->o->h_unit_ft;
+    const double south_edge = s->gt[5] < 0.0 ? s->gt[3] + s->h * s->gt[5] : s->gt[3];
+    double x = s->gt[0] - j->o->origin_east_ft / hu, y = south_edge - j->o->origin_north_ft / hu;
+    OGRSpatialReferenceH wgs84 = OSRNewSpatialReference(NULL);
+    OGRCoordinateTransformationH to_wgs84 = NULL;
+    if (wgs84 && OSRImportFromEPSG(wgs84, 4326) == OGRERR_NONE) {
+        OSRSetAxisMappingStrategy(wgs84, OAMS_TRADITIONAL_GIS_ORDER); /* x longitude, y latitude */
+        to_wgs84 = OCTNewCoordinateTransformation(srs, wgs84);
+    }
+    if (to_wgs84 && OCTTransform(to_wgs84, 1, &x, &y, NULL) && isfinite(x) && isfinite(y)) {
+        db->has_geodetic = 1;
+        db->geodetic_lat_deg = y;
+        db->geodetic_lon_deg = x;
+        db->geodetic_alt_m = 0.0;
+    }
+    if (to_wgs84)
+        OCTDestroyCoordinateTransformation(to_wgs84);
+    if (wgs84)
+        OSRDestroySpatialReference(wgs84);
+}
+
 static int build(dem_job *j, const lcac_terrain_types *types, char *err, size_t err_size)
 {
     int rows = 0, cols = 0;
@@ -375,6 +410,7 @@ static int build(dem_job *j, const lcac_terrain_types *types, char *err, size_t 
         return -1;
     alt_range(j->db, j->info);
     lcac_terrain_build_planes(j->db);
+    dem_geodetic(j, j->db);
     return 0;
 }
 

@@ -161,6 +161,22 @@ int lcac_ground_build(const lcac_scenario *sc, lcac_ground *g, char *err, size_t
     return 0;
 }
 
+int lcac_ground_take_origin(lcac_scenario *sc, char *err, size_t err_size)
+{
+    if (sc->origin_given || !sc->database[0])
+        return 0;
+    lcac_terrain_db db;
+    if (load_database(sc, &db, err, err_size) != 0)
+        return -1;
+    if (db.has_geodetic) {
+        sc->origin_lat_deg = db.geodetic_lat_deg;
+        sc->origin_lon_deg = db.geodetic_lon_deg;
+        sc->origin_alt_m = db.geodetic_alt_m;
+    }
+    lcac_terrain_destroy(&db);
+    return 0;
+}
+
 void lcac_ground_destroy(lcac_ground *g)
 {
     lcac_terrain_destroy(&g->terrain);

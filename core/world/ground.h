@@ -27,6 +27,13 @@ typedef struct lcac_ground {
 int lcac_ground_build(const lcac_scenario *sc, lcac_ground *g, char *err, size_t err_size);
 void lcac_ground_destroy(lcac_ground *g);
 
+/* A scenario with no `origin:` of its own whose terrain database knows its
+ * place on the Earth (made from a georeferenced DEM) takes the database's
+ * geodetic point as its origin.  0 (the origin unchanged when the file
+ * gave one, the terrain is analytic or the database has none), or -1 with
+ * a message when the database does not load. */
+int lcac_ground_take_origin(lcac_scenario *sc, char *err, size_t err_size);
+
 /* Terrain altitude for lcac_terrain_alt_fn users; ctx is the lcac_ground. */
 double lcac_ground_alt_ft(const void *ctx, double north_ft, double east_ft);
 

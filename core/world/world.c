@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ground.h"
 #include "load.h"
 
 long long lcac_sim_frame_count(const lcac_scenario *scenario)
@@ -23,6 +24,8 @@ int lcac_world_load(lcac_world *w, const char *scenario, char *err, size_t err_s
         lcac_load_scenario(scenario, &w->types, &w->scenario, err, err_size) != 0)
         return -1;
     w->loaded = 1;
+    if (lcac_ground_take_origin(&w->scenario, err, err_size) != 0)
+        return -1;
     w->frames = lcac_sim_frame_count(&w->scenario);
     if (w->frames < 1) {
         snprintf(err, err_size, "scenario '%s' has no frame", w->scenario.name);

@@ -22,7 +22,9 @@
 #include <dirent.h>
 #include <unistd.h>
 
+#include "ground.h"
 #include "lcac/config.h"
+#include "world.h"
 
 #define FAKE     "t.yaml"
 #define TEXT_CAP 16384
@@ -871,6 +873,34 @@ static void test_scenario_instructor(void **state)
 /* Line 28 as it is, for a key after it on line 29. */
 #define LINE_28 "  - {t_s: 10, lift_throttle: 0.5, prop_pitch: [-1, 1]}\n"
 
+/* A scenario with no origin of its own on a database made from a
+ * georeferenced DEM (valley: the demo GeoTIFF's CRS) takes the database's
+ * geodetic point; one on a procedural database (beach) keeps the default. */
+static void test_origin_from_database(void **state)
+{
+    (void)state;
+    char err[LCAC_ERR_LEN] = "";
+    lcac_world w;
+    lcac_ground g;
+    if (lcac_world_load(&w, "valley", err, sizeof err) != 0)
+        fail_msg("valley: %s", err);
+    assert_false(w.scenario.origin_given);
+    if (lcac_ground_build(&w.scenario, &g, err, sizeof err) != 0)
+        fail_msg("valley ground: %s", err);
+    assert_true(g.terrain.has_geodetic);
+    assert_near(w.scenario.origin_lat_deg, g.terrain.geodetic_lat_deg, 0.0);
+    assert_near(w.scenario.origin_lon_deg, g.terrain.geodetic_lon_deg, 0.0);
+    assert_near(w.scenario.origin_alt_m, g.terrain.geodetic_alt_m, 0.0);
+    assert_true(fabs(w.scenario.origin_lat_deg - LCAC_ORIGIN_DEFAULT_LAT_DEG) > 1.0);
+    lcac_ground_destroy(&g);
+    lcac_world_destroy(&w);
+    if (lcac_world_load(&w, "beach", err, sizeof err) != 0)
+        fail_msg("beach: %s", err);
+    assert_near(w.scenario.origin_lat_deg, LCAC_ORIGIN_DEFAULT_LAT_DEG, 0.0);
+    assert_near(w.scenario.origin_lon_deg, LCAC_ORIGIN_DEFAULT_LON_DEG, 0.0);
+    lcac_world_destroy(&w);
+}
+
 static void test_scenario_origin(void **state)
 {
     (void)state;
@@ -1347,6 +1377,7 @@ int main(void)
         cmocka_unit_test(test_scenario_needs_types),
         cmocka_unit_test(test_scenario_instructor),
         cmocka_unit_test(test_scenario_origin),
+        cmocka_unit_test(test_origin_from_database),
         cmocka_unit_test(test_scenario_shipped_files),
         cmocka_unit_test(test_controls_from_file),
         cmocka_unit_test(test_controls_interpolation),

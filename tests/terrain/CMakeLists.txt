@@ -7,6 +7,9 @@ lcac_add_test(test_visual terrain test_visual.c)
 target_link_libraries(test_visual PRIVATE lcac_terrain_gen)
 lcac_add_test(test_terrain_gen terrain test_terrain_gen.c)
 target_link_libraries(test_terrain_gen PRIVATE lcac_terrain_gen)
+# PROJ (through the DIS codec, which links it): the oracle of a DEM's
+# geodetic point
+target_link_libraries(test_terrain_gen PRIVATE lcac_dis_codec)
 # A terrain map's window and layout: long, thin tracks, points, a large
 # database (core/terrain_gen/map_frame.h).
 lcac_add_test(test_map_frame terrain test_map_frame.c)

@@ -443,6 +443,10 @@ static void test_round_trip(void **state)
     db.alt_ft[3] = -LCAC_TERRAIN_MAX_ABS_ALT_FT;
     db.alt_ft[4] = 0.1 + 0.2;
     db.types.types[1].friction_coef = 0.8 / 3.0;
+    db.has_geodetic = 1;
+    db.geodetic_lat_deg = 36.950766568749977;
+    db.geodetic_lon_deg = -76.123153844911315;
+    db.geodetic_alt_m = 1.0 / 3.0;
     lcac_terrain_build_planes(&db);
 
     char *text = write_text(&db, &len);
@@ -457,6 +461,10 @@ static void test_round_trip(void **state)
     assert_memory_equal(back.tri_type, db.tri_type, n_tri(&db));
     assert_memory_equal(back.planes, db.planes, sizeof(lcac_plane) * n_tri(&db));
     assert_memory_equal(&back.types, &db.types, sizeof db.types);
+    assert_true(back.has_geodetic);
+    assert_memory_equal(&back.geodetic_lat_deg, &db.geodetic_lat_deg, sizeof(double));
+    assert_memory_equal(&back.geodetic_lon_deg, &db.geodetic_lon_deg, sizeof(double));
+    assert_memory_equal(&back.geodetic_alt_m, &db.geodetic_alt_m, sizeof(double));
     assert_true(lcac_terrain_hash(&back) == lcac_terrain_hash(&db));
     /* and writing it again gives the same text */
     char *text2 = write_text(&back, &len2);
@@ -814,6 +822,19 @@ static void test_err_extra_data(void **state)
     expect_error(15, "end end", 15, "extra data");
 }
 
+/* The optional geodetic line: in range, and only between origin and cell. */
+static void test_err_geodetic(void **state)
+{
+    (void)state;
+    expect_error(3, "geodetic 91 0 0", 3, "geodetic latitude (deg) 91 out of range [-90, 90]");
+    expect_error(3, "geodetic 36 -181 0", 3, "geodetic longitude (deg) -181 out of range");
+    expect_error(3, "geodetic 36 -76 1e5", 3, "geodetic altitude (m) 100000 out of range");
+    expect_error(3, "geodetic 36 -76", 3, "expected geodetic altitude (m), the line ends");
+    expect_error(3, "geodetic 36 -76 0 1", 3, "extra data after the geodetic point");
+    /* the line in place of the cell's: the cell is then missing */
+    expect_error(3, "geodetic 36 -76 0", 4, "expected 'cell CELL_FT', got 'size'");
+}
+
 static void test_err_not_numbers(void **state)
 {
     (void)state;
@@ -992,6 +1013,7 @@ int main(void)
         cmocka_unit_test(test_err_truncated),
         cmocka_unit_test(test_err_counts),
         cmocka_unit_test(test_err_extra_data),
+        cmocka_unit_test(test_err_geodetic),
         cmocka_unit_test(test_err_not_numbers),
         cmocka_unit_test(test_err_not_finite),
         cmocka_unit_test(test_err_range),

@@ -29,6 +29,7 @@
 #include <cpl_error.h>
 #include <gdal.h>
 #include <ogr_srs_api.h>
+#include <proj.h>
 
 #include "lcac/config.h"
 #include "lcac/feature_db.h"
@@ -457,6 +458,44 @@ static void test_dem_origin_and_scale(void **st)
     lcac_dem_options_init(&o);
     assert_int_equal(build_dem(path, &o, &db, NULL, err), 0);
     assert_near(db.alt_ft[0], (plane_m(500000.0, 4000000.0) * 0.5 + 1.0) * FT, 1e-9);
+    lcac_terrain_destroy(&db);
+}
+
+/* The WGS84 point of the terrain's north 0, east 0 from a DEM's CRS,
+ * against PROJ's own conversion of the map point 1000 ft north and 250 ft
+ * west of the DEM's south-west corner (the vertex (0, 0) placed at north
+ * -1000, east 250); a DEM without a CRS gives none. */
+static void test_dem_geodetic(void **st)
+{
+    (void)st;
+    const char *path = tmp_path("placed.tif");
+    dem_spec s = spec_utm(40, 30, 10.0, plane_m);
+    write_dem(path, "GTiff", &s);
+    lcac_dem_options o;
+    lcac_dem_options_init(&o);
+    o.origin_north_ft = -1000.0;
+    o.origin_east_ft = 250.0;
+    lcac_terrain_db db;
+    char err[LCAC_ERR_LEN];
+    assert_int_equal(build_dem(path, &o, &db, NULL, err), 0);
+    assert_true(db.has_geodetic);
+    PJ *p = proj_create_crs_to_crs(NULL, "EPSG:32618", "EPSG:4326", NULL);
+    assert_non_null(p);
+    PJ *norm = proj_normalize_for_visualization(NULL, p); /* longitude first */
+    assert_non_null(norm);
+    const PJ_COORD c = proj_trans(norm, PJ_FWD,
+                                  proj_coord(500000.0 - 250.0 / FT, 4000000.0 + 1000.0 / FT, 0, 0));
+    assert_near(db.geodetic_lat_deg, c.lpzt.phi, 1e-9);
+    assert_near(db.geodetic_lon_deg, c.lpzt.lam, 1e-9);
+    assert_near(db.geodetic_alt_m, 0.0, 0.0);
+    assert_true(fabs(db.geodetic_lat_deg - 36.14) < 0.1); /* 4,000 km north of the equator */
+    proj_destroy(norm);
+    proj_destroy(p);
+    lcac_terrain_destroy(&db);
+    s.epsg = 0;
+    write_dem(path, "GTiff", &s);
+    assert_int_equal(build_dem(path, &o, &db, NULL, err), 0);
+    assert_false(db.has_geodetic);
     lcac_terrain_destroy(&db);
 }
 
@@ -1149,6 +1188,7 @@ int main(void)
         cmocka_unit_test(test_dem_ascii_grid_feet),
         cmocka_unit_test(test_dem_units),
         cmocka_unit_test(test_dem_origin_and_scale),
+        cmocka_unit_test(test_dem_geodetic),
         cmocka_unit_test(test_dem_type),
         cmocka_unit_test(test_dem_nodata),
         cmocka_unit_test(test_dem_nan_is_nodata),

@@ -104,6 +104,7 @@ typedef struct lcac_scenario {
     /* The WGS84 geodetic point of the terrain's north 0, east 0, altitude 0;
      * the terrain's north, east and down are the local tangent plane there. */
     double origin_lat_deg, origin_lon_deg, origin_alt_m;
+    int origin_given; /* the file's own `origin:`; else the default, or the database's */
 } lcac_scenario;
 
 /* Controls at time t_s: held before the first and after the last keyframe. */

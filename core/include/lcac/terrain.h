@@ -48,6 +48,12 @@ typedef struct lcac_terrain_db {
     uint8_t *tri_type;                       /* (rows-1) x (cols-1) x 2 triangle types */
     lcac_plane *planes;                      /* same indexing as tri_type */
     lcac_terrain_types types;
+    /* The WGS84 point of the terrain's north 0, east 0, altitude 0, when the
+     * database knows it (made from a georeferenced DEM); a scenario with
+     * no `origin:` of its own takes it.  Not part of the hash: it places
+     * the ground on the Earth, it does not change the ground. */
+    int has_geodetic;
+    double geodetic_lat_deg, geodetic_lon_deg, geodetic_alt_m;
 } lcac_terrain_db;
 
 /* What the ground is at one point. */
