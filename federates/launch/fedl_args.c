@@ -29,7 +29,8 @@ void lcac_fedl_log(const lcac_fedl_options *o, enum lcac_log_level level, const 
     va_end(ap);
 }
 
-void lcac_fedl_usage(FILE *f)
+/* The synopsis and the options that shape the run. */
+static void usage_run(FILE *f)
 {
     fprintf(f,
             "usage: lcac-federation [--scenario NAME] [--mode lockstep|realtime] [--out DIR]\n"
@@ -82,7 +83,15 @@ void lcac_fedl_usage(FILE *f)
             "                    --dis-every-frame: one every frame, not by the thresholds\n"
             "  --entity-view     also run the entity view (lcac-entity): every craft's\n"
             "                    lcac_EntityState (WGS84, SI) every frame, with QoS any DDS\n"
-            "                    reader matches (processes hosting only)\n"
+            "                    reader matches (processes hosting only)\n",
+            LCAC_FED_MAX_DURATION_S, LCAC_FED_MAX_CRAFT);
+}
+
+/* The real-time tuning options, then where the federates and their
+ * security identities are found, and the exit statuses. */
+static void usage_tuning(FILE *f)
+{
+    fprintf(f,
             "  --rt-priority N   every federate but the recorder at SCHED_FIFO priority N\n"
             "                    (1..98), memory locked (needs root or CAP_SYS_NICE); scenario,\n"
             "                    media and weight at N - 1, below the frame's critical path\n"
@@ -108,8 +117,13 @@ void lcac_fedl_usage(FILE *f)
             "folder) each federate ROLE runs with CYCLONEDDS_URI=file://$LCAC_URI_DIR/ROLE.xml\n"
             "and this program with launcher.xml (DDS Security, one identity each).\n"
             "%s",
-            LCAC_FED_MAX_DURATION_S, LCAC_FED_MAX_CRAFT, LCAC_FED_CPU_LATENCY_US_MAX,
-            LCAC_FED_CPU_LATENCY_PATH, LCAC_EXIT_CODES_HELP);
+            LCAC_FED_CPU_LATENCY_US_MAX, LCAC_FED_CPU_LATENCY_PATH, LCAC_EXIT_CODES_HELP);
+}
+
+void lcac_fedl_usage(FILE *f)
+{
+    usage_run(f);
+    usage_tuning(f);
 }
 
 int lcac_fedl_any_standby(const lcac_fedl_options *o)
